@@ -1,0 +1,24 @@
+# vibrochute: make-driven pipeline. Targets are files; a stamp marks each finished
+# stage; nothing is done twice. One small .mk per stage under workflow/mk/.
+#
+#   make demo                     small vibrated chute, profiles and plots
+#   make test                     the test suite (CTest)
+#   make run THETA=24 FREQ=0.1 GAMMA=0.5 MODE=particles SCENE=paper CYCLES=20 NP=2
+#   make sweep THETAS="19 24" FREQS="0.1 0.2 1 10"
+#
+# The launcher is a variable: MPIRUN="srun" on a cluster.
+.DEFAULT_GOAL := help
+SHELL := /bin/bash
+
+include workflow/mk/config.mk
+include workflow/mk/deps.mk
+include workflow/mk/build.mk
+include workflow/mk/stages.mk
+include workflow/mk/run.mk
+include workflow/mk/demo.mk
+include workflow/mk/test.mk
+include workflow/mk/bench.mk
+
+.PHONY: help
+help:
+	@sed -n '2,12p' Makefile | sed 's/^# \{0,1\}//'

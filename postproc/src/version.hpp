@@ -1,0 +1,6 @@
+#pragma once
+#include <string_view>
+
+namespace chutepost {
+std::string_view version();
+}

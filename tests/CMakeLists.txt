@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(unit_tests unit/test_version.cpp)
+target_link_libraries(unit_tests PRIVATE chutepost_core GTest::gtest_main)
+gtest_discover_tests(unit_tests)
+
+# Smoke tests: small LIGGGHTS runs of the project's decks (smoke scene, one rank).
+# make_states builds the shared base/bed/flow states once (a CTest fixture).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(SMOKE_RUNS ${CMAKE_BINARY_DIR}/smoke-runs)
+set(SMOKE_ENV "VC_SMOKE_RUNS=${SMOKE_RUNS};PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME smoke.states COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/make_states.py)
+set_tests_properties(smoke.states PROPERTIES FIXTURES_SETUP smoke_states ENVIRONMENT "${SMOKE_ENV}"
+                     RUN_SERIAL TRUE)
+foreach(name flow_states vibration resume refusals)
+  add_test(NAME smoke.${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/test_${name}.py -v)
+  set_tests_properties(smoke.${name} PROPERTIES FIXTURES_REQUIRED smoke_states
+                       ENVIRONMENT "${SMOKE_ENV}")
+endforeach()
+# vibration and resume both add cases to the shared tree through make: not at once.
+set_tests_properties(smoke.vibration smoke.resume PROPERTIES RESOURCE_LOCK smoke_tree)
+
+# Formatting: the C++ sources follow .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE FORMATTED_SOURCES ${PROJECT_SOURCE_DIR}/postproc/*.cpp ${PROJECT_SOURCE_DIR}/postproc/*.hpp
+       ${PROJECT_SOURCE_DIR}/tests/unit/*.cpp ${PROJECT_SOURCE_DIR}/tests/unit/*.hpp)
+  add_test(NAME format.clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${FORMATTED_SOURCES})
+endif()

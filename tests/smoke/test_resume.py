@@ -1,0 +1,71 @@
+"""An interrupted vibrate stage, resumed by running the same command again, ends with
+the same dumped steps (and phases) as an uninterrupted one."""
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import smokelib as S
+
+FLOW = os.path.join(S.scene_dir(), "theta24", "flow")
+ARGS = ["--upstream", FLOW, "--scene", "smoke", "--var", "theta=24", "--var", "freq=1",
+        "--var", "cycles=6", "--var", "restart_every=5000", *S.TEXT_DUMPS]
+
+
+def command(stage_dir):
+    return S.STAGE + ["vibrate", "--dir", stage_dir, "--mpirun", "mpirun -np 1", *ARGS]
+
+
+class Resume(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="vc-resume-")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_interrupted_run_resumes_to_same_dumps(self):
+        ref = os.path.join(self.tmp, "ref")
+        subprocess.run(command(ref), check=True, capture_output=True)
+
+        cut = os.path.join(self.tmp, "cut")
+        proc = subprocess.Popen(command(cut), stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+        first = os.path.join(cut, "restart", "state.10000.restart")
+        deadline = time.time() + 120
+        while not os.path.exists(first) and time.time() < deadline and proc.poll() is None:
+            time.sleep(0.05)
+        self.assertIsNone(proc.poll(), "the run ended before it could be interrupted")
+        time.sleep(0.3)
+        os.killpg(proc.pid, signal.SIGKILL)  # a machine going away: no clean-up at all
+        proc.wait()
+        self.assertFalse(os.path.exists(os.path.join(cut, "final.restart")))
+        self.assertLess(len(S.dump_steps(cut)), len(S.dump_steps(ref)))
+
+        resumed = subprocess.run(command(cut), capture_output=True, text=True)
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        self.assertIn("resuming from", resumed.stderr)
+        self.assertEqual(S.dump_steps(cut), S.dump_steps(ref))
+        self.assertEqual(S.dump_steps(cut, "contacts"), S.dump_steps(ref, "contacts"))
+        vib_ref, vib_cut = S.load_meta(ref)["vibration"], S.load_meta(cut)["vibration"]
+        self.assertEqual(vib_ref, vib_cut)
+        # the base is where the formula says in every frame of the resumed run
+        meta = S.load_meta(cut)
+        z0 = S.base_z(cut, 0, meta)
+        for step in S.dump_steps(cut):
+            self.assertLess(abs(S.base_z(cut, step, meta) - z0 - S.expected_displacement(meta, step)), 1e-11)
+
+    def test_more_cycles_continue_a_finished_stage(self):
+        d = os.path.join(self.tmp, "more")
+        subprocess.run(command(d)[:-len(S.TEXT_DUMPS)] + S.TEXT_DUMPS, check=True, capture_output=True)
+        longer = [a if a != "cycles=6" else "cycles=7" for a in command(d)]
+        done = subprocess.run(longer, capture_output=True, text=True)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        vib = S.load_meta(d)["vibration"]
+        self.assertEqual(S.dump_steps(d), [k * vib["phase_steps"] for k in range(8 * 7 + 1)])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,22 @@
+# Case parameters (defaults = the study's; SPEC.md 2) and where runs go.
+SCENE   ?= paper
+MODE    ?= particles
+THETA   ?= 24
+FREQ    ?= 0.1
+GAMMA   ?= 0.5
+NPHASE  ?= 8
+CYCLES  ?= 20
+THETAS  ?= 19 24
+FREQS   ?= 0.1 0.2 1 10
+NP      ?= 2
+MPIRUN  ?= mpirun -np $(NP)
+RUNS    ?= runs
+# Further deck parameters for every stage, e.g. VARS="atom_format=text atom_ext=txt"
+VARS    ?=
+PYTHON  ?= python3
+
+# runs/<scene>-<mode>/{base,bed}, .../theta<T>/flow, .../theta<T>/f<F>-G<G>-n<N>/vibrate
+SCENE_DIR  = $(RUNS)/$(SCENE)-$(MODE)
+flow_dir   = $(SCENE_DIR)/theta$(1)/flow
+case_dir   = $(SCENE_DIR)/theta$(1)/f$(2)-G$(GAMMA)-n$(NPHASE)
+vib_stamp  = $(call case_dir,$(1),$(2))/vibrate/done.c$(CYCLES)

@@ -1,0 +1,17 @@
+# One case (make run) or the matrix of cases (make sweep), each with its NV control.
+RUN_TARGETS   = $(call flow_dir,$(THETA))/done $(call vib_stamp,$(THETA),$(FREQ))
+SWEEP_TARGETS = $(foreach t,$(THETAS),$(call flow_dir,$(t))/done \
+                  $(foreach f,$(FREQS),$(call vib_stamp,$(t),$(f))))
+
+.PHONY: run sweep
+run: $(RUN_TARGETS)
+	@echo "case ready: $(call case_dir,$(THETA),$(FREQ))/vibrate (NV control: $(call flow_dir,$(THETA)))"
+
+sweep: $(SWEEP_TARGETS)
+	@echo "sweep ready under $(SCENE_DIR)"
+
+# The shared states alone: base, bed, and the NV flow of every angle in THETAS.
+.PHONY: base bed flow
+base: $(SCENE_DIR)/base/done
+bed: $(SCENE_DIR)/bed/done
+flow: $(foreach t,$(THETAS),$(call flow_dir,$(t))/done)

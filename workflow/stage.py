@@ -1,0 +1,488 @@
+#!/usr/bin/env python3
+"""Run one LIGGGHTS stage of a vibrochute case: validate, (re)start, monitor, record.
+
+    stage.py STAGE --dir DIR [--upstream DIR] [--scene NAME] [--var NAME=VALUE ...]
+
+STAGE is base, bed, flow or vibrate (decks/in.STAGE). The stage runs in DIR: restarts
+in DIR/restart, dumps in DIR/dumps, the LIGGGHTS log in DIR/log.lammps, the metadata
+of the parameters actually used in DIR/meta.json, and a stamp file (--stamp) once it
+has finished. Re-running the same command after an interruption continues from the
+newest restart in DIR; a finished stage is not run again (a vibrate stage asked for
+more cycles continues from where it ended). Parameters are checked before any step
+runs. Exit status: 0 done, 2 bad parameters, 3 LIGGGHTS failed, 130 interrupted.
+"""
+
+import argparse
+import json
+import math
+import os
+import re
+import shlex
+import signal
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DECKS = os.path.join(ROOT, "decks")
+SCENES = os.path.join(ROOT, "workflow", "scenes")
+STAGES = ("base", "bed", "flow", "vibrate")
+MODES = ("particles", "mesh")
+
+# Study defaults (SPEC.md 2), used here only for the checks; the decks hold the same
+# defaults at their top and remain the authority when run by hand.
+DEFAULTS = {
+    "diameter": 1.0, "density": 6 / math.pi, "kn": 2e5, "gamman": 50.0, "dt_max": 1e-4,
+    "dt_override": 0, "theta": 24.0, "freq": 0.1, "Gamma": 0.5, "nphase": 8,
+    "cycles": 20, "mode": "particles", "zlo": -3.0, "base_top": 4.0,
+    "Lx": 20.0, "Ly": 10.0,
+}
+
+# Parameters that define what a stage directory holds: a second run of the same
+# directory with other values would mix two cases, so it is refused.
+IDENTITY = {
+    "base": ["Lx", "Ly", "zlo", "seed", "density", "kn", "gamman", "mu"],
+    "bed": ["n_flow", "mode"],
+    "flow": ["theta", "flow_time", "nv_sample_time", "nv_dump_every", "atom_format",
+             "contact_dumps"],
+    "vibrate": ["theta", "freq", "Gamma", "nphase", "mode", "atom_format",
+                "contact_dumps"],
+}
+
+# Columns of the dumps the decks write (lib/dumps.lig); chutepost reads these.
+ATOM_COLUMNS = ["id", "type", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay",
+                "omegaz", "fx", "fy", "fz", "radius", "mass"]
+CONTACT_KEYWORDS = ["pos", "id", "force", "force_normal", "force_tangential", "delta",
+                    "contactPoint"]
+WALL_CONTACT_KEYWORDS = ["pos", "vel", "id", "force"]
+
+
+class BadParameter(Exception):
+    pass
+
+
+def read_scene(name):
+    path = os.path.join(SCENES, name + ".vars")
+    if not os.path.exists(path):
+        known = sorted(f[:-5] for f in os.listdir(SCENES) if f.endswith(".vars"))
+        raise BadParameter(f"unknown scene '{name}' (no {path}); known: {', '.join(known)}")
+    out = {}
+    with open(path) as fh:
+        for lineno, line in enumerate(fh, 1):
+            line = line.split("#", 1)[0].strip()
+            if not line:
+                continue
+            parts = line.split()
+            if len(parts) != 2:
+                raise BadParameter(f"{path}:{lineno}: expected 'NAME VALUE', found '{line}'")
+            out[parts[0]] = parts[1]
+    return out
+
+
+def number(params, name, kind=float):
+    raw = params.get(name, DEFAULTS.get(name))
+    try:
+        value = kind(float(raw)) if kind is int else kind(raw)
+    except (TypeError, ValueError):
+        raise BadParameter(f"parameter {name}={raw!r} is not a number")
+    if kind is int and float(raw) != int(float(raw)):
+        raise BadParameter(f"parameter {name}={raw} must be a whole number")
+    if not math.isfinite(value):
+        raise BadParameter(f"parameter {name}={raw} must be finite")
+    return value
+
+
+def contact_time(params):
+    """Binary contact time of two flow particles (m_eff = m/2), SPEC.md 1."""
+    d, rho = number(params, "diameter"), number(params, "density")
+    kn, gn = number(params, "kn"), number(params, "gamman")
+    meff = 0.5 * rho * math.pi / 6 * d ** 3
+    w2 = kn / meff - 0.25 * gn ** 2
+    if w2 <= 0:
+        raise BadParameter(f"parameter gamman={gn} overdamps the contact "
+                           f"(need gamman < 2 sqrt(kn/m_eff) = {2 * math.sqrt(kn / meff):.4g})")
+    return math.pi / math.sqrt(w2)
+
+
+def phase_locking(params):
+    """dt, steps per phase bin and per period (SPEC.md 2, phase locking)."""
+    f, nphase = number(params, "freq"), number(params, "nphase", int)
+    period = 1.0 / f
+    phase_steps = math.ceil(period / (nphase * number(params, "dt_max")) - 1e-9)
+    return period / (nphase * phase_steps), phase_steps, nphase * phase_steps
+
+
+def validate(stage, params):
+    """Refuse bad parameters with the parameter's name and its allowed range."""
+    mode = params.get("mode", DEFAULTS["mode"])
+    if mode not in MODES:
+        raise BadParameter(f"parameter mode={mode!r} is not a vibration mode; allowed: "
+                           + ", ".join(MODES))
+    if stage == "base" and mode != "particles":
+        raise BadParameter("mode mesh has no base stage (the bed stage makes the box)")
+    for name in ("diameter", "density", "kn", "dt_max"):
+        if number(params, name) <= 0:
+            raise BadParameter(f"parameter {name}={params.get(name)} must be > 0")
+    t_c = contact_time(params)
+    dt_max = number(params, "dt_max")
+    if dt_max > t_c / 20 and number(params, "dt_override", int) == 0:
+        raise BadParameter(f"parameter dt_max={dt_max:g} is above t_c/20 = {t_c / 20:.4g} "
+                           f"(contact time t_c = {t_c:.4g}); allowed 0 < dt_max <= t_c/20, "
+                           "or set dt_override=1 on purpose")
+    if stage in ("flow", "vibrate"):
+        theta = number(params, "theta")
+        if not 0 < theta < 90:
+            raise BadParameter(f"parameter theta={theta:g} must lie in 0 < theta < 90 degrees")
+    if stage == "vibrate":
+        if number(params, "freq") <= 0:
+            raise BadParameter(f"parameter freq={params.get('freq')} must be > 0 (1/t0)")
+        if number(params, "Gamma") < 0:
+            raise BadParameter(f"parameter Gamma={params.get('Gamma')} must be >= 0 (units of g)")
+        for name in ("nphase", "cycles"):
+            if number(params, name, int) < 1:
+                raise BadParameter(f"parameter {name}={params.get(name)} must be a whole number >= 1")
+        amplitude = number(params, "Gamma") / (2 * math.pi * number(params, "freq")) ** 2
+        room = -number(params, "zlo") - 0.1
+        if mode == "particles" and amplitude > room:
+            raise BadParameter(f"amplitude A={amplitude:.4g} d (freq={params.get('freq')}, "
+                               f"Gamma={params.get('Gamma')}) exceeds the room below the base "
+                               f"({room:.3g} d); rebuild the base with zlo < {-(amplitude + 0.1):.3g}")
+
+
+def write_atomic(path, text):
+    tmp = f"{path}.tmp.{os.getpid()}"
+    with open(tmp, "w") as fh:
+        fh.write(text)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def write_plane_stl(path, lx, ly, z):
+    """A flat plane covering the periodic box at height z (two facets, normal +z)."""
+    corners = [(0, 0), (lx, 0), (lx, ly), (0, ly)]
+    text = "solid base_plane\n"
+    for tri in ((0, 1, 2), (0, 2, 3)):
+        text += " facet normal 0 0 1\n  outer loop\n"
+        for k in tri:
+            text += f"   vertex {corners[k][0]:.17g} {corners[k][1]:.17g} {z:.17g}\n"
+        text += "  endloop\n endfacet\n"
+    write_atomic(path, text + "endsolid base_plane\n")
+
+
+def own_restarts(stage_dir):
+    """(step, path) of this stage's restarts, newest last."""
+    found = []
+    rdir = os.path.join(stage_dir, "restart")
+    if os.path.isdir(rdir):
+        for name in os.listdir(rdir):
+            m = re.fullmatch(r"state\.(\d+)\.restart", name)
+            if m and os.path.getsize(os.path.join(rdir, name)) > 0:
+                found.append((int(m.group(1)), os.path.join(rdir, name)))
+    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    final = os.path.join(stage_dir, "final.restart")
+    if meta and "final_step" in meta and os.path.exists(final):
+        found.append((int(meta["final_step"]), final))
+    return sorted(found)
+
+
+def load_json(path):
+    try:
+        with open(path) as fh:
+            return json.load(fh)
+    except (OSError, ValueError):
+        return None
+
+
+def fmt_duration(seconds):
+    seconds = int(max(seconds, 0))
+    h, rem = divmod(seconds, 3600)
+    m, s = divmod(rem, 60)
+    return f"{h}h{m:02d}m" if h else f"{m}m{s:02d}s"
+
+
+class Progress:
+    """Progress of a LIGGGHTS run from its thermo lines: one updating line on a
+    terminal, a line every 10 % (or minute) otherwise."""
+
+    def __init__(self, label):
+        self.label = label
+        self.total = None
+        self.tty = sys.stderr.isatty()
+        self.t0 = time.time()
+        self.first_step = None
+        self.last_print = 0.0
+        self.last_fraction = -1.0
+
+    def update(self, step, sim_time, extra):
+        now = time.time()
+        if self.first_step is None or step < self.first_step:  # new count (reset_timestep)
+            self.first_step, self.t0 = step, now
+            return
+        if now - self.t0 < 1e-3:
+            return
+        rate = (step - self.first_step) / max(now - self.t0, 1e-9)
+        text = f"[{self.label}] step {step}"
+        fraction = None
+        if self.total:
+            fraction = min(step / self.total, 1.0)
+            text += f"/{self.total} ({100 * fraction:.1f}%)"
+        text += f"  t={sim_time:.4g} t0  {rate:.0f} steps/s"
+        if fraction is not None and rate > 0:
+            text += f"  left {fmt_duration((self.total - step) / rate)}"
+        text += f"  {extra}"
+        if self.tty:
+            if now - self.last_print > 0.5:
+                sys.stderr.write("\r\033[K" + text)
+                sys.stderr.flush()
+                self.last_print = now
+        elif (fraction is not None and fraction - self.last_fraction >= 0.1) or now - self.last_print > 60:
+            sys.stderr.write(text + "\n")
+            self.last_print, self.last_fraction = now, fraction if fraction is not None else -1
+
+    def done(self):
+        if self.tty and self.last_print:
+            sys.stderr.write("\n")
+
+
+THERMO_HEAD = re.compile(r"^\s*Step\s+time\s+ke_pp")
+LOOP_LINE = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+
+
+def run_liggghts(cmd, log_path, label, meta_out, total_key):
+    """Run LIGGGHTS, follow its output; return (exit code, first VC-ERROR text, saw_thermo)."""
+    progress = Progress(label)
+    error_text, saw_thermo, in_thermo = None, False, False
+    loop_time = atom_steps = 0.0
+    env = dict(os.environ)
+    if os.geteuid() == 0:  # OpenMPI refuses root unless told
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            env=env, text=True, errors="replace", start_new_session=True)
+
+    def forward(signum, _frame):
+        try:
+            os.killpg(proc.pid, signum)
+        except ProcessLookupError:
+            pass
+    old = {s: signal.signal(s, forward) for s in (signal.SIGINT, signal.SIGTERM)}
+    tail = []
+    try:
+        for line in proc.stdout:
+            tail = (tail + [line])[-40:]
+            if line.startswith("VC-ERROR:"):
+                error_text = error_text or line.strip()
+            elif line.startswith("VC-META "):
+                parts = line.split()
+                if len(parts) >= 3:
+                    meta_out[parts[1]] = parts[2]
+                    if parts[1] == total_key:
+                        progress.total = int(float(parts[2]))
+            elif THERMO_HEAD.match(line):
+                in_thermo = True
+            elif in_thermo:
+                fields = line.split()
+                try:
+                    step, sim_time, ke = int(fields[0]), float(fields[1]), float(fields[2])
+                    saw_thermo = True
+                    progress.update(step, sim_time, f"KE/N={ke:.3g}")
+                except (ValueError, IndexError):
+                    in_thermo = False
+            m = LOOP_LINE.match(line)
+            if m:
+                loop_time += float(m.group(1))
+                atom_steps += float(m.group(3)) * float(m.group(4))
+        proc.wait()
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+        progress.done()
+    if loop_time > 0:
+        meta_out["loop_time_s"] = loop_time
+        meta_out["atom_steps_per_s"] = atom_steps / loop_time
+    if proc.returncode != 0 and error_text is None:
+        errors = [l.strip() for l in tail if "ERROR" in l]
+        error_text = errors[0] if errors else "".join(tail[-10:]).strip()
+    return proc.returncode, error_text, saw_thermo
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("stage", choices=STAGES)
+    p.add_argument("--dir", required=True, help="stage directory")
+    p.add_argument("--upstream", help="directory of the previous stage (its final.restart)")
+    p.add_argument("--scene", default="paper", help="scene preset (workflow/scenes/NAME.vars)")
+    p.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                   help="deck parameter (repeatable); overrides the scene")
+    p.add_argument("--mpirun", default=os.environ.get("MPIRUN", "mpirun -np 2"),
+                   help="launcher prefix (default: $MPIRUN or 'mpirun -np 2'; '' = serial)")
+    p.add_argument("--liggghts", default=os.environ.get("LIGGGHTS", "liggghts"))
+    p.add_argument("--stamp", help="file to create when the stage has finished")
+    return p.parse_args(argv)
+
+
+def collect_params(args):
+    params = read_scene(args.scene)
+    for item in args.var:
+        if "=" not in item:
+            raise BadParameter(f"--var {item!r}: expected NAME=VALUE")
+        name, value = item.split("=", 1)
+        params[name.strip()] = value.strip()
+    if args.stage == "vibrate":
+        params.setdefault("cycles", str(DEFAULTS["cycles"]))
+    return params
+
+
+def check_identity(stage, stage_dir, params):
+    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    if not meta:
+        return
+    old = meta.get("params", {})
+    for name in IDENTITY[stage]:
+        a, b = old.get(name), params.get(name)
+        if a is not None and b is not None and a != b:
+            raise BadParameter(f"{stage_dir} was run with {name}={a}, now asked for {name}={b}; "
+                               "use another RUNS directory or remove that one")
+
+
+def main(argv=None):
+    args = parse_args(argv if argv is not None else sys.argv[1:])
+    stage_dir = os.path.abspath(args.dir)
+    label = f"{args.stage} {os.path.relpath(stage_dir)}"
+    try:
+        params = collect_params(args)
+        validate(args.stage, params)
+        check_identity(args.stage, stage_dir, params)
+        mode = params.get("mode", DEFAULTS["mode"])
+        upstream_restart = None
+        new_box = args.stage == "bed" and mode == "mesh"
+        if args.stage != "base" and not new_box:
+            if not args.upstream:
+                raise BadParameter(f"stage {args.stage} needs --upstream (the previous stage)")
+            upstream_restart = os.path.join(os.path.abspath(args.upstream), "final.restart")
+            if not os.path.exists(upstream_restart):
+                raise BadParameter(f"parameter restart_in={upstream_restart}: input restart not "
+                                   f"found (run the previous stage first)")
+    except BadParameter as exc:
+        print(f"stage.py {args.stage}: error: {exc}", file=sys.stderr)
+        return 2
+
+    for sub in ("restart", "dumps"):
+        os.makedirs(os.path.join(stage_dir, sub), exist_ok=True)
+    if mode == "mesh" and "mesh_file" not in params:
+        stl = os.path.join(stage_dir, "base_plane.stl")
+        write_plane_stl(stl, number(params, "Lx"), number(params, "Ly"), number(params, "base_top"))
+        params["mesh_file"] = stl
+    if new_box:
+        params["new_box"] = "1"
+
+    # Written first so that an interrupted stage still knows what it was running.
+    old_meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
+    if old_meta.get("status") != "done":
+        write_atomic(os.path.join(stage_dir, "meta.json"),
+                     json.dumps({"stage": args.stage, "status": "running", "params": params},
+                                indent=2, sort_keys=True) + "\n")
+    total_key = {"flow": "flow_steps", "vibrate": "vib_steps"}.get(args.stage)
+    attempts = 0
+    while True:
+        restarts = own_restarts(stage_dir) if args.stage != "base" else []
+        resume = bool(restarts)
+        run_vars = dict(params)
+        run_vars["restart_in"] = restarts[-1][1] if resume else (upstream_restart or "none")
+        run_vars["resume"] = "1" if resume else "0"
+        run_vars["outdir"] = stage_dir
+        run_vars["deckdir"] = DECKS
+        log_path = os.path.join(stage_dir, "log.lammps")
+        if os.path.exists(log_path):  # keep every attempt's log
+            k = 1
+            while os.path.exists(f"{log_path}.{k}"):
+                k += 1
+            os.replace(log_path, f"{log_path}.{k}")
+        cmd = shlex.split(args.mpirun) + ["stdbuf", "-o0", "-e0", args.liggghts,
+                                          "-in", os.path.join(DECKS, f"in.{args.stage}"),
+                                          "-log", log_path, "-echo", "none"]
+        for name, value in sorted(run_vars.items()):
+            cmd += ["-var", name, str(value)]
+        if resume:
+            print(f"[{label}] resuming from {os.path.relpath(restarts[-1][1])} (step {restarts[-1][0]})",
+                  file=sys.stderr)
+        meta_run = {}
+        rc, error_text, saw_thermo = run_liggghts(cmd, log_path, label, meta_run, total_key)
+        if rc == 0:
+            break
+        if rc in (-signal.SIGINT, 130, -signal.SIGTERM) or (error_text is None and rc < 0):
+            print(f"[{label}] interrupted; run the same command again to resume from the "
+                  "newest restart", file=sys.stderr)
+            return 130
+        if resume and not saw_thermo and attempts == 0 and "restart" in (error_text or "").lower():
+            bad = restarts[-1][1]
+            print(f"[{label}] restart {bad} is unreadable ({error_text}); setting it aside "
+                  "and trying the previous one", file=sys.stderr)
+            os.replace(bad, bad + ".bad")
+            attempts += 1
+            continue
+        hint = ""
+        if "Lost atoms" in (error_text or ""):
+            hint = ("\n  lost atoms mean the run blew up: time step too large for the contact "
+                    "stiffness, or contacts too soft")
+        print(f"stage.py {args.stage}: LIGGGHTS failed (exit {rc}) in {stage_dir}: {error_text}{hint}\n"
+              f"  full log: {log_path}", file=sys.stderr)
+        return 3
+
+    meta = {
+        "stage": args.stage,
+        "status": "done",
+        "scene": args.scene,
+        "mode": mode,
+        "params": params,
+        "upstream": os.path.abspath(args.upstream) if args.upstream else None,
+        "launcher": args.mpirun,
+        "derived": {k: v for k, v in meta_run.items() if k not in ("loop_time_s", "atom_steps_per_s")},
+        "throughput": {k: meta_run[k] for k in ("loop_time_s", "atom_steps_per_s") if k in meta_run},
+        "contact_time": contact_time(params),
+        "particle_mass": number(params, "density") * math.pi / 6 * number(params, "diameter") ** 3,
+        "mass_convention": "m = rho_p pi d^3 / 6; default rho_p = 6/pi gives m = 1 (SPEC.md 1)",
+        "base_top": number(params, "base_top"),
+        "flow_type": 1 if mode == "mesh" else 2,
+        "base_type": 2 if mode == "mesh" else 1,
+        "atom_columns": ATOM_COLUMNS,
+        "contact_keywords": CONTACT_KEYWORDS,
+        "wall_contact_keywords": WALL_CONTACT_KEYWORDS if mode == "mesh" else None,
+    }
+    if args.stage == "vibrate":
+        dt, phase_steps, period_steps = phase_locking(params)
+        meta["vibration"] = {
+            "freq": number(params, "freq"), "Gamma": number(params, "Gamma"),
+            "amplitude": number(params, "Gamma") / (2 * math.pi * number(params, "freq")) ** 2,
+            "dt": dt, "phase_steps": phase_steps, "period_steps": period_steps,
+            "nphase": number(params, "nphase", int), "cycles": number(params, "cycles", int),
+            "start_step": 0, "displacement": "A sin(2 pi f (t - t_v)), t_v at step 0",
+        }
+    upstream_meta = load_json(os.path.join(args.upstream, "meta.json")) if args.upstream else None
+    if upstream_meta:
+        meta["upstream_derived"] = upstream_meta.get("derived", {})
+    last = {"base": None, "bed": None, "flow": "flow_steps", "vibrate": "vib_steps"}[args.stage]
+    if last and last in meta_run:
+        meta["final_step"] = int(float(meta_run[last]))
+    elif args.stage in ("base", "bed"):
+        meta["final_step"] = None
+    write_atomic(os.path.join(stage_dir, "meta.json"), json.dumps(meta, indent=2, sort_keys=True) + "\n")
+    prune_restarts(stage_dir)
+    if args.stamp:
+        write_atomic(args.stamp, time.strftime("%Y-%m-%dT%H:%M:%S\n"))
+    print(f"[{label}] done", file=sys.stderr)
+    return 0
+
+
+def prune_restarts(stage_dir, keep=2):
+    """Keep the newest intermediate restarts only (final.restart stays)."""
+    rdir = os.path.join(stage_dir, "restart")
+    found = sorted((int(m.group(1)), n) for n in os.listdir(rdir)
+                   if (m := re.fullmatch(r"state\.(\d+)\.restart", n)))
+    for _, name in found[:-keep]:
+        os.remove(os.path.join(rdir, name))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
