@@ -1,11 +1,26 @@
-# chutepost: the library (readers, coarse-graining, outputs) and the program.
+# chutepost: a library (readers, coarse-graining, outputs) and the program on top.
 add_library(chutepost_core STATIC
   src/version.cpp
+  src/io/byte_source.cpp
+  src/io/text_frame.cpp
+  src/io/atom_dump.cpp
+  src/io/contact_dump.cpp
+  src/io/dump_series.cpp
+  src/io/run_meta.cpp
+  src/cg/phase.cpp
+  src/cg/profile_sums.cpp
+  src/cg/profile_fields.cpp
+  src/out/atomic_file.cpp
+  src/out/progress.cpp
+  src/out/profile_csv.cpp
+  src/app/inputs.cpp
+  src/app/cmd_info.cpp
+  src/app/cmd_profiles.cpp
 )
 target_include_directories(chutepost_core PUBLIC src)
-target_link_libraries(chutepost_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB
-                                             ${VTK_LIBRARIES})
+target_link_libraries(chutepost_core PUBLIC CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json
+                                             ZLIB::ZLIB ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS chutepost_core MODULES ${VTK_LIBRARIES})
 
 add_executable(chutepost src/main.cpp)
-target_link_libraries(chutepost PRIVATE chutepost_core CLI11::CLI11)
+target_link_libraries(chutepost PRIVATE chutepost_core)

@@ -460,8 +460,22 @@ def main(argv=None):
             "start_step": 0, "displacement": "A sin(2 pi f (t - t_v)), t_v at step 0",
         }
     upstream_meta = load_json(os.path.join(args.upstream, "meta.json")) if args.upstream else None
-    if upstream_meta:
-        meta["upstream_derived"] = upstream_meta.get("derived", {})
+    # Facts about the scene found by earlier stages (base and bed particle counts, base
+    # heights) travel down the chain so that every stage's meta.json is complete.
+    scene_info = dict(upstream_meta.get("scene_info", {})) if upstream_meta else {}
+    for key in ("n_base", "base_zmax", "base_zmean", "n_flow", "bed_top"):
+        if key in meta_run:
+            scene_info[key] = float(meta_run[key])
+    meta["scene_info"] = scene_info
+    meta["box"] = {"Lx": number(params, "Lx"), "Ly": number(params, "Ly"),
+                   "zlo": number(params, "zlo")}
+    meta["density"] = number(params, "density")
+    if "dt" in meta_run:
+        meta["dt"] = float(meta_run["dt"])
+    if args.stage in ("flow", "vibrate"):
+        theta = number(params, "theta")
+        meta["theta"] = theta
+        meta["gravity"] = [math.sin(math.radians(theta)), 0.0, -math.cos(math.radians(theta))]
     last = {"base": None, "bed": None, "flow": "flow_steps", "vibrate": "vib_steps"}[args.stage]
     if last and last in meta_run:
         meta["final_step"] = int(float(meta_run[last]))

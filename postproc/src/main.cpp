@@ -1,17 +1,44 @@
-// chutepost: post-processor of vibrated-chute dumps (see README and SPEC.md).
+// chutepost: post-processor of vibrated-chute dumps (README, docs/chutepost.md, SPEC.md).
+// Results go to files, messages to stderr; exit codes: 0 ok, 2 usage, 3 bad data, 4 I/O.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "app/commands.hpp"
+#include "io/errors.hpp"
 #include "version.hpp"
 
 int main(int argc, char **argv) {
+  using namespace chutepost;
   CLI::App app{"chutepost: phase-averaged profiles of vibrated chute flows"};
-  app.set_version_flag("--version", std::string(chutepost::version()));
-  app.require_subcommand(0, 1);
-  CLI11_PARSE(app, argc, argv);
-  if (app.get_subcommands().empty()) {
-    std::cout << app.help();
+  app.set_version_flag("--version", std::string(version()));
+  app.require_subcommand(1);
+  const Action info = add_info_command(app);
+  const Action profiles = add_profiles_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp &e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion &e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError &e) {
+    app.exit(e);
+    return kUsage;
   }
-  return 0;
+  const std::string name = app.get_subcommands().front()->get_name();
+  try {
+    return name == "info" ? info() : profiles();
+  } catch (const UsageError &e) {
+    std::cerr << "chutepost " << name << ": error: " << e.what() << '\n';
+    return kUsage;
+  } catch (const InputError &e) {
+    std::cerr << "chutepost " << name << ": bad input: " << e.what() << '\n';
+    return kBadData;
+  } catch (const IoError &e) {
+    std::cerr << "chutepost " << name << ": " << e.what() << '\n';
+    return kIoError;
+  } catch (const std::exception &e) {
+    std::cerr << "chutepost " << name << ": internal error: " << e.what() << '\n';
+    return kBadData;
+  }
 }

@@ -3,4 +3,4 @@
 # Throughput of the decks on the paper scene at 1 and 2 ranks (atom-steps/s from the
 # LIGGGHTS loop time), from a developed state of the paper scene's flow stage.
 bench-liggghts: deps
-	$(PYTHON) workflow/bench_liggghts.py --runs $(RUNS) --theta $(THETA)
+	$(PYTHON) workflow/bench_liggghts.py --runs $(RUNS) --scene $(SCENE) --theta $(THETA)

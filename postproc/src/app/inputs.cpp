@@ -1,0 +1,97 @@
+#include "app/inputs.hpp"
+
+#include <filesystem>
+
+#include "io/dump_series.hpp"
+#include "io/errors.hpp"
+
+namespace fs = std::filesystem;
+
+namespace chutepost {
+
+void InputOptions::add_to(CLI::App &cmd) {
+  cmd.add_option("dumps", atoms, "atom dump files or globs (text, .gz or .bin), any order");
+  cmd.add_option("--run", run_dir, "run stage directory of the pipeline (meta.json, dumps/)");
+  cmd.add_option("--meta", meta_file, "the run's meta.json (default: RUN/meta.json)");
+  cmd.add_option("--contacts", contacts, "contact (pair/gran/local) dump files or globs");
+  cmd.add_option("--walls", walls, "wall contact (wall/gran/local) dump files or globs");
+  cmd.add_flag("--no-contacts", no_contacts, "ignore contact dumps even where present");
+  cmd.add_option("--columns", columns, "column names of binary atom dumps (default: meta.json)")
+      ->delimiter(',');
+  cmd.add_option("--contact-keywords", contact_keywords,
+                 "keywords of the compute pair/gran/local that wrote the contact dumps "
+                 "(default: meta.json, else the decks': pos id force force_normal "
+                 "force_tangential delta contactPoint)")
+      ->delimiter(',');
+  cmd.add_option("--radius", radius, "particle radius when the dump has no radius/diameter column");
+  cmd.add_option("--density", density,
+                 "particle density for masses when the dump has no mass "
+                 "column (default: meta.json, else 6/pi)");
+}
+
+ResolvedInputs resolve_inputs(const InputOptions &opt) {
+  ResolvedInputs r;
+  std::string meta_path = opt.meta_file;
+  if (meta_path.empty() && !opt.run_dir.empty()) {
+    meta_path = (fs::path(opt.run_dir) / "meta.json").string();
+  }
+  if (!meta_path.empty()) {
+    r.meta = read_run_meta(meta_path);
+  }
+  auto glob_in_run = [&](const char *pattern) -> std::vector<std::string> {
+    const fs::path dumps = fs::path(opt.run_dir) / "dumps";
+    std::error_code ec;
+    bool any = false;
+    for (const auto &e : fs::directory_iterator(dumps, ec)) {
+      if (e.path().filename().string().rfind(pattern, 0) == 0) {
+        any = true;
+        break;
+      }
+    }
+    if (!any) {
+      return {};
+    }
+    return expand_inputs({(dumps / (std::string(pattern) + "*")).string()});
+  };
+  r.atoms = expand_inputs(opt.atoms);
+  r.contacts = expand_inputs(opt.contacts);
+  r.walls = expand_inputs(opt.walls);
+  if (!opt.run_dir.empty()) {
+    if (r.atoms.empty()) {
+      r.atoms = glob_in_run("atoms.");
+    }
+    if (r.contacts.empty()) {
+      r.contacts = glob_in_run("contacts.");
+    }
+    if (r.walls.empty()) {
+      r.walls = glob_in_run("wallcontacts.");
+    }
+  }
+  if (opt.no_contacts) {
+    r.contacts.clear();
+    r.walls.clear();
+  }
+  if (r.atoms.empty()) {
+    throw UsageError("no atom dumps: give dump files, or --run DIR with DIR/dumps/atoms.*");
+  }
+  r.atom_options.binary_columns = !opt.columns.empty() ? opt.columns
+                                  : r.meta             ? r.meta->atom_columns
+                                                       : std::vector<std::string>{};
+  r.atom_options.radius = opt.radius;
+  r.atom_options.density = opt.density ? *opt.density
+                           : r.meta    ? r.meta->density
+                                       : r.atom_options.density;
+  std::vector<std::string> keywords = opt.contact_keywords;
+  if (keywords.empty()) {
+    keywords = r.meta && !r.meta->contact_keywords.empty() ? r.meta->contact_keywords
+                                                           : default_pair_keywords();
+  }
+  r.pair_layout = contact_layout(keywords, false);
+  r.wall_layout = contact_layout(r.meta && !r.meta->wall_contact_keywords.empty()
+                                     ? r.meta->wall_contact_keywords
+                                     : default_wall_keywords(),
+                                 true);
+  return r;
+}
+
+} // namespace chutepost

@@ -1,0 +1,38 @@
+// Where a command's inputs come from: a run directory of the project's pipeline
+// (meta.json + dumps/), or dump files given one by one with the run's parameters as
+// options (foreign dumps).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "io/atom_dump.hpp"
+#include "io/contact_dump.hpp"
+#include "io/run_meta.hpp"
+
+namespace chutepost {
+
+struct InputOptions {
+  std::string run_dir, meta_file;
+  std::vector<std::string> atoms, contacts, walls;
+  std::vector<std::string> columns, contact_keywords;
+  std::optional<double> radius, density;
+  bool no_contacts = false;
+
+  void add_to(CLI::App &cmd);
+};
+
+struct ResolvedInputs {
+  std::optional<RunMeta> meta;
+  std::vector<std::string> atoms, contacts, walls;
+  AtomReadOptions atom_options;
+  ContactLayout pair_layout, wall_layout;
+};
+
+// Throws UsageError when nothing or something inconsistent was given.
+ResolvedInputs resolve_inputs(const InputOptions &opt);
+
+} // namespace chutepost

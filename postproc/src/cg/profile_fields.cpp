@@ -1,0 +1,199 @@
+#include "cg/profile_fields.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace chutepost {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char *const kAxes[3] = {"x", "y", "z"};
+
+std::vector<std::string> field_names() {
+  std::vector<std::string> n{"phi", "rho", "ux", "uy", "uz"};
+  for (const char *t : {"sk", "sc", "s"}) {
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) {
+        n.push_back(std::string(t) + "_" + kAxes[a] + kAxes[b]);
+      }
+    }
+  }
+  for (const char *x : {"P", "tau", "mu", "mu_zz", "Tg", "coord", "gammadot", "I", "mop_zx",
+                        "mop_zy", "mop_zz", "dmop_zx", "dmop_zy", "dmop_zz"}) {
+    n.emplace_back(x);
+  }
+  return n;
+}
+
+enum : std::size_t {
+  kPhi,
+  kRho,
+  kUx,
+  kUy,
+  kUz,
+  kSk = 5,
+  kSc = 14,
+  kS = 23,
+  kP = 32,
+  kTau,
+  kMu,
+  kMuZZ,
+  kTg,
+  kCoord,
+  kGdot,
+  kI,
+  kMop,
+  kDmop = kMop + 3,
+  kCount = kDmop + 3
+};
+
+// Fields of one phase from its bin sums over `frames` frames (contact data over
+// contact_frames); u_ref: mean velocity per bin for the kinetic stress (null: own).
+void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double contact_frames,
+                     const std::vector<std::array<double, 3>> *u_ref, double rho_p, double dz,
+                     double *out /* nbins * kCount */, std::vector<std::array<double, 3>> *u_out) {
+  for (std::size_t k = 0; k < nbins; ++k) {
+    double *F = out + k * kCount;
+    std::fill(F, F + kCount, kNaN);
+    if (frames <= 0) {
+      continue;
+    }
+    const BinSums &s = S[k];
+    F[kPhi] = s.volume / frames;
+    F[kRho] = s.mass / frames;
+    std::array<double, 3> u{kNaN, kNaN, kNaN};
+    if (s.mass > 0) {
+      for (int a = 0; a < 3; ++a) {
+        u[a] = s.mv[a] / s.mass;
+      }
+    }
+    if (u_out != nullptr) {
+      (*u_out)[k] = u;
+    }
+    for (int a = 0; a < 3; ++a) {
+      F[kUx + a] = u[a];
+    }
+    const std::array<double, 3> &uk = u_ref != nullptr ? (*u_ref)[k] : u;
+    if (s.mass > 0) {
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+          // sum m (v - u)_a (v - u)_b = mvv - u_a mv_b - mv_a u_b + u_a u_b m
+          F[kSk + 3 * a + b] =
+              (s.mvv[3 * a + b] - uk[a] * s.mv[b] - s.mv[a] * uk[b] + uk[a] * uk[b] * s.mass) /
+              frames;
+        }
+      }
+      F[kTg] = (F[kSk] + F[kSk + 4] + F[kSk + 8]) / (3.0 * F[kRho]);
+    }
+    if (contact_frames > 0) {
+      for (int c = 0; c < 9; ++c) {
+        F[kSc + c] = s.contact[c] / contact_frames;
+        F[kS + c] = (s.mass > 0 ? F[kSk + c] : 0.0) + F[kSc + c];
+      }
+      F[kP] = (F[kS] + F[kS + 4] + F[kS + 8]) / 3.0;
+      F[kTau] = -F[kS + 6]; // tau = -sigma_zx (SPEC.md 4)
+      F[kMu] = F[kTau] / F[kP];
+      F[kMuZZ] = F[kTau] / F[kS + 8];
+      if (s.count > 0) {
+        F[kCoord] = s.contacts / s.count;
+      }
+    }
+    for (int b = 0; b < 3; ++b) {
+      F[kMop + b] = s.mop[b] / frames;
+      F[kDmop + b] = F[kSc + 6 + b] - F[kMop + b];
+    }
+  }
+  // shear rate du_x/dz (centred inside, one-sided at the ends) and inertial number
+  for (std::size_t k = 0; k < nbins; ++k) {
+    double *F = out + k * kCount;
+    const std::size_t a = k > 0 ? k - 1 : k, b = k + 1 < nbins ? k + 1 : k;
+    if (b > a) {
+      F[kGdot] =
+          (out[b * kCount + kUx] - out[a * kCount + kUx]) / (static_cast<double>(b - a) * dz);
+    }
+    const double d = S[k].count > 0 ? 2.0 * S[k].radius / S[k].count : kNaN;
+    F[kI] = std::fabs(F[kGdot]) * d / std::sqrt(F[kP] / rho_p);
+  }
+}
+
+} // namespace
+
+std::size_t FieldTable::field(const std::string &name) const {
+  for (std::size_t f = 0; f < names.size(); ++f) {
+    if (names[f] == name) {
+      return f;
+    }
+  }
+  throw std::out_of_range("no field " + name);
+}
+
+FieldTable compute_fields(const ProfileAccumulator &acc, double rho_p) {
+  FieldTable t;
+  t.names = field_names();
+  t.nphase = acc.clock().nphase();
+  t.nbins = acc.nbins();
+  t.nfields = kCount;
+  t.nblocks = acc.blocks().size();
+  const auto np = static_cast<std::size_t>(t.nphase), nb = t.nbins;
+  const double dz = acc.settings().bins.dz;
+
+  // totals over blocks
+  std::vector<BinSums> total(np * nb);
+  std::vector<double> frames(np, 0.0), cframes(np, 0.0);
+  t.blocks_used.assign(np, 0.0);
+  for (const auto &[key, b] : acc.blocks()) {
+    for (std::size_t i = 0; i < b.bins.size(); ++i) {
+      total[i].add(b.bins[i]);
+    }
+    for (std::size_t p = 0; p < np; ++p) {
+      frames[p] += b.frames[p];
+      cframes[p] += b.contact_frames[p];
+      t.blocks_used[p] += b.frames[p] > 0 ? 1.0 : 0.0;
+    }
+  }
+  t.frames = frames;
+  t.value.assign(np * nb * kCount, kNaN);
+  t.se.assign(np * nb * kCount, kNaN);
+  t.samples.assign(np * nb, 0.0);
+  std::vector<std::vector<std::array<double, 3>>> u(np, std::vector<std::array<double, 3>>(nb));
+  for (std::size_t p = 0; p < np; ++p) {
+    fields_of_phase(total.data() + p * nb, nb, frames[p], cframes[p], nullptr, rho_p, dz,
+                    t.value.data() + p * nb * kCount, &u[p]);
+  }
+  // block scatter: running count, mean and sum of squares (Welford) per value
+  struct Running {
+    double n = 0, mean = 0, m2 = 0;
+  };
+  std::vector<Running> stats(t.value.size());
+  std::vector<double> one(nb * kCount);
+  for (const auto &[key, b] : acc.blocks()) {
+    for (std::size_t p = 0; p < np; ++p) {
+      if (b.frames[p] <= 0) {
+        continue;
+      }
+      fields_of_phase(b.bins.data() + p * nb, nb, b.frames[p], b.contact_frames[p], &u[p], rho_p,
+                      dz, one.data(), nullptr);
+      for (std::size_t i = 0; i < one.size(); ++i) {
+        if (std::isfinite(one[i])) {
+          Running &r = stats[p * nb * kCount + i];
+          r.n += 1.0;
+          const double delta = one[i] - r.mean;
+          r.mean += delta / r.n;
+          r.m2 += delta * (one[i] - r.mean);
+        }
+      }
+    }
+  }
+  for (std::size_t g = 0; g < t.se.size(); ++g) {
+    if (stats[g].n >= 2) {
+      t.se[g] = std::sqrt(stats[g].m2 / (stats[g].n - 1.0) / stats[g].n);
+    }
+  }
+  for (std::size_t i = 0; i < np * nb; ++i) {
+    t.samples[i] = total[i].samples;
+  }
+  return t;
+}
+
+} // namespace chutepost

@@ -1,0 +1,34 @@
+// Fields of the phase-averaged profiles (SPEC.md 4) from the accumulated sums, each
+// with its block-averaging standard error: the field is computed from every block's
+// sums (kinetic stress about the all-block mean velocity) and the scatter of the block
+// values gives the error of their mean.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cg/profile_sums.hpp"
+
+namespace chutepost {
+
+struct FieldTable {
+  std::vector<std::string> names;
+  int nphase = 1;
+  std::size_t nbins = 0, nfields = 0, nblocks = 0;
+  std::vector<double> value, se;   // [(phase * nbins + bin) * nfields + field]
+  std::vector<double> frames;      // per phase
+  std::vector<double> samples;     // particle centres per (phase, bin), summed over frames
+  std::vector<double> blocks_used; // blocks with frames, per phase
+  double at(int p, std::size_t k, std::size_t f) const {
+    return value[(p * nbins + k) * nfields + f];
+  }
+  double err(int p, std::size_t k, std::size_t f) const {
+    return se[(p * nbins + k) * nfields + f];
+  }
+  std::size_t field(const std::string &name) const; // throws std::out_of_range
+};
+
+// rho_p: particle material density, for the inertial number.
+FieldTable compute_fields(const ProfileAccumulator &acc, double rho_p);
+
+} // namespace chutepost

@@ -1,0 +1,320 @@
+#include "cg/profile_sums.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+namespace chutepost {
+namespace {
+
+template <std::size_t N> void add_to(std::array<double, N> &a, const std::array<double, N> &b) {
+  for (std::size_t k = 0; k < N; ++k) {
+    a[k] += b[k];
+  }
+}
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  const std::int64_t q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+
+using Vec3 = std::array<double, 3>;
+
+// Minimum image of a - b across the periodic directions of the box.
+Vec3 min_image(const Vec3 &a, const Vec3 &b, const Box &box) {
+  Vec3 d{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  for (int k = 0; k < 3; ++k) {
+    if (box.periodic[k]) {
+      const double L = box.length(k);
+      d[k] -= L * std::round(d[k] / L);
+    }
+  }
+  return d;
+}
+
+// Index of each atom id in the frame: a dense table when ids are compact.
+class IdIndex {
+public:
+  explicit IdIndex(const std::vector<std::int64_t> &ids) {
+    const auto max_id = ids.empty() ? 0 : *std::max_element(ids.begin(), ids.end());
+    const auto min_id = ids.empty() ? 0 : *std::min_element(ids.begin(), ids.end());
+    dense_ = min_id >= 0 && max_id < static_cast<std::int64_t>(4 * ids.size() + 1024);
+    if (dense_) {
+      table_.assign(static_cast<std::size_t>(max_id) + 1, -1);
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        table_[static_cast<std::size_t>(ids[i])] = static_cast<long>(i);
+      }
+    } else {
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        map_[ids[i]] = static_cast<long>(i);
+      }
+    }
+  }
+  long find(std::int64_t id) const {
+    if (dense_) {
+      return id >= 0 && id < static_cast<std::int64_t>(table_.size())
+                 ? table_[static_cast<std::size_t>(id)]
+                 : -1;
+    }
+    const auto it = map_.find(id);
+    return it == map_.end() ? -1 : it->second;
+  }
+
+private:
+  bool dense_ = true;
+  std::vector<long> table_;
+  std::unordered_map<std::int64_t, long> map_;
+};
+
+} // namespace
+
+void BinSums::add(const BinSums &o) {
+  volume += o.volume;
+  count += o.count;
+  mass += o.mass;
+  radius += o.radius;
+  contacts += o.contacts;
+  samples += o.samples;
+  add_to(mv, o.mv);
+  add_to(mvv, o.mvv);
+  add_to(contact, o.contact);
+  add_to(mop, o.mop);
+}
+
+ProfileAccumulator::ProfileAccumulator(ProfileSettings s, PhaseClock clock)
+    : s_(std::move(s)), clock_(clock) {}
+
+bool ProfileAccumulator::is_flow(int type) const {
+  return std::find(s_.flow_types.begin(), s_.flow_types.end(), type) != s_.flow_types.end();
+}
+
+double ProfileAccumulator::displacement(const AtomFrame &atoms) const {
+  switch (s_.motion) {
+  case BaseMotion::None:
+    return 0.0;
+  case BaseMotion::Analytic:
+    return s_.amplitude * std::sin(2.0 * std::numbers::pi * clock_.phase(atoms.header.step));
+  case BaseMotion::Atoms: {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      if (!is_flow(atoms.type[i])) {
+        sum += atoms.z[i];
+        ++n;
+      }
+    }
+    return n > 0 ? sum / static_cast<double>(n) - s_.base_rest_z : 0.0;
+  }
+  }
+  return 0.0;
+}
+
+void ProfileAccumulator::grow(std::size_t nbins) {
+  if (nbins <= nbins_) {
+    return;
+  }
+  nbins = std::max(nbins, nbins_ + 8);
+  const auto np = static_cast<std::size_t>(clock_.nphase());
+  for (auto &[key, b] : blocks_) {
+    std::vector<BinSums> wider(np * nbins);
+    for (std::size_t p = 0; p < np; ++p) {
+      std::copy_n(b.bins.begin() + static_cast<long>(p * nbins_), nbins_,
+                  wider.begin() + static_cast<long>(p * nbins));
+    }
+    b.bins = std::move(wider);
+  }
+  nbins_ = nbins;
+}
+
+BlockSums &ProfileAccumulator::block_for(std::int64_t key) {
+  auto it = blocks_.find(key);
+  if (it == blocks_.end()) {
+    const auto np = static_cast<std::size_t>(clock_.nphase());
+    BlockSums b;
+    b.bins.resize(np * nbins_);
+    b.frames.assign(np, 0.0);
+    b.contact_frames.assign(np, 0.0);
+    it = blocks_.emplace(key, std::move(b)).first;
+  }
+  return it->second;
+}
+
+void ProfileAccumulator::merge_blocks() {
+  // Flyvbjerg-Petersen blocking: pairs of adjacent blocks become one, block length x 2.
+  std::map<std::int64_t, BlockSums> merged;
+  for (auto &[key, b] : blocks_) {
+    auto [it, fresh] = merged.try_emplace(floor_div(key, 2), std::move(b));
+    if (!fresh) {
+      for (std::size_t k = 0; k < it->second.bins.size(); ++k) {
+        it->second.bins[k].add(b.bins[k]);
+      }
+      for (std::size_t p = 0; p < it->second.frames.size(); ++p) {
+        it->second.frames[p] += b.frames[p];
+        it->second.contact_frames[p] += b.contact_frames[p];
+      }
+    }
+  }
+  blocks_ = std::move(merged);
+  block_length_ *= 2;
+}
+
+void ProfileAccumulator::add(const AtomFrame &atoms, const ContactFrame *contacts,
+                             const ContactFrame *walls) {
+  const std::int64_t step = atoms.header.step;
+  const int p = clock_.bin(step);
+  const std::int64_t unit = clock_.vibrated()
+                                ? clock_.cycle(step)
+                                : static_cast<std::int64_t>(frames_) / s_.frames_per_block;
+  ++frames_;
+  const DepthBins &bins = s_.bins;
+  const double z0 = s_.base_top + displacement(atoms);
+  const Box &box = atoms.header.box;
+  const double area = box.length(0) * box.length(1);
+  const double invV = 1.0 / (area * bins.dz);
+
+  // bins must reach the highest particle before the block is laid out
+  long top = -1;
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    if (is_flow(atoms.type[i])) {
+      top = std::max(top, bins.index(atoms.z[i] - z0 + atoms.radius[i]));
+    }
+  }
+  grow(static_cast<std::size_t>(std::max(top + 1, 1L)));
+  BlockSums &B = block_for(floor_div(unit, block_length_));
+  BinSums *S = B.bins.data() + static_cast<std::size_t>(p) * nbins_;
+  B.frames[static_cast<std::size_t>(p)] += 1.0;
+
+  IdIndex index(atoms.id);
+  contact_count_.assign(atoms.size(), 0);
+  mop_full_.assign(nbins_, Vec3{0, 0, 0});
+  const std::array<double, 3> &g = s_.gravity;
+
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    if (!is_flow(atoms.type[i])) {
+      continue;
+    }
+    const double zd = atoms.z[i] - z0, r = atoms.radius[i], m = atoms.mass[i];
+    volume_total_ += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    if (zd - r < bins.zmin) {
+      volume_below_ += sphere_slab_volume(zd, r, zd - r, bins.zmin);
+    }
+    const long k_hi = bins.index(zd + r);
+    for (long k = std::max(bins.index(zd - r), 0L); k <= k_hi; ++k) {
+      S[k].volume += sphere_slab_volume(zd, r, bins.lo(k), bins.hi(k)) * invV;
+    }
+    const long kc = bins.index(zd);
+    if (kc < 0) {
+      continue;
+    }
+    BinSums &c = S[kc];
+    const Vec3 v{atoms.vx[i], atoms.vy[i], atoms.vz[i]};
+    c.count += invV;
+    c.samples += 1.0;
+    c.mass += m * invV;
+    c.radius += r * invV;
+    for (int a = 0; a < 3; ++a) {
+      c.mv[a] += m * v[a] * invV;
+      for (int b = 0; b < 3; ++b) {
+        c.mvv[3 * a + b] += m * v[a] * v[b] * invV;
+      }
+    }
+    if (atoms.has_force) {
+      // method of planes: the contact force on i, F_i - m_i g, pushes every plane below
+      const Vec3 f{atoms.fx[i] - m * g[0], atoms.fy[i] - m * g[1], atoms.fz[i] - m * g[2]};
+      const double w = (zd - bins.lo(kc)) / bins.dz;
+      for (int b = 0; b < 3; ++b) {
+        c.mop[b] += w * f[b] / area;
+        mop_full_[static_cast<std::size_t>(kc)][b] += f[b] / area;
+      }
+    }
+  }
+  if (atoms.has_force) {
+    Vec3 above{0, 0, 0};
+    for (long k = static_cast<long>(nbins_) - 1; k >= 0; --k) {
+      for (int b = 0; b < 3; ++b) {
+        S[k].mop[b] += above[b];
+        above[b] += mop_full_[static_cast<std::size_t>(k)][b];
+      }
+    }
+  }
+
+  // Branch-split contact virial: b points to the flow particle i, f is the force on it.
+  auto add_branch = [&](const Vec3 &b, const Vec3 &f, double z_from, double z_to) {
+    for (int a = 0; a < 3; ++a) {
+      for (int c = 0; c < 3; ++c) {
+        virial_total_[3 * a + c] += b[a] * f[c];
+      }
+    }
+    split_branch(z_from - z0, z_to - z0, bins, [&](long k, double w) {
+      if (k >= static_cast<long>(nbins_)) {
+        return;
+      }
+      for (int a = 0; a < 3; ++a) {
+        for (int c = 0; c < 3; ++c) {
+          S[k].contact[3 * a + c] += w * b[a] * f[c] * invV;
+        }
+      }
+    });
+  };
+  auto contact_point = [&](const ContactFrame &cf, std::size_t c, long flow, long other) {
+    if (cf.has_contact_point) {
+      return cf.contact_point[c];
+    }
+    // without contact points: on the line of centres, at the base sphere's radius
+    const Vec3 pf{atoms.x[flow], atoms.y[flow], atoms.z[flow]};
+    const Vec3 po{atoms.x[other], atoms.y[other], atoms.z[other]};
+    const Vec3 d = min_image(pf, po, box);
+    const double t = atoms.radius[other] / (atoms.radius[flow] + atoms.radius[other]);
+    return Vec3{po[0] + t * d[0], po[1] + t * d[1], po[2] + t * d[2]};
+  };
+  if (contacts != nullptr) {
+    B.contact_frames[static_cast<std::size_t>(p)] += 1.0;
+    for (std::size_t c = 0; c < contacts->size(); ++c) {
+      const long i = index.find(contacts->id_i[c]), j = index.find(contacts->id_j[c]);
+      if (i < 0 || j < 0) {
+        ++unmatched_;
+        continue;
+      }
+      const bool fi = is_flow(atoms.type[i]), fj = is_flow(atoms.type[j]);
+      const Vec3 &pi = contacts->pos_i[c], &pj = contacts->pos_j[c], &f = contacts->force[c];
+      if (fi && fj) {
+        add_branch(min_image(pi, pj, box), f, pj[2], pi[2]);
+        ++contact_count_[static_cast<std::size_t>(i)];
+        ++contact_count_[static_cast<std::size_t>(j)];
+      } else if (fi || fj) {
+        const long flow = fi ? i : j, other = fi ? j : i;
+        const Vec3 &pf = fi ? pi : pj;
+        const Vec3 cp = contact_point(*contacts, c, flow, other);
+        const Vec3 ff = fi ? f : Vec3{-f[0], -f[1], -f[2]};
+        add_branch(min_image(pf, cp, box), ff, cp[2], pf[2]);
+        ++contact_count_[static_cast<std::size_t>(flow)];
+      }
+    }
+  }
+  if (walls != nullptr) {
+    for (std::size_t c = 0; c < walls->size(); ++c) {
+      const long i = index.find(walls->id_i[c]);
+      if (i < 0) {
+        ++unmatched_;
+        continue;
+      }
+      const Vec3 &pi = walls->pos_i[c], &cp = walls->contact_point[c];
+      add_branch(min_image(pi, cp, box), walls->force[c], cp[2], pi[2]);
+      ++contact_count_[static_cast<std::size_t>(i)];
+    }
+  }
+  if (contacts != nullptr || walls != nullptr) {
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      const long kc = bins.index(atoms.z[i] - z0);
+      if (is_flow(atoms.type[i]) && kc >= 0 && kc < static_cast<long>(nbins_)) {
+        S[kc].contacts += contact_count_[i] * invV;
+      }
+    }
+  }
+  if (blocks_.size() > s_.max_blocks) {
+    merge_blocks();
+  }
+}
+
+} // namespace chutepost

@@ -1,0 +1,45 @@
+#include "out/profile_csv.hpp"
+
+#include <cmath>
+
+#include "out/atomic_file.hpp"
+
+namespace chutepost {
+
+void write_profiles_csv(const std::string &path, const FieldTable &t, const DepthBins &bins,
+                        double zmax) {
+  const std::size_t phi = t.field("phi");
+  std::size_t last = 0;
+  for (int p = 0; p < t.nphase; ++p) {
+    for (std::size_t k = 0; k < t.nbins; ++k) {
+      if (t.at(p, k, phi) > 0) {
+        last = std::max(last, k + 1);
+      }
+    }
+  }
+  AtomicFile file(path);
+  std::ostream &o = file.stream();
+  o << "phase_bin,phase,z_lo,z_mid,z_hi,frames,blocks,samples";
+  for (const auto &n : t.names) {
+    o << ',' << n << ',' << n << "_se";
+  }
+  o << '\n';
+  for (int p = 0; p < t.nphase; ++p) {
+    for (std::size_t k = 0; k < last; ++k) {
+      const long kk = static_cast<long>(k);
+      if (bins.lo(kk) >= zmax) {
+        break;
+      }
+      o << p << ',' << static_cast<double>(p) / t.nphase << ',' << bins.lo(kk) << ','
+        << 0.5 * (bins.lo(kk) + bins.hi(kk)) << ',' << bins.hi(kk) << ',' << t.frames[p] << ','
+        << t.blocks_used[p] << ',' << t.samples[p * t.nbins + k];
+      for (std::size_t f = 0; f < t.nfields; ++f) {
+        o << ',' << t.at(p, k, f) << ',' << t.err(p, k, f);
+      }
+      o << '\n';
+    }
+  }
+  file.commit();
+}
+
+} // namespace chutepost
