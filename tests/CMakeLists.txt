@@ -1,7 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(unit_tests unit/test_version.cpp)
+add_executable(unit_tests
+  unit/synthetic.cpp
+  unit/test_slab.cpp
+  unit/test_phase.cpp
+  unit/test_parser.cpp
+  unit/test_profiles.cpp
+)
 target_link_libraries(unit_tests PRIVATE chutepost_core GTest::gtest_main)
 gtest_discover_tests(unit_tests)
 

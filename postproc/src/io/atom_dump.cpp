@@ -113,6 +113,11 @@ public:
                                  std::to_string(f.header.step) + ")",
                              "end of file after " + std::to_string(i));
       }
+      if (src_.unterminated()) {
+        throw TruncatedFrame(src_.path(), src_.line_number(), false, "a complete line",
+                             "the file ending inside it (frame of step " +
+                                 std::to_string(f.header.step) + ")");
+      }
       const std::size_t nf = split_fields(line, fields, kMaxColumns);
       if (nf != map_.ncols) {
         if (line.substr(0, 5) == "ITEM:") {

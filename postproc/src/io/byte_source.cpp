@@ -65,6 +65,7 @@ bool ByteSource::next_line(std::string_view &line) {
       line = std::string_view(start, len);
       pos_ += len + 1;
       ++line_number_;
+      unterminated_ = false;
       return true;
     }
     if (!refill()) {
@@ -72,6 +73,7 @@ bool ByteSource::next_line(std::string_view &line) {
         line = std::string_view(buffer_.data() + pos_, end_ - pos_);
         pos_ = end_;
         ++line_number_;
+        unterminated_ = true;
         return true;
       }
       return false;

@@ -21,6 +21,9 @@ public:
 
   // Next line without its '\n' (a last line without '\n' counts). False at the end.
   bool next_line(std::string_view &line);
+  // True when the line last returned had no '\n': the file ends inside it (a run
+  // still writing; LAMMPS ends every line).
+  bool unterminated() const { return unterminated_; }
   // Line number of the line last returned (1-based).
   std::uint64_t line_number() const { return line_number_; }
   // Exactly n bytes into out; false at a clean end (0 bytes left); throws if fewer.
@@ -43,6 +46,7 @@ private:
   std::uint64_t line_number_ = 0;
   std::uint64_t file_bytes_ = 0;
   bool eof_ = false;
+  bool unterminated_ = false;
 };
 
 } // namespace chutepost

@@ -114,6 +114,11 @@ bool ContactDumpReader::next(ContactFrame &f) {
                                std::to_string(f.header.step) + ")",
                            "end of file after " + std::to_string(c));
     }
+    if (src_.unterminated()) {
+      throw TruncatedFrame(src_.path(), src_.line_number(), false, "a complete line",
+                           "the file ending inside it (frame of step " +
+                               std::to_string(f.header.step) + ")");
+    }
     const std::size_t nf = split_fields(line, fields, kMaxColumns);
     if (nf != L.ncols) {
       throw InputError(src_.path(), src_.line_number(), false, std::to_string(L.ncols) + " fields",

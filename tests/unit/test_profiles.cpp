@@ -1,0 +1,252 @@
+// Profile accumulation and fields (SPEC.md 4): conservation of volume and of the
+// contact virial under binning, kinetic stress about the phase-resolved mean, periodic
+// branch vectors, method-of-planes traction, block errors.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "cg/profile_fields.hpp"
+#include "synthetic.hpp"
+
+using namespace chutepost;
+
+namespace {
+
+ProfileSettings settings() {
+  ProfileSettings s;
+  s.bins = DepthBins{0.0, 1.0};
+  s.gravity = {0.0, 0.0, -1.0};
+  s.base_top = 0.0;
+  s.flow_types = {2};
+  s.frames_per_block = 1;
+  return s;
+}
+
+// Flow atoms on a line of heights; base atoms (type 1) below z = 0.
+AtomFrame column(std::int64_t step, const std::vector<double> &z) {
+  AtomFrame f;
+  f.header.step = step;
+  f.header.box.lo = {0, 0, -3};
+  f.header.box.hi = {6, 4, 40};
+  f.header.box.periodic = {true, true, false};
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    f.id.push_back(static_cast<std::int64_t>(i + 1));
+    f.type.push_back(2);
+    f.x.push_back(0.5 + static_cast<double>(i % 5));
+    f.y.push_back(1.0);
+    f.z.push_back(z[i]);
+    for (auto *v : {&f.vx, &f.vy, &f.vz, &f.fx, &f.fy, &f.fz}) {
+      v->push_back(0.0);
+    }
+    f.radius.push_back(0.5);
+    f.mass.push_back(1.0);
+  }
+  f.has_velocity = f.has_force = true;
+  return f;
+}
+
+constexpr double kArea = 24.0; // 6 x 4
+
+} // namespace
+
+TEST(Profiles, VolumeFractionSumsToParticleVolume) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  const auto f = test::random_frame(0, 200, 9);
+  ProfileSettings s = settings();
+  s.base_top = 3.9; // all flow particles (z >= 4.5, r = 0.5) above the bins' floor
+  ProfileAccumulator a(s, PhaseClock::none(1e-4));
+  a.add(f, nullptr, nullptr);
+  const FieldTable t = compute_fields(a, 1.0);
+  double sum = 0;
+  for (std::size_t k = 0; k < t.nbins; ++k) {
+    sum += t.at(0, k, t.field("phi")) * kArea * 1.0;
+  }
+  EXPECT_NEAR(sum, 200 * 4.0 / 3.0 * std::numbers::pi * 0.125, 1e-10);
+  EXPECT_EQ(a.volume_below(), 0.0);
+}
+
+TEST(Profiles, RigidTranslationHasNoKineticStress) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  for (int s = 0; s < 4; ++s) {
+    auto f = test::random_frame(s, 100, 20 + s);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      f.vx[i] = 1.5;
+      f.vy[i] = -0.25;
+      f.vz[i] = 0.125;
+    }
+    acc.add(f, nullptr, nullptr);
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  for (std::size_t k = 0; k < t.nbins; ++k) {
+    if (t.samples[k] == 0) {
+      continue;
+    }
+    EXPECT_NEAR(t.at(0, k, t.field("ux")), 1.5, 1e-12);
+    for (const char *c : {"sk_xx", "sk_xz", "sk_yy", "sk_zz", "sk_zx"}) {
+      EXPECT_NEAR(t.at(0, k, t.field(c)), 0.0, 1e-12) << c << " bin " << k;
+    }
+  }
+}
+
+TEST(Profiles, KnownVelocitySpreadGivesItsVariance) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  auto f = column(0, std::vector<double>(10, 2.5)); // ten particles in bin 2
+  for (std::size_t i = 0; i < 10; ++i) {
+    f.vx[i] = 0.7 + (i % 2 ? 0.3 : -0.3);
+  }
+  acc.add(f, nullptr, nullptr);
+  const FieldTable t = compute_fields(acc, 1.0);
+  EXPECT_NEAR(t.at(0, 2, t.field("ux")), 0.7, 1e-14);
+  EXPECT_NEAR(t.at(0, 2, t.field("sk_xx")), 10 * 0.09 / kArea, 1e-14);
+  EXPECT_NEAR(t.at(0, 2, t.field("Tg")), (10 * 0.09 / kArea) / 3 / (10 / kArea), 1e-14);
+}
+
+TEST(Profiles, KineticStressIsAboutThePhaseResolvedMean) {
+  // the bed moves rigidly up and down with the base: no granular temperature
+  ProfileAccumulator acc(settings(), PhaseClock(1e-4, 1.0, 2, 0, 10000));
+  for (int cyc = 0; cyc < 3; ++cyc) {
+    for (int half = 0; half < 2; ++half) {
+      auto f = column(cyc * 10000 + half * 5000, std::vector<double>(8, 1.5));
+      for (auto &v : f.vz) {
+        v = half ? -0.4 : 0.4;
+      }
+      acc.add(f, nullptr, nullptr);
+    }
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  for (int p = 0; p < 2; ++p) {
+    EXPECT_NEAR(t.at(p, 1, t.field("uz")), p ? -0.4 : 0.4, 1e-14);
+    EXPECT_NEAR(t.at(p, 1, t.field("sk_zz")), 0.0, 1e-14);
+  }
+  EXPECT_EQ(t.nblocks, 3u);
+  EXPECT_EQ(t.frames[0], 3.0);
+}
+
+TEST(Profiles, BinnedContactStressSumsToTheTotalVirial) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  const auto atoms = column(0, {0.6, 1.4, 2.3, 3.9, 5.2});
+  ContactFrame c;
+  c.header.step = 0;
+  auto add = [&](int i, int j, std::array<double, 3> f) {
+    c.id_i.push_back(i + 1);
+    c.id_j.push_back(j + 1);
+    c.pos_i.push_back({atoms.x[i], atoms.y[i], atoms.z[i]});
+    c.pos_j.push_back({atoms.x[j], atoms.y[j], atoms.z[j]});
+    c.force.push_back(f);
+  };
+  add(1, 0, {0.2, 0.1, 3.0});
+  add(2, 1, {-0.5, 0.0, 2.0});
+  add(3, 2, {0.1, 0.3, 1.5});
+  add(4, 3, {0.0, -0.2, 0.7});
+  acc.add(atoms, &c, nullptr);
+  const FieldTable t = compute_fields(acc, 1.0);
+  const auto &virial = acc.virial_total();
+  const char *names[9] = {"sc_xx", "sc_xy", "sc_xz", "sc_yx", "sc_yy",
+                          "sc_yz", "sc_zx", "sc_zy", "sc_zz"};
+  for (int e = 0; e < 9; ++e) {
+    double sum = 0;
+    for (std::size_t k = 0; k < t.nbins; ++k) {
+      const double v = t.at(0, k, t.field(names[e]));
+      sum += std::isfinite(v) ? v * kArea : 0.0;
+    }
+    EXPECT_NEAR(sum, virial[static_cast<std::size_t>(e)], 1e-12) << names[e];
+  }
+  EXPECT_NE(virial[8], 0.0);
+  // coordination: 8 contact ends over 5 particles, per bin
+  EXPECT_NEAR(t.at(0, 0, t.field("coord")), 1.0, 1e-14); // particle 1: one contact
+  EXPECT_NEAR(t.at(0, 1, t.field("coord")), 2.0, 1e-14);
+}
+
+TEST(Profiles, PeriodicContactUsesTheMinimumImage) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  auto atoms = column(0, {2.5, 2.5});
+  atoms.x = {0.2, 5.7}; // 0.5 apart across x = 0
+  ContactFrame c;
+  c.id_i = {1};
+  c.id_j = {2};
+  c.pos_i = {{0.2, 1.0, 2.5}};
+  c.pos_j = {{5.7, 1.0, 2.5}};
+  c.force = {{2.0, 0.0, 0.0}};
+  acc.add(atoms, &c, nullptr);
+  const FieldTable t = compute_fields(acc, 1.0);
+  EXPECT_NEAR(t.at(0, 2, t.field("sc_xx")), 0.5 * 2.0 / kArea, 1e-14);
+}
+
+TEST(Profiles, BaseContactBranchRunsFromTheContactPoint) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  auto atoms = column(0, {0.45});
+  atoms.id.push_back(99); // a base sphere below z = 0
+  atoms.type.push_back(1);
+  atoms.x.push_back(0.5);
+  atoms.y.push_back(1.0);
+  atoms.z.push_back(-0.5);
+  for (auto *v : {&atoms.vx, &atoms.vy, &atoms.vz, &atoms.fx, &atoms.fy, &atoms.fz}) {
+    v->push_back(0.0);
+  }
+  atoms.radius.push_back(0.5);
+  atoms.mass.push_back(1.0);
+  ContactFrame c;
+  c.id_i = {99}; // the base sphere is i: force on i is minus the force on the flow sphere
+  c.id_j = {1};
+  c.pos_i = {{0.5, 1.0, -0.5}};
+  c.pos_j = {{0.5, 1.0, 0.45}};
+  c.force = {{0.0, 0.0, -4.0}};
+  c.contact_point = {{0.5, 1.0, -0.025}};
+  c.has_contact_point = true;
+  acc.add(atoms, &c, nullptr);
+  const FieldTable t = compute_fields(acc, 1.0);
+  // branch 0.475 long, 0.45 of it above z = 0; b_z f_z = 0.475 * 4
+  EXPECT_NEAR(t.at(0, 0, t.field("sc_zz")), 0.45 / 0.475 * 0.475 * 4.0 / kArea, 1e-14);
+  EXPECT_NEAR(t.at(0, 0, t.field("coord")), 1.0, 1e-14);
+}
+
+TEST(Profiles, MethodOfPlanesWeighsWhatIsAbove) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  auto atoms = column(0, {0.25, 1.5, 1.75, 3.5});
+  // each sphere pushed up by its contacts with w: F - m g = (0, 0, w)
+  const double w[4] = {1.0, 2.0, 3.0, 4.0};
+  for (std::size_t i = 0; i < 4; ++i) {
+    atoms.fz[i] = w[i] - atoms.mass[i];
+  }
+  acc.add(atoms, nullptr, nullptr);
+  const FieldTable t = compute_fields(acc, 1.0);
+  const auto mop = t.field("mop_zz");
+  // bin k averages the planes z in [k, k+1]: weight clip(z_i - k, 0, 1)
+  EXPECT_NEAR(t.at(0, 0, mop), (0.25 * 1 + 2 + 3 + 4) / kArea, 1e-14);
+  EXPECT_NEAR(t.at(0, 1, mop), (0.5 * 2 + 0.75 * 3 + 4) / kArea, 1e-14);
+  EXPECT_NEAR(t.at(0, 2, mop), 4.0 / kArea, 1e-14);
+  EXPECT_NEAR(t.at(0, 3, mop), 0.5 * 4.0 / kArea, 1e-14);
+}
+
+TEST(Profiles, BlockErrorsComeFromTheScatterOfBlocks) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  const double ux[4] = {1.0, 2.0, 3.0, 6.0};
+  for (int s = 0; s < 4; ++s) {
+    auto f = column(s, std::vector<double>(4, 1.5));
+    for (auto &v : f.vx) {
+      v = ux[s];
+    }
+    acc.add(f, nullptr, nullptr);
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  EXPECT_EQ(t.nblocks, 4u);
+  EXPECT_NEAR(t.at(0, 1, t.field("ux")), 3.0, 1e-14);
+  // mean 3, sample variance (4 + 1 + 0 + 9) / 3, standard error sqrt(var / 4)
+  EXPECT_NEAR(t.err(0, 1, t.field("ux")), std::sqrt(14.0 / 3.0 / 4.0), 1e-14);
+}
+
+TEST(Profiles, ManyBlocksAreMergedInPairs) {
+  ProfileSettings s = settings();
+  s.max_blocks = 4;
+  ProfileAccumulator acc(s, PhaseClock::none(1e-4));
+  for (int k = 0; k < 9; ++k) {
+    acc.add(column(k, {1.5}), nullptr, nullptr);
+  }
+  EXPECT_LE(acc.blocks().size(), 4u);
+  EXPECT_EQ(acc.block_length(), 4); // 5 blocks of 1 -> 3 of 2; 5 of 2 -> 3 of 4
+  double frames = 0;
+  for (const auto &[key, b] : acc.blocks()) {
+    frames += b.frames[0];
+  }
+  EXPECT_EQ(frames, 9.0);
+}
