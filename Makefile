@@ -14,6 +14,7 @@ include workflow/mk/config.mk
 include workflow/mk/deps.mk
 include workflow/mk/build.mk
 include workflow/mk/stages.mk
+include workflow/mk/post.mk
 include workflow/mk/run.mk
 include workflow/mk/demo.mk
 include workflow/mk/test.mk

@@ -15,11 +15,11 @@ gtest_discover_tests(unit_tests)
 # make_states builds the shared base/bed/flow states once (a CTest fixture).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(SMOKE_RUNS ${CMAKE_BINARY_DIR}/smoke-runs)
-set(SMOKE_ENV "VC_SMOKE_RUNS=${SMOKE_RUNS};PYTHONDONTWRITEBYTECODE=1")
+set(SMOKE_ENV "VC_SMOKE_RUNS=${SMOKE_RUNS};VC_CHUTEPOST=$<TARGET_FILE:chutepost>;PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME smoke.states COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/make_states.py)
 set_tests_properties(smoke.states PROPERTIES FIXTURES_SETUP smoke_states ENVIRONMENT "${SMOKE_ENV}"
                      RUN_SERIAL TRUE)
-foreach(name flow_states vibration resume refusals)
+foreach(name flow_states vibration resume refusals physics)
   add_test(NAME smoke.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/test_${name}.py -v)
   set_tests_properties(smoke.${name} PROPERTIES FIXTURES_REQUIRED smoke_states

@@ -140,3 +140,33 @@ def base_z(stage_dir, step, meta):
 def expected_displacement(meta, step):
     v = meta["vibration"]
     return v["amplitude"] * math.sin(2 * math.pi * v["freq"] * step * v["dt"])
+
+
+CHUTEPOST = os.environ.get("VC_CHUTEPOST", os.path.join(REPO, "build", "postproc", "chutepost"))
+
+
+def profiles(stage_dir, *args, out=None):
+    """Run chutepost profiles on a stage; returns the rows of the CSV as dicts of floats."""
+    import csv
+    out = out or os.path.join(stage_dir, "profiles.csv")
+    subprocess.run([CHUTEPOST, "profiles", "--run", stage_dir, "-o", out, *args], check=True,
+                   capture_output=True)
+    with open(out) as fh:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(fh)]
+
+
+def weight_above(stage_dir, rows, meta):
+    """Plane-averaged weight per area of the flow particles above each bin (normal
+    component), from the dumps: sum m g cos(theta) clip((z_i - a) / dz, 0, 1) / (Lx Ly)."""
+    cos_t = math.cos(math.radians(meta["theta"]))
+    area = meta["box"]["Lx"] * meta["box"]["Ly"]
+    steps = dump_steps(stage_dir)
+    total = [0.0] * len(rows)
+    for s in steps:
+        _, c = read_atoms(dump_path(stage_dir, s), meta["atom_columns"])
+        flow = [(z - meta["base_top"], m) for z, m, t in zip(c["z"], c["mass"], c["type"])
+                if t == meta["flow_type"]]
+        for k, row in enumerate(rows):
+            a, dz = row["z_lo"], row["z_hi"] - row["z_lo"]
+            total[k] += sum(m * cos_t * min(max((z - a) / dz, 0.0), 1.0) for z, m in flow) / area
+    return [w / len(steps) for w in total]

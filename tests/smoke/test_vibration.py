@@ -14,7 +14,7 @@ import smokelib as S
 
 
 def run_case(mode, freq, cycles, nphase=8, vars_="atom_format=text atom_ext=txt"):
-    S.make("run", mode=mode, extra=["THETA=24", f"FREQ={freq}", f"CYCLES={cycles}",
+    S.make("simulate", mode=mode, extra=["THETA=24", f"FREQ={freq}", f"CYCLES={cycles}",
                                     f"NPHASE={nphase}", f"VARS={vars_}"])
     return os.path.join(S.scene_dir(mode), "theta24", f"f{freq}-G0.5-n{nphase}", "vibrate")
 

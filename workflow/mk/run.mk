@@ -1,11 +1,14 @@
 # One case (make run) or the matrix of cases (make sweep), each with its NV control.
-RUN_TARGETS   = $(call flow_dir,$(THETA))/done $(call vib_stamp,$(THETA),$(FREQ))
-SWEEP_TARGETS = $(foreach t,$(THETAS),$(call flow_dir,$(t))/done \
-                  $(foreach f,$(FREQS),$(call vib_stamp,$(t),$(f))))
+RUN_TARGETS   = $(call profiles_of,$(THETA),$(FREQ))
+SWEEP_TARGETS = $(foreach t,$(THETAS),$(foreach f,$(FREQS),$(call profiles_of,$(t),$(f))))
 
 .PHONY: run sweep
 run: $(RUN_TARGETS)
-	@echo "case ready: $(call case_dir,$(THETA),$(FREQ))/vibrate (NV control: $(call flow_dir,$(THETA)))"
+	@echo "case ready: $(call case_dir,$(THETA),$(FREQ))/vibrate/profiles.csv (NV control: $(call flow_dir,$(THETA))/profiles.csv)"
+
+# The stages alone, without post-processing.
+.PHONY: simulate
+simulate: $(call flow_dir,$(THETA))/done $(call vib_stamp,$(THETA),$(FREQ))
 
 sweep: $(SWEEP_TARGETS)
 	@echo "sweep ready under $(SCENE_DIR)"
