@@ -19,7 +19,7 @@ add_library(chutepost_core STATIC
 )
 target_include_directories(chutepost_core PUBLIC src)
 target_link_libraries(chutepost_core PUBLIC CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json
-                                             ZLIB::ZLIB ${VTK_LIBRARIES})
+                                             ZLIB::ZLIB Threads::Threads ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS chutepost_core MODULES ${VTK_LIBRARIES})
 
 add_executable(chutepost src/main.cpp)

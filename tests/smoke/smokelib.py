@@ -125,16 +125,21 @@ def thermo_rows(log_path):
     return rows
 
 
-def base_z(stage_dir, step, meta):
-    """Height of the base at a dumped step: mean z of the base spheres (particles) or of
-    the plane (mesh, from the STL dump and, at full precision, the wall contact points)."""
+def base_z_and_precision(stage_dir, step, meta):
+    """Height of the base at a dumped step and the precision of that reading: mean z of
+    the base spheres (particles, 17 digits), or of the plane (mesh: the wall contact
+    points at 17 digits, or the STL dump's 6 digits when no particle touches it)."""
     if meta["mode"] == "particles":
         _, cols = read_atoms(dump_path(stage_dir, step), meta["atom_columns"])
-        return mean([z for z, t in zip(cols["z"], cols["type"]) if t == meta["base_type"]])
+        return mean([z for z, t in zip(cols["z"], cols["type"]) if t == meta["base_type"]]), 1e-11
     rows = read_local(dump_path(stage_dir, step, "wallcontacts"))
     if rows:
-        return mean([r[2] for r in rows])
-    return mean(read_stl_z(dump_path(stage_dir, step, "mesh")))
+        return mean([r[2] for r in rows]), 1e-11
+    return mean(read_stl_z(dump_path(stage_dir, step, "mesh"))), 1e-5
+
+
+def base_z(stage_dir, step, meta):
+    return base_z_and_precision(stage_dir, step, meta)[0]
 
 
 def expected_displacement(meta, step):

@@ -34,10 +34,11 @@ class BaseMotion(unittest.TestCase):
                                 abs(phase - (k % nphase) / nphase - 1)), 1e-9)
         # base position: z0 + A sin(2 pi f t), to dump precision
         z0 = S.base_z(d, 0, meta)
-        worst = max(abs(S.base_z(d, s, meta) - z0 - S.expected_displacement(meta, s))
-                    for s in steps)
-        tolerance = 1e-11 + (self.mesh_lag(vib) if mode == "mesh" else 0.0)
-        self.assertLess(worst, tolerance, f"{mode} f={freq}: base off A sin by {worst}")
+        lag = self.mesh_lag(vib) if mode == "mesh" else 0.0
+        for s in steps:
+            z, precision = S.base_z_and_precision(d, s, meta)
+            error = abs(z - z0 - S.expected_displacement(meta, s))
+            self.assertLess(error, precision + lag, f"{mode} f={freq} step {s}: base off A sin by {error}")
         return d, meta, steps
 
     def test_particles_low_frequency(self):

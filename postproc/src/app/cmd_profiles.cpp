@@ -12,6 +12,7 @@
 #include "cg/profile_fields.hpp"
 #include "io/dump_series.hpp"
 #include "io/errors.hpp"
+#include "io/prefetch.hpp"
 #include "out/atomic_file.hpp"
 #include "out/profile_csv.hpp"
 #include "out/progress.hpp"
@@ -107,18 +108,6 @@ ProfileSettings make_settings(const ProfileOptions &o, const ResolvedInputs &r) 
   return s;
 }
 
-// Advances a contact series to the frame of `step`; true when it has that frame.
-// Frames before it have no atom frame: they are counted as unpaired.
-template <class Series>
-bool find_partner(Series &series, ContactFrame &f, bool &have, std::int64_t step,
-                  std::vector<std::int64_t> &unpaired) {
-  while (have && f.header.step < step) {
-    unpaired.push_back(f.header.step);
-    have = series.next(f);
-  }
-  return have && f.header.step == step;
-}
-
 std::string summarize_steps(const std::vector<std::int64_t> &steps) {
   std::string s;
   for (std::size_t k = 0; k < steps.size() && k < 10; ++k) {
@@ -147,49 +136,68 @@ int run_profiles(const ProfileOptions &o) {
     }
   }
   Progress progress("profiles", total_bytes, r.atoms.size() + r.contacts.size() + r.walls.size());
-  AtomFrame af;
-  ContactFrame cf, wf;
-  bool have_c = contacts && contacts->next(cf), have_w = walls && walls->next(wf);
+  // Atom and contact dumps are parsed on two worker threads, ahead of the accumulation.
+  using AtomReader = Prefetcher<AtomFrame, AtomSeries>;
+  using ContactReader = Prefetcher<ContactFrame, ContactSeries>;
+  AtomReader atom_reader(atoms);
+  std::optional<ContactReader> contact_reader, wall_reader;
+  if (contacts) {
+    contact_reader.emplace(*contacts);
+  }
+  if (walls) {
+    wall_reader.emplace(*walls);
+  }
+  const ContactFrame *cf = contact_reader ? contact_reader->next() : nullptr;
+  const ContactFrame *wf = wall_reader ? wall_reader->next() : nullptr;
   std::vector<std::int64_t> no_contacts, no_walls, unpaired_contacts, unpaired_walls;
   std::uint64_t skipped_early = 0;
   std::int64_t first_step = 0, last_step = 0;
-  while (atoms.next(af)) {
-    const std::int64_t step = af.header.step;
-    const bool c_ok = contacts && find_partner(*contacts, cf, have_c, step, unpaired_contacts);
-    const bool w_ok = walls && find_partner(*walls, wf, have_w, step, unpaired_walls);
+  // Frames of a contact series before `step` have no atom frame; true when the series
+  // has the frame of `step`.
+  auto partner = [](std::optional<ContactReader> &reader, const ContactFrame *&f, std::int64_t step,
+                    std::vector<std::int64_t> &unpaired) {
+    while (f != nullptr && f->header.step < step) {
+      unpaired.push_back(f->header.step);
+      f = reader->next();
+    }
+    return f != nullptr && f->header.step == step;
+  };
+  while (const AtomFrame *af = atom_reader.next()) {
+    const std::int64_t step = af->header.step;
+    const bool c_ok = contact_reader && partner(contact_reader, cf, step, unpaired_contacts);
+    const bool w_ok = wall_reader && partner(wall_reader, wf, step, unpaired_walls);
     if (clock.time(step) < o.from) {
       ++skipped_early;
-    } else if (contacts && !c_ok) {
+    } else if (contact_reader && !c_ok) {
       no_contacts.push_back(step);
-    } else if (walls && !w_ok) {
+    } else if (wall_reader && !w_ok) {
       no_walls.push_back(step);
     } else {
-      if (!af.has_velocity) {
-        throw InputError(af.header.file, "profiles need velocities (vx vy vz)");
+      if (!af->has_velocity) {
+        throw InputError(af->header.file, "profiles need velocities (vx vy vz)");
       }
       if (acc.frames() == 0) {
         first_step = step;
       }
       last_step = step;
-      acc.add(af, c_ok ? &cf : nullptr, w_ok ? &wf : nullptr);
+      acc.add(*af, c_ok ? cf : nullptr, w_ok ? wf : nullptr);
     }
     if (c_ok) { // consumed: move on
-      have_c = contacts->next(cf);
+      cf = contact_reader->next();
     }
     if (w_ok) {
-      have_w = walls->next(wf);
+      wf = wall_reader->next();
     }
-    progress.update(atoms.bytes_done() + (contacts ? contacts->bytes_done() : 0) +
-                        (walls ? walls->bytes_done() : 0),
-                    atoms.files_done() + (contacts ? contacts->files_done() : 0), acc.frames());
+    progress.update(atom_reader.bytes_done() + (contact_reader ? contact_reader->bytes_done() : 0) +
+                        (wall_reader ? wall_reader->bytes_done() : 0),
+                    atom_reader.files_done() + (contact_reader ? contact_reader->files_done() : 0),
+                    acc.frames());
   }
-  while (have_c) {
-    unpaired_contacts.push_back(cf.header.step);
-    have_c = contacts->next(cf);
+  for (; cf != nullptr; cf = contact_reader->next()) {
+    unpaired_contacts.push_back(cf->header.step);
   }
-  while (have_w) {
-    unpaired_walls.push_back(wf.header.step);
-    have_w = walls->next(wf);
+  for (; wf != nullptr; wf = wall_reader->next()) {
+    unpaired_walls.push_back(wf->header.step);
   }
   progress.finish();
   if (acc.frames() == 0) {
