@@ -66,7 +66,7 @@ FileInfo scan_text(const std::string &path) {
 FileInfo scan_binary(const std::string &path) {
   FileInfo info;
   info.kind = "atoms (binary)";
-  ByteSource src(path);
+  ByteSource src(path, 1 << 16); // headers only: the values are skipped
   for (;;) {
     const std::uint64_t start = src.offset();
     std::int64_t step = 0, natoms = 0;
@@ -87,15 +87,13 @@ FileInfo scan_binary(const std::string &path) {
     }
     src.read_bytes(&size_one, 4);
     src.read_bytes(&nchunk, 4);
-    std::vector<char> skip;
     for (int c = 0; c < nchunk; ++c) {
       std::int32_t n = 0;
       src.read_bytes(&n, 4);
       if (n < 0) {
         throw InputError(path, src.offset() - 4, true, "a chunk size >= 0", std::to_string(n));
       }
-      skip.resize(8 * static_cast<std::size_t>(n));
-      if (!skip.empty() && !src.read_bytes(skip.data(), skip.size())) {
+      if (!src.skip(8 * static_cast<std::uint64_t>(n))) {
         throw TruncatedFrame(path, src.offset(), true, "atom values", "end of file");
       }
     }

@@ -2,6 +2,7 @@
 // inside a slab, and the split of a branch vector over the bins it crosses.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -19,7 +20,8 @@ struct DepthBins {
 // Volume of the part of a sphere (centre height zc, radius R) inside [a, b]:
 // pi [R^2 s - s^3/3] between s1 = max(a - zc, -R) and s2 = min(b - zc, R).
 inline double sphere_slab_volume(double zc, double R, double a, double b) {
-  const double s1 = std::fmax(a - zc, -R), s2 = std::fmin(b - zc, R);
+  // std::max/min, not fmax/fmin: inputs are finite and these inline
+  const double s1 = std::max(a - zc, -R), s2 = std::min(b - zc, R);
   if (s2 <= s1) {
     return 0.0;
   }
@@ -32,7 +34,7 @@ inline double sphere_slab_volume(double zc, double R, double a, double b) {
 // segment gives weight 1 to its bin. Weights over all bins (including k < 0, which are
 // not reported) sum to 1.
 template <class Add> void split_branch(double z1, double z2, const DepthBins &bins, Add add) {
-  const double lo = std::fmin(z1, z2), hi = std::fmax(z1, z2), extent = hi - lo;
+  const double lo = std::min(z1, z2), hi = std::max(z1, z2), extent = hi - lo;
   const long k1 = bins.index(lo), k2 = bins.index(hi);
   if (k1 == k2 || extent <= 0.0) {
     if (k1 >= 0) {
@@ -41,7 +43,7 @@ template <class Add> void split_branch(double z1, double z2, const DepthBins &bi
     return;
   }
   for (long k = std::max(k1, 0L); k <= k2; ++k) {
-    const double part = std::fmin(hi, bins.hi(k)) - std::fmax(lo, bins.lo(k));
+    const double part = std::min(hi, bins.hi(k)) - std::max(lo, bins.lo(k));
     if (part > 0.0) {
       add(k, part / extent);
     }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
-#include <unordered_set>
 
 #include "io/errors.hpp"
 #include "io/text_frame.hpp"
@@ -73,13 +72,31 @@ void store_row(AtomFrame &f, std::size_t i, const AtomColumnMap &m, const AtomRe
 }
 
 void check_ids(const AtomFrame &f, const std::string &file, std::uint64_t line, bool byte_offset) {
-  std::unordered_set<std::int64_t> seen;
-  seen.reserve(f.id.size() * 2);
-  for (const auto id : f.id) {
-    if (!seen.insert(id).second) {
-      throw InputError(file, line, byte_offset, "unique atom ids in the frame",
-                       "atom id " + std::to_string(id) + " twice");
+  if (f.id.empty()) {
+    return;
+  }
+  const auto [lo, hi] = std::minmax_element(f.id.begin(), f.id.end());
+  auto duplicate = [&](std::int64_t id) {
+    throw InputError(file, line, byte_offset, "unique atom ids in the frame",
+                     "atom id " + std::to_string(id) + " twice");
+  };
+  const auto range = static_cast<std::uint64_t>(*hi - *lo);
+  if (range < 4 * f.id.size() + 1024) { // compact ids (the usual case): a bitmap
+    std::vector<bool> seen(range + 1, false);
+    for (const auto id : f.id) {
+      const auto k = static_cast<std::size_t>(id - *lo);
+      if (seen[k]) {
+        duplicate(id);
+      }
+      seen[k] = true;
     }
+    return;
+  }
+  std::vector<std::int64_t> sorted(f.id);
+  std::sort(sorted.begin(), sorted.end());
+  const auto twin = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twin != sorted.end()) {
+    duplicate(*twin);
   }
 }
 
@@ -269,8 +286,11 @@ private:
   ByteSource src_;
   AtomReadOptions opt_;
   AtomColumnMap map_;
-  std::vector<double> values_;
+  // row-major values of a frame; kept across files by the reading thread
+  static thread_local std::vector<double> values_;
 };
+
+thread_local std::vector<double> BinaryAtomReader::values_;
 
 } // namespace
 
