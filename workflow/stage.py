@@ -252,6 +252,7 @@ LOOP_LINE = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with
 def run_liggghts(cmd, log_path, label, meta_out, total_key):
     """Run LIGGGHTS, follow its output; return (exit code, first VC-ERROR text, saw_thermo)."""
     progress = Progress(label)
+    interrupted = []
     error_text, saw_thermo, in_thermo = None, False, False
     loop_time = atom_steps = 0.0
     env = dict(os.environ)
@@ -262,6 +263,7 @@ def run_liggghts(cmd, log_path, label, meta_out, total_key):
                             env=env, text=True, errors="replace", start_new_session=True)
 
     def forward(signum, _frame):
+        interrupted.append(signum)
         try:
             os.killpg(proc.pid, signum)
         except ProcessLookupError:
@@ -301,6 +303,8 @@ def run_liggghts(cmd, log_path, label, meta_out, total_key):
     if loop_time > 0:
         meta_out["loop_time_s"] = loop_time
         meta_out["atom_steps_per_s"] = atom_steps / loop_time
+    if interrupted:
+        return -interrupted[0], None, saw_thermo
     if proc.returncode != 0 and error_text is None:
         errors = [l.strip() for l in tail if "ERROR" in l]
         error_text = errors[0] if errors else "".join(tail[-10:]).strip()
