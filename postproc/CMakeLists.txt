@@ -7,15 +7,18 @@ add_library(chutepost_core STATIC
   src/io/contact_dump.cpp
   src/io/dump_series.cpp
   src/io/run_meta.cpp
+  src/io/profile_table.cpp
   src/cg/phase.cpp
   src/cg/profile_sums.cpp
   src/cg/profile_fields.cpp
+  src/cg/balance.cpp
   src/out/atomic_file.cpp
   src/out/progress.cpp
   src/out/profile_csv.cpp
   src/app/inputs.cpp
   src/app/cmd_info.cpp
   src/app/cmd_profiles.cpp
+  src/app/cmd_balance.cpp
 )
 target_include_directories(chutepost_core PUBLIC src)
 target_link_libraries(chutepost_core PUBLIC CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -7,6 +7,7 @@ add_executable(unit_tests
   unit/test_phase.cpp
   unit/test_parser.cpp
   unit/test_profiles.cpp
+  unit/test_balance.cpp
 )
 target_link_libraries(unit_tests PRIVATE chutepost_core GTest::gtest_main)
 gtest_discover_tests(unit_tests)

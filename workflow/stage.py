@@ -149,6 +149,15 @@ def validate(stage, params):
                                f"({room:.3g} d); rebuild the base with zlo < {-(amplitude + 0.1):.3g}")
 
 
+def as_number(text):
+    """A VC-META value as a number where it is one."""
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        return text
+    return int(value) if value.is_integer() and "." not in str(text) and "e" not in str(text).lower() else value
+
+
 def write_atomic(path, text):
     tmp = f"{path}.tmp.{os.getpid()}"
     with open(tmp, "w") as fh:
@@ -442,7 +451,8 @@ def main(argv=None):
         "params": params,
         "upstream": os.path.abspath(args.upstream) if args.upstream else None,
         "launcher": args.mpirun,
-        "derived": {k: v for k, v in meta_run.items() if k not in ("loop_time_s", "atom_steps_per_s")},
+        "derived": {k: as_number(v) for k, v in meta_run.items()
+                    if k not in ("loop_time_s", "atom_steps_per_s")},
         "throughput": {k: meta_run[k] for k in ("loop_time_s", "atom_steps_per_s") if k in meta_run},
         "contact_time": contact_time(params),
         "particle_mass": number(params, "density") * math.pi / 6 * number(params, "diameter") ** 3,

@@ -15,6 +15,7 @@ int main(int argc, char **argv) {
   app.require_subcommand(1);
   const Action info = add_info_command(app);
   const Action profiles = add_profiles_command(app);
+  const Action balance = add_balance_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
@@ -27,7 +28,7 @@ int main(int argc, char **argv) {
   }
   const std::string name = app.get_subcommands().front()->get_name();
   try {
-    return name == "info" ? info() : profiles();
+    return name == "info" ? info() : name == "balance" ? balance() : profiles();
   } catch (const UsageError &e) {
     std::cerr << "chutepost " << name << ": error: " << e.what() << '\n';
     return kUsage;

@@ -1,0 +1,88 @@
+// chutepost balance: momentum balance and bulk series from a profiles CSV (SPEC.md 5).
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "cg/balance.hpp"
+#include "io/errors.hpp"
+#include "io/run_meta.hpp"
+#include "out/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace chutepost {
+namespace {
+
+struct BalanceOptions {
+  std::string profiles, meta, output, bulk;
+  std::optional<double> theta, density, freq;
+};
+
+int run_balance(const BalanceOptions &o) {
+  ProfileTable table(o.profiles);
+  const std::string meta_path =
+      !o.meta.empty() ? o.meta : (fs::path(o.profiles).parent_path() / "meta.json").string();
+  std::optional<RunMeta> meta;
+  if (fs::exists(meta_path)) {
+    meta = read_run_meta(meta_path);
+  }
+  BalanceSettings s;
+  if (o.theta) {
+    s.theta_deg = *o.theta;
+  } else if (meta && meta->theta) {
+    s.theta_deg = *meta->theta;
+  } else {
+    throw UsageError("the inclination is unknown: give --theta or --meta");
+  }
+  s.rho_p = o.density ? *o.density : meta ? meta->density : s.rho_p;
+  const double f = o.freq ? *o.freq : meta && meta->vibration ? meta->vibration->freq : 0.0;
+  s.period = f > 0 ? 1.0 / f : 0.0;
+  if (f > 0 && table.nphase() < 3) {
+    std::cerr << "chutepost balance: warning: fewer than 3 phase bins: a_z is taken as 0\n";
+  }
+  const std::string out =
+      !o.output.empty() ? o.output : (fs::path(o.profiles).parent_path() / "balance.csv").string();
+  AtomicFile file(out);
+  auto &os = file.stream();
+  os << "phase_bin,phase,z_mid,a_z,a_z_se,A,A_se,B,B_se,A_over_B,A_over_B_se,C,C_se,D,D_se,"
+        "C_over_D,C_over_D_se\n";
+  for (const auto &r : momentum_balance(table, s)) {
+    os << r.phase << ',' << static_cast<double>(r.phase) / table.nphase() << ',' << r.z_mid << ','
+       << r.a_z << ',' << r.a_z_se << ',' << r.A << ',' << r.A_se << ',' << r.B << ',' << r.B_se
+       << ',' << r.A_over_B << ',' << r.A_over_B_se << ',' << r.C << ',' << r.C_se << ',' << r.D
+       << ',' << r.D_se << ',' << r.C_over_D << ',' << r.C_over_D_se << '\n';
+  }
+  file.commit();
+  const std::string bulk =
+      !o.bulk.empty() ? o.bulk : (fs::path(out).parent_path() / "bulk.csv").string();
+  AtomicFile bf(bulk);
+  bf.stream() << "phase_bin,phase,BNS,BNS_se,BVF,BVF_se,surface,u_surface,u_surface_se\n";
+  for (const auto &r : bulk_series(table)) {
+    bf.stream() << r.phase << ',' << static_cast<double>(r.phase) / table.nphase() << ',' << r.bns
+                << ',' << r.bns_se << ',' << r.bvf << ',' << r.bvf_se << ',' << r.surface << ','
+                << r.u_surface << ',' << r.u_surface_se << '\n';
+  }
+  bf.commit();
+  std::cerr << "chutepost balance: -> " << out << ", " << bulk << '\n';
+  return kOk;
+}
+
+} // namespace
+
+Action add_balance_command(CLI::App &app) {
+  auto *cmd =
+      app.add_subcommand("balance", "momentum balance A/B, C/D and bulk series (SPEC.md 5)");
+  auto o = std::make_shared<BalanceOptions>();
+  cmd->add_option("profiles", o->profiles, "profiles CSV of chutepost profiles")->required();
+  cmd->add_option("--meta", o->meta, "the run's meta.json (default: beside the CSV)");
+  cmd->add_option("-o,--output", o->output,
+                  "balance CSV (default: balance.csv beside the profiles)");
+  cmd->add_option("--bulk", o->bulk, "bulk series CSV (default: bulk.csv beside the output)");
+  cmd->add_option("--theta", o->theta, "inclination, degrees (default: meta.json)");
+  cmd->add_option("--density", o->density,
+                  "particle density rho_p (default: meta.json, else 6/pi)");
+  cmd->add_option("--freq", o->freq, "vibration frequency, 1/t0 (default: meta.json; 0: none)");
+  return [o] { return run_balance(*o); };
+}
+
+} // namespace chutepost

@@ -1,0 +1,121 @@
+#include "cg/balance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace chutepost {
+namespace {
+
+double sq(double x) {
+  return x * x;
+}
+
+// Centred derivative along depth (one-sided at the ends) and its error, errors of the
+// bins taken as independent.
+void depth_derivative(const ProfileTable &t, const char *name, int p, std::size_t k, double &d,
+                      double &se) {
+  const std::size_t n = t.nbins();
+  const std::size_t a = k > 0 ? k - 1 : k, b = k + 1 < n ? k + 1 : k;
+  const double span = static_cast<double>(b - a) * t.dz();
+  const std::string err = std::string(name) + "_se";
+  d = (t.at(name, p, b) - t.at(name, p, a)) / span;
+  se = std::sqrt(sq(t.at(err, p, b)) + sq(t.at(err, p, a))) / span;
+}
+
+double ratio_se(double x, double xse, double y, double yse) {
+  return std::fabs(x / y) * std::sqrt(sq(xse / x) + sq(yse / y));
+}
+
+// Highest bin below the free surface and the surface height, for one phase.
+void free_surface(const ProfileTable &t, int p, double &bulk_phi, std::size_t &last,
+                  double &surface) {
+  std::vector<double> phi;
+  for (std::size_t k = 1; k < t.nbins(); ++k) {
+    phi.push_back(t.at("phi", p, k));
+  }
+  std::vector<double> sorted(phi);
+  std::sort(sorted.begin(), sorted.end());
+  bulk_phi = sorted.empty() ? 0.0 : sorted[sorted.size() * 3 / 4]; // robust to the surface's tail
+  last = 0;
+  surface = t.dz();
+  for (std::size_t k = 1; k < t.nbins(); ++k) {
+    if (t.at("phi", p, k) >= 0.5 * bulk_phi) {
+      last = k;
+      surface = t.at("z_hi", p, k);
+    }
+  }
+}
+
+} // namespace
+
+std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSettings &s) {
+  const double th = s.theta_deg * std::numbers::pi / 180.0;
+  const double cos_t = std::cos(th), sin_t = std::sin(th);
+  const int np = t.nphase();
+  const double dt_phase = s.period > 0 ? s.period / np : 0.0;
+  std::vector<BalanceRow> out;
+  for (int p = 0; p < np; ++p) {
+    for (std::size_t k = 0; k < t.nbins(); ++k) {
+      BalanceRow r;
+      r.phase = p;
+      r.z_mid = 0.5 * (t.at("z_lo", p, k) + t.at("z_hi", p, k));
+      if (dt_phase > 0 && np >= 3) { // phase derivative of u_z, periodic
+        const int a = (p + np - 1) % np, b = (p + 1) % np;
+        r.a_z = (t.at("uz", b, k) - t.at("uz", a, k)) / (2 * dt_phase);
+        r.a_z_se = std::sqrt(sq(t.at("uz_se", b, k)) + sq(t.at("uz_se", a, k))) / (2 * dt_phase);
+      }
+      const double phi = t.at("phi", p, k), phi_se = t.at("phi_se", p, k);
+      double dzz = 0, dzz_se = 0, dzx = 0, dzx_se = 0;
+      depth_derivative(t, "s_zz", p, k, dzz, dzz_se);
+      depth_derivative(t, "s_zx", p, k, dzx, dzx_se);
+      r.A = -dzz;
+      r.A_se = dzz_se;
+      const double g_n = cos_t + r.a_z;
+      r.B = s.rho_p * phi * g_n;
+      r.B_se = s.rho_p * std::sqrt(sq(phi_se * g_n) + sq(phi * r.a_z_se));
+      r.A_over_B = r.A / r.B;
+      r.A_over_B_se = ratio_se(r.A, r.A_se, r.B, r.B_se);
+      r.C = dzx;
+      r.C_se = dzx_se;
+      r.D = s.rho_p * phi * sin_t;
+      r.D_se = s.rho_p * phi_se * sin_t;
+      r.C_over_D = r.C / r.D;
+      r.C_over_D_se = ratio_se(r.C, r.C_se, r.D, r.D_se);
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+std::vector<BulkRow> bulk_series(const ProfileTable &t) {
+  std::vector<BulkRow> out;
+  for (int p = 0; p < t.nphase(); ++p) {
+    BulkRow r;
+    r.phase = p;
+    // the base: the method-of-planes traction of the lowest bin (exact, and unaffected by
+    // base-contact branches that reach below z = 0) plus its kinetic stress
+    r.bns = t.at("mop_zz", p, 0) + t.at("sk_zz", p, 0);
+    r.bns_se = std::sqrt(sq(t.at("mop_zz_se", p, 0)) + sq(t.at("sk_zz_se", p, 0)));
+    double bulk_phi = 0;
+    std::size_t last = 0;
+    free_surface(t, p, bulk_phi, last, r.surface);
+    double sum = 0, var = 0;
+    std::size_t n = 0;
+    for (std::size_t k = 1; k + 1 <= last; ++k) { // below the surface bin
+      sum += t.at("phi", p, k);
+      var += sq(t.at("phi_se", p, k));
+      ++n;
+    }
+    r.bvf = n > 0 ? sum / static_cast<double>(n) : std::nan("");
+    r.bvf_se = n > 0 ? std::sqrt(var) / static_cast<double>(n) : std::nan("");
+    if (last > 0) {
+      r.u_surface = t.at("ux", p, last - 1);
+      r.u_surface_se = t.at("ux_se", p, last - 1);
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+} // namespace chutepost

@@ -1,0 +1,38 @@
+// Momentum balance of the phase-resolved profiles (SPEC.md 5, study section 4.2):
+// normal  A = -d sigma_zz / dz  against  B = rho_p phi (g cos theta + a_z),
+// tangential  C = d sigma_zx / dz  against  D = rho_p phi g sin theta,
+// with a_z the phase derivative of the bin's mean u_z; and bulk series over the cycle:
+// the normal stress at the base (BNS) and the bulk volume fraction (BVF).
+#pragma once
+
+#include <vector>
+
+#include "io/profile_table.hpp"
+
+namespace chutepost {
+
+struct BalanceSettings {
+  double theta_deg = 24.0;
+  double rho_p = 1.909859317102744; // particle density, m / d^3
+  double period = 0.0;              // vibration period, t0 (0: no vibration)
+};
+
+struct BalanceRow {
+  int phase = 0;
+  double z_mid = 0, a_z = 0, a_z_se = 0;
+  double A = 0, A_se = 0, B = 0, B_se = 0, A_over_B = 0, A_over_B_se = 0;
+  double C = 0, C_se = 0, D = 0, D_se = 0, C_over_D = 0, C_over_D_se = 0;
+};
+
+struct BulkRow {
+  int phase = 0;
+  double bns = 0, bns_se = 0; // normal stress on the planes of the lowest bin: mop_zz + sk_zz
+  double bvf = 0, bvf_se = 0; // mean phi of the bins below the free surface (bin 0 excluded)
+  double surface = 0;         // free surface: where phi falls below half the bulk value
+  double u_surface = 0, u_surface_se = 0; // ux of the highest bin below the surface
+};
+
+std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSettings &s);
+std::vector<BulkRow> bulk_series(const ProfileTable &t);
+
+} // namespace chutepost
