@@ -4,7 +4,7 @@ SWEEP_TARGETS = $(foreach t,$(THETAS),$(foreach f,$(FREQS),$(call profiles_of,$(
 
 .PHONY: run sweep
 run: $(RUN_TARGETS)
-	@echo "case ready: $(call case_dir,$(THETA),$(FREQ))/vibrate/profiles.csv (NV control: $(call flow_dir,$(THETA))/profiles.csv)"
+	@echo "case ready: $(call case_dir,$(THETA),$(FREQ))/vibrate/{profiles,balance,bulk}.csv (NV control: $(call flow_dir,$(THETA))/)"
 
 # The stages alone, without post-processing.
 .PHONY: simulate
