@@ -16,6 +16,7 @@ add_library(chutepost_core STATIC
   src/out/progress.cpp
   src/out/profile_csv.cpp
   src/app/inputs.cpp
+  src/app/paired_frames.cpp
   src/app/cmd_info.cpp
   src/app/cmd_profiles.cpp
   src/app/cmd_balance.cpp

@@ -9,13 +9,12 @@
 
 #include "app/commands.hpp"
 #include "app/inputs.hpp"
+#include "app/paired_frames.hpp"
 #include "cg/profile_fields.hpp"
 #include "io/dump_series.hpp"
 #include "io/errors.hpp"
-#include "io/prefetch.hpp"
 #include "out/atomic_file.hpp"
 #include "out/profile_csv.hpp"
-#include "out/progress.hpp"
 
 namespace fs = std::filesystem;
 
@@ -108,118 +107,23 @@ ProfileSettings make_settings(const ProfileOptions &o, const ResolvedInputs &r) 
   return s;
 }
 
-std::string summarize_steps(const std::vector<std::int64_t> &steps) {
-  std::string s;
-  for (std::size_t k = 0; k < steps.size() && k < 10; ++k) {
-    s += (k ? " " : "") + std::to_string(steps[k]);
-  }
-  return steps.size() > 10 ? s + " ..." : s;
-}
-
 int run_profiles(const ProfileOptions &o) {
   const ResolvedInputs r = resolve_inputs(o.in);
   const PhaseClock clock = make_clock(o, r);
   ProfileAccumulator acc(make_settings(o, r), clock);
-  AtomSeries atoms = atom_series(r.atoms, r.atom_options);
-  std::optional<ContactSeries> contacts, walls;
-  if (!r.contacts.empty()) {
-    contacts.emplace(contact_series(r.contacts, r.pair_layout));
-  }
-  if (!r.walls.empty()) {
-    walls.emplace(contact_series(r.walls, r.wall_layout));
-  }
-  std::uint64_t total_bytes = 0;
-  for (const auto *list : {&r.atoms, &r.contacts, &r.walls}) {
-    for (const auto &f : *list) {
-      std::error_code ec;
-      total_bytes += fs::file_size(f, ec);
-    }
-  }
-  Progress progress("profiles", total_bytes, r.atoms.size() + r.contacts.size() + r.walls.size());
-  // Atom and contact dumps are parsed on two worker threads, ahead of the accumulation.
-  using AtomReader = Prefetcher<AtomFrame, AtomSeries>;
-  using ContactReader = Prefetcher<ContactFrame, ContactSeries>;
-  AtomReader atom_reader(atoms);
-  std::optional<ContactReader> contact_reader, wall_reader;
-  if (contacts) {
-    contact_reader.emplace(*contacts);
-  }
-  if (walls) {
-    wall_reader.emplace(*walls);
-  }
-  const ContactFrame *cf = contact_reader ? contact_reader->next() : nullptr;
-  const ContactFrame *wf = wall_reader ? wall_reader->next() : nullptr;
-  std::vector<std::int64_t> no_contacts, no_walls, unpaired_contacts, unpaired_walls;
-  std::uint64_t skipped_early = 0;
-  std::int64_t first_step = 0, last_step = 0;
-  // Frames of a contact series before `step` have no atom frame; true when the series
-  // has the frame of `step`.
-  auto partner = [](std::optional<ContactReader> &reader, const ContactFrame *&f, std::int64_t step,
-                    std::vector<std::int64_t> &unpaired) {
-    while (f != nullptr && f->header.step < step) {
-      unpaired.push_back(f->header.step);
-      f = reader->next();
-    }
-    return f != nullptr && f->header.step == step;
-  };
-  while (const AtomFrame *af = atom_reader.next()) {
-    const std::int64_t step = af->header.step;
-    const bool c_ok = contact_reader && partner(contact_reader, cf, step, unpaired_contacts);
-    const bool w_ok = wall_reader && partner(wall_reader, wf, step, unpaired_walls);
-    if (clock.time(step) < o.from) {
-      ++skipped_early;
-    } else if (contact_reader && !c_ok) {
-      no_contacts.push_back(step);
-    } else if (wall_reader && !w_ok) {
-      no_walls.push_back(step);
-    } else {
-      if (!af->has_velocity) {
-        throw InputError(af->header.file, "profiles need velocities (vx vy vz)");
-      }
-      if (acc.frames() == 0) {
-        first_step = step;
-      }
-      last_step = step;
-      acc.add(*af, c_ok ? cf : nullptr, w_ok ? wf : nullptr);
-    }
-    if (c_ok) { // consumed: move on
-      cf = contact_reader->next();
-    }
-    if (w_ok) {
-      wf = wall_reader->next();
-    }
-    progress.update(atom_reader.bytes_done() + (contact_reader ? contact_reader->bytes_done() : 0) +
-                        (wall_reader ? wall_reader->bytes_done() : 0),
-                    atom_reader.files_done() + (contact_reader ? contact_reader->files_done() : 0),
-                    acc.frames());
-  }
-  for (; cf != nullptr; cf = contact_reader->next()) {
-    unpaired_contacts.push_back(cf->header.step);
-  }
-  for (; wf != nullptr; wf = wall_reader->next()) {
-    unpaired_walls.push_back(wf->header.step);
-  }
-  progress.finish();
+  PairingReport report = for_each_paired_frame(
+      r, clock, o.from, "profiles",
+      [&](const AtomFrame &af, const ContactFrame *cf, const ContactFrame *wf) {
+        if (!af.has_velocity) {
+          throw InputError(af.header.file, "profiles need velocities (vx vy vz)");
+        }
+        acc.add(af, cf, wf);
+      });
   if (acc.frames() == 0) {
     throw InputError(r.atoms.front(), "no frame left to average (all before --from, or unpaired)");
   }
 
-  std::vector<std::string> warnings = atoms.warnings();
-  for (const auto *s : {&contacts, &walls}) {
-    if (*s) {
-      warnings.insert(warnings.end(), (*s)->warnings().begin(), (*s)->warnings().end());
-    }
-  }
-  auto report = [&](const std::vector<std::int64_t> &steps, const std::string &what) {
-    if (!steps.empty()) {
-      warnings.push_back(std::to_string(steps.size()) + " " + what + ": steps " +
-                         summarize_steps(steps));
-    }
-  };
-  report(no_contacts, "atom frames without a contact frame were skipped");
-  report(no_walls, "atom frames without a wall contact frame were skipped");
-  report(unpaired_contacts, "contact frames without an atom frame were ignored");
-  report(unpaired_walls, "wall contact frames without an atom frame were ignored");
+  std::vector<std::string> warnings = report.warnings;
   if (acc.contacts_unmatched() > 0) {
     warnings.push_back(std::to_string(acc.contacts_unmatched()) +
                        " contacts name atoms missing from their atom frame (ignored)");
@@ -244,9 +148,9 @@ int run_profiles(const ProfileOptions &o) {
   nlohmann::json j;
   j["output"] = out;
   j["frames_used"] = acc.frames();
-  j["frames_skipped_before_from"] = skipped_early;
-  j["first_step"] = first_step;
-  j["last_step"] = last_step;
+  j["frames_skipped_before_from"] = report.skipped_before_from;
+  j["first_step"] = report.first_step;
+  j["last_step"] = report.last_step;
   j["vibrated"] = clock.vibrated();
   j["nphase"] = clock.nphase();
   j["blocks"] = table.nblocks;
