@@ -12,6 +12,7 @@ add_library(chutepost_core STATIC
   src/cg/profile_sums.cpp
   src/cg/profile_fields.cpp
   src/cg/balance.cpp
+  src/cg/network.cpp
   src/out/atomic_file.cpp
   src/out/progress.cpp
   src/out/profile_csv.cpp
@@ -20,6 +21,7 @@ add_library(chutepost_core STATIC
   src/app/cmd_info.cpp
   src/app/cmd_profiles.cpp
   src/app/cmd_balance.cpp
+  src/app/cmd_network.cpp
 )
 target_include_directories(chutepost_core PUBLIC src)
 target_link_libraries(chutepost_core PUBLIC CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -16,6 +16,7 @@ int main(int argc, char **argv) {
   const Action info = add_info_command(app);
   const Action profiles = add_profiles_command(app);
   const Action balance = add_balance_command(app);
+  const Action network = add_network_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
@@ -28,7 +29,16 @@ int main(int argc, char **argv) {
   }
   const std::string name = app.get_subcommands().front()->get_name();
   try {
-    return name == "info" ? info() : name == "balance" ? balance() : profiles();
+    if (name == "info") {
+      return info();
+    }
+    if (name == "balance") {
+      return balance();
+    }
+    if (name == "network") {
+      return network();
+    }
+    return profiles();
   } catch (const UsageError &e) {
     std::cerr << "chutepost " << name << ": error: " << e.what() << '\n';
     return kUsage;

@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 Action add_info_command(CLI::App &app);
 Action add_profiles_command(CLI::App &app);
 Action add_balance_command(CLI::App &app);
+Action add_network_command(CLI::App &app);
 
 } // namespace chutepost

@@ -1,9 +1,10 @@
 #include "cg/profile_sums.hpp"
 
+#include "cg/frame_geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <unordered_map>
 
 namespace chutepost {
 namespace {
@@ -18,54 +19,6 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   const std::int64_t q = a / b;
   return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
 }
-
-using Vec3 = std::array<double, 3>;
-
-// Minimum image of a - b across the periodic directions of the box.
-Vec3 min_image(const Vec3 &a, const Vec3 &b, const Box &box) {
-  Vec3 d{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  for (int k = 0; k < 3; ++k) {
-    if (box.periodic[k]) {
-      const double L = box.length(k);
-      d[k] -= L * std::round(d[k] / L);
-    }
-  }
-  return d;
-}
-
-// Index of each atom id in the frame: a dense table when ids are compact.
-class IdIndex {
-public:
-  explicit IdIndex(const std::vector<std::int64_t> &ids) {
-    const auto max_id = ids.empty() ? 0 : *std::max_element(ids.begin(), ids.end());
-    const auto min_id = ids.empty() ? 0 : *std::min_element(ids.begin(), ids.end());
-    dense_ = min_id >= 0 && max_id < static_cast<std::int64_t>(4 * ids.size() + 1024);
-    if (dense_) {
-      table_.assign(static_cast<std::size_t>(max_id) + 1, -1);
-      for (std::size_t i = 0; i < ids.size(); ++i) {
-        table_[static_cast<std::size_t>(ids[i])] = static_cast<long>(i);
-      }
-    } else {
-      for (std::size_t i = 0; i < ids.size(); ++i) {
-        map_[ids[i]] = static_cast<long>(i);
-      }
-    }
-  }
-  long find(std::int64_t id) const {
-    if (dense_) {
-      return id >= 0 && id < static_cast<std::int64_t>(table_.size())
-                 ? table_[static_cast<std::size_t>(id)]
-                 : -1;
-    }
-    const auto it = map_.find(id);
-    return it == map_.end() ? -1 : it->second;
-  }
-
-private:
-  bool dense_ = true;
-  std::vector<long> table_;
-  std::unordered_map<std::int64_t, long> map_;
-};
 
 } // namespace
 
@@ -85,29 +38,30 @@ void BinSums::add(const BinSums &o) {
 ProfileAccumulator::ProfileAccumulator(ProfileSettings s, PhaseClock clock)
     : s_(std::move(s)), clock_(clock) {}
 
-bool ProfileAccumulator::is_flow(int type) const {
-  return std::find(s_.flow_types.begin(), s_.flow_types.end(), type) != s_.flow_types.end();
+bool is_flow_type(const ProfileSettings &s, int type) {
+  return std::find(s.flow_types.begin(), s.flow_types.end(), type) != s.flow_types.end();
 }
 
-double ProfileAccumulator::displacement(const AtomFrame &atoms) const {
-  switch (s_.motion) {
+double depth_origin(const ProfileSettings &s, const PhaseClock &clock, const AtomFrame &atoms) {
+  switch (s.motion) {
   case BaseMotion::None:
-    return 0.0;
+    return s.base_top;
   case BaseMotion::Analytic:
-    return s_.amplitude * std::sin(2.0 * std::numbers::pi * clock_.phase(atoms.header.step));
+    return s.base_top +
+           s.amplitude * std::sin(2.0 * std::numbers::pi * clock.phase(atoms.header.step));
   case BaseMotion::Atoms: {
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < atoms.size(); ++i) {
-      if (!is_flow(atoms.type[i])) {
+      if (!is_flow_type(s, atoms.type[i])) {
         sum += atoms.z[i];
         ++n;
       }
     }
-    return n > 0 ? sum / static_cast<double>(n) - s_.base_rest_z : 0.0;
+    return s.base_top + (n > 0 ? sum / static_cast<double>(n) - s.base_rest_z : 0.0);
   }
   }
-  return 0.0;
+  return s.base_top;
 }
 
 void ProfileAccumulator::grow(std::size_t nbins) {
@@ -168,7 +122,7 @@ void ProfileAccumulator::add(const AtomFrame &atoms, const ContactFrame *contact
                                 : static_cast<std::int64_t>(frames_) / s_.frames_per_block;
   ++frames_;
   const DepthBins &bins = s_.bins;
-  const double z0 = s_.base_top + displacement(atoms);
+  const double z0 = depth_origin(s_, clock_, atoms);
   const Box &box = atoms.header.box;
   const double area = box.length(0) * box.length(1);
   const double invV = 1.0 / (area * bins.dz);

@@ -51,6 +51,10 @@ struct ProfileSettings {
   std::size_t max_blocks = 512;       // beyond: adjacent blocks are merged
 };
 
+// z of the depth origin in this frame: the base top shifted by the base's displacement.
+double depth_origin(const ProfileSettings &s, const PhaseClock &clock, const AtomFrame &atoms);
+bool is_flow_type(const ProfileSettings &s, int type);
+
 class ProfileAccumulator {
 public:
   ProfileAccumulator(ProfileSettings s, PhaseClock clock);
@@ -73,8 +77,7 @@ public:
   std::uint64_t contacts_unmatched() const { return unmatched_; }
 
 private:
-  bool is_flow(int type) const;
-  double displacement(const AtomFrame &atoms) const;
+  bool is_flow(int type) const { return is_flow_type(s_, type); }
   void grow(std::size_t nbins);
   BlockSums &block_for(std::int64_t key);
   void merge_blocks();

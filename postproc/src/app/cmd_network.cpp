@@ -1,0 +1,158 @@
+// chutepost network: force-network statistics per phase and depth (SPEC.md 6).
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+
+#include "app/commands.hpp"
+#include "app/inputs.hpp"
+#include "app/paired_frames.hpp"
+#include "cg/network.hpp"
+#include "io/errors.hpp"
+#include "out/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace chutepost {
+namespace {
+
+struct NetworkOptions {
+  InputOptions in;
+  std::string output;
+  double dz = 1.0, zmin = 0.0, from = -std::numeric_limits<double>::infinity();
+  std::optional<double> mu, base_top;
+  std::vector<int> flow_types;
+  std::int64_t frames_per_block = 10;
+};
+
+int run_network(const NetworkOptions &o) {
+  const ResolvedInputs r = resolve_inputs(o.in);
+  if (r.contacts.empty() && r.walls.empty()) {
+    throw UsageError(
+        "network statistics need contact dumps (--contacts, or --run with dumps/contacts.*)");
+  }
+  if (!r.meta) {
+    throw UsageError("network needs the run's meta.json (--run or --meta)");
+  }
+  const RunMeta &m = *r.meta;
+  const auto &vib = m.vibration;
+  const PhaseClock clock =
+      vib ? PhaseClock(vib->dt, vib->freq, vib->nphase, vib->start_step, vib->period_steps)
+          : PhaseClock::none(m.dt);
+  NetworkSettings s;
+  s.profile.bins = DepthBins{o.zmin, o.dz};
+  s.profile.base_top = o.base_top ? *o.base_top : m.base_top;
+  s.profile.motion = vib && vib->amplitude > 0 ? BaseMotion::Analytic : BaseMotion::None;
+  s.profile.amplitude = vib ? vib->amplitude : 0.0;
+  s.profile.flow_types = !o.flow_types.empty() ? o.flow_types : std::vector<int>{m.flow_type};
+  s.profile.frames_per_block = o.frames_per_block;
+  s.mu = o.mu ? *o.mu : 0.5;
+  NetworkAccumulator acc(s, clock);
+  const PairingReport report =
+      for_each_paired_frame(r, clock, o.from, "network",
+                            [&](const AtomFrame &af, const ContactFrame *cf,
+                                const ContactFrame *wf) { acc.add(af, cf, wf); });
+  for (const auto &w : report.warnings) {
+    std::cerr << "chutepost network: warning: " << w << '\n';
+  }
+  if (report.used == 0) {
+    throw InputError(r.atoms.front(), "no frame with contacts to analyse");
+  }
+  const std::string out = !o.output.empty() ? o.output
+                          : !o.in.run_dir.empty()
+                              ? (fs::path(o.in.run_dir) / "network.csv").string()
+                              : "network.csv";
+  const fs::path base = fs::path(out).replace_extension("");
+  const int np = acc.nphase();
+  {
+    AtomicFile f(out);
+    auto &os = f.stream();
+    os << "phase_bin,phase,frames,blocks";
+    for (const char *n : FrameNetwork::names()) {
+      os << ',' << n << ',' << n << "_se";
+    }
+    os << '\n';
+    const auto summary = acc.summary();
+    for (int p = 0; p < np; ++p) {
+      const auto &ph = summary[static_cast<std::size_t>(p)];
+      os << p << ',' << static_cast<double>(p) / np << ',' << ph.frames << ',' << ph.blocks;
+      for (std::size_t k = 0; k < FrameNetwork::kCount; ++k) {
+        os << ',' << ph.mean[k] << ',' << ph.se[k];
+      }
+      os << '\n';
+    }
+    f.commit();
+  }
+  {
+    AtomicFile f(base.string() + "_depth.csv");
+    auto &os = f.stream();
+    os << "phase_bin,phase,z_lo,z_mid,z_hi,contacts_per_frame,mean_fn,strong_fraction,"
+          "coordination\n";
+    for (int p = 0; p < np; ++p) {
+      const auto &rows = acc.depth()[static_cast<std::size_t>(p)];
+      const double frames = acc.phase_frames(p);
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto &d = rows[k];
+        const double lo = s.profile.bins.lo(static_cast<long>(k)),
+                     hi = s.profile.bins.hi(static_cast<long>(k));
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        os << p << ',' << static_cast<double>(p) / np << ',' << lo << ',' << 0.5 * (lo + hi) << ','
+           << hi << ',' << (frames > 0 ? d.contacts / frames : nan) << ','
+           << (d.contacts > 0 ? d.fn_sum / d.contacts : nan) << ','
+           << (d.contacts > 0 ? d.strong / d.contacts : nan) << ','
+           << (d.particles > 0 ? d.particle_contacts / d.particles : nan) << '\n';
+      }
+    }
+    f.commit();
+  }
+  {
+    AtomicFile f(base.string() + "_hist.csv");
+    auto &os = f.stream();
+    os << "phase_bin,phase,x_lo,x_mid,x_hi,pdf\n";
+    const double ratio = std::log(s.hist_max / s.hist_min) / s.hist_bins;
+    for (int p = 0; p < np; ++p) {
+      const auto &h = acc.histogram()[static_cast<std::size_t>(p)];
+      double total = 0;
+      for (const double c : h) {
+        total += c;
+      }
+      for (int b = 0; b < s.hist_bins; ++b) {
+        const double lo = s.hist_min * std::exp(ratio * b), hi = lo * std::exp(ratio);
+        // probability density of x = f_n / <f_n>
+        os << p << ',' << static_cast<double>(p) / np << ',' << lo << ',' << std::sqrt(lo * hi)
+           << ',' << hi << ','
+           << (total > 0 ? h[static_cast<std::size_t>(b)] / total / (hi - lo) : 0.0) << '\n';
+      }
+    }
+    f.commit();
+  }
+  std::cerr << "chutepost network: " << report.used << " frames -> " << out << ", " << base.string()
+            << "_depth.csv, " << base.string() << "_hist.csv\n";
+  return kOk;
+}
+
+} // namespace
+
+Action add_network_command(CLI::App &app) {
+  auto *cmd =
+      app.add_subcommand("network", "force-network statistics per phase and depth (SPEC.md 6)");
+  auto o = std::make_shared<NetworkOptions>();
+  o->in.add_to(*cmd);
+  cmd->add_option("-o,--output", o->output,
+                  "network CSV (default: RUN/network.csv); also *_depth.csv, *_hist.csv");
+  cmd->add_option("--dz", o->dz, "depth bin thickness, d")->capture_default_str();
+  cmd->add_option("--zmin", o->zmin, "depth of the lowest bin's floor, d")->capture_default_str();
+  cmd->add_option("--from", o->from, "skip frames before this time (t0)");
+  cmd->add_option("--mu", o->mu, "friction coefficient for the sliding fraction (default 0.5)");
+  cmd->add_option("--base-top", o->base_top,
+                  "z of depth 0 with the base at rest (default: meta.json)");
+  cmd->add_option("--flow-types", o->flow_types,
+                  "atom types of flow particles (default: meta.json)")
+      ->delimiter(',');
+  cmd->add_option("--frames-per-block", o->frames_per_block,
+                  "frames per error block without vibration")
+      ->capture_default_str();
+  return [o] { return run_network(*o); };
+}
+
+} // namespace chutepost

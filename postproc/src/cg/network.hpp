@@ -1,0 +1,68 @@
+// Force-network statistics per phase bin and depth bin (SPEC.md 6, study figures 5 and
+// 10), from atom frames and their contact frames. Contacts with base spheres or walls
+// count for the flow particle. Per-frame values are averaged per block (vibration cycle,
+// or frames_per_block frames) and carry the block-averaging standard error.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cg/profile_sums.hpp"
+
+namespace chutepost {
+
+// What one frame's network gives (scalars averaged over frames).
+struct FrameNetwork {
+  static constexpr std::size_t kCount = 22;
+  static const std::array<const char *, kCount> &names();
+  std::array<double, kCount> values{};
+};
+
+struct NetworkSettings {
+  ProfileSettings profile; // bins, base height and motion, flow types
+  double mu = 0.5;         // friction coefficient, for the sliding fraction
+  double hist_min = 1e-3, hist_max = 1e2;
+  int hist_bins = 50; // log-spaced bins of f_n / <f_n>
+};
+
+class NetworkAccumulator {
+public:
+  NetworkAccumulator(NetworkSettings s, PhaseClock clock);
+  void add(const AtomFrame &atoms, const ContactFrame *contacts, const ContactFrame *walls);
+
+  // One frame's statistics (also used by the tests).
+  FrameNetwork analyse(const AtomFrame &atoms, const ContactFrame *contacts,
+                       const ContactFrame *walls, std::vector<double> *hist = nullptr);
+
+  struct PhaseSummary {
+    double frames = 0, blocks = 0;
+    std::array<double, FrameNetwork::kCount> mean{}, se{};
+  };
+  std::vector<PhaseSummary> summary() const;
+  // Per (phase, depth bin): contacts per frame, mean f_n, strong fraction, coordination.
+  struct DepthRow {
+    double contacts = 0, fn_sum = 0, strong = 0, particles = 0, particle_contacts = 0;
+  };
+  const std::vector<std::vector<DepthRow>> &depth() const { return depth_; }
+  const std::vector<std::vector<double>> &histogram() const { return hist_; }
+  double phase_frames(int p) const { return phase_frames_[static_cast<std::size_t>(p)]; }
+  const NetworkSettings &settings() const { return s_; }
+  int nphase() const { return clock_.nphase(); }
+
+private:
+  NetworkSettings s_;
+  PhaseClock clock_;
+  std::uint64_t frames_ = 0;
+  // per block key and phase: frames and sums of the per-frame values
+  std::map<std::int64_t, std::vector<std::pair<double, std::array<double, FrameNetwork::kCount>>>>
+      blocks_;
+  std::vector<std::vector<DepthRow>> depth_; // [phase][bin]
+  std::vector<std::vector<double>> hist_;    // [phase][bin] counts
+  std::vector<double> phase_frames_;
+  double z0_ = 0; // depth origin of the frame being analysed
+  int phase_ = 0;
+};
+
+} // namespace chutepost
