@@ -1,14 +1,18 @@
 # Post-processing of each stage that dumps (flow = NV control, vibrate), by chutepost:
-# profiles.csv (+ profiles.json), then balance.csv and bulk.csv from the profiles.
+# profiles.csv (+ profiles.json), then balance.csv and bulk.csv from the profiles;
+# network.csv (+ _depth, _hist, _segments) from the contact dumps.
 define post_rules
 $(1)/profiles.csv: $(2) $$(CHUTEPOST)
 	$$(CHUTEPOST) profiles --run $(1) -o $$@
 $(1)/balance.csv: $(1)/profiles.csv $$(CHUTEPOST)
 	$$(CHUTEPOST) balance $$< -o $$@ --bulk $(1)/bulk.csv
+$(1)/network.csv: $(2) $$(CHUTEPOST)
+	$$(CHUTEPOST) network --run $(1) -o $$@
 endef
 
 $(foreach t,$(ALL_THETAS),$(eval $(call post_rules,$(call flow_dir,$(t)),$(call flow_dir,$(t))/done)))
 $(foreach t,$(ALL_THETAS),$(foreach f,$(ALL_FREQS),$(eval \
   $(call post_rules,$(call case_dir,$(t),$(f))/vibrate,$(call vib_stamp,$(t),$(f))))))
 
-profiles_of = $(call flow_dir,$(1))/balance.csv $(call case_dir,$(1),$(2))/vibrate/balance.csv
+profiles_of = $(call flow_dir,$(1))/balance.csv $(call case_dir,$(1),$(2))/vibrate/balance.csv \
+              $(call case_dir,$(1),$(2))/vibrate/network.csv

@@ -126,6 +126,18 @@ int run_network(const NetworkOptions &o) {
     }
     f.commit();
   }
+  {
+    AtomicFile f(base.string() + "_segments.csv");
+    auto &os = f.stream();
+    os << "phase_bin,phase,x1,z1,x2,z2,fn\n";
+    for (int p = 0; p < np; ++p) {
+      for (const auto &g : acc.segments()[static_cast<std::size_t>(p)]) {
+        os << p << ',' << static_cast<double>(p) / np << ',' << g[0] << ',' << g[1] << ',' << g[2]
+           << ',' << g[3] << ',' << g[4] << '\n';
+      }
+    }
+    f.commit();
+  }
   std::cerr << "chutepost network: " << report.used << " frames -> " << out << ", " << base.string()
             << "_depth.csv, " << base.string() << "_hist.csv\n";
   return kOk;

@@ -68,6 +68,7 @@ struct Contact {
   long i = -1, j = -1; // flow particle indices (j = -1: base sphere or wall)
   Vec3 n{};            // unit normal
   double fn = 0, ft = 0, z = 0;
+  Vec3 from{}, branch{}; // centre of flow particle i and the branch to it (min. image)
 };
 
 // Largest cluster (fraction of the flow particles) and whether it spans the bed: it
@@ -138,7 +139,8 @@ NetworkAccumulator::NetworkAccumulator(NetworkSettings s, PhaseClock clock)
     : s_(std::move(s)), clock_(clock), depth_(static_cast<std::size_t>(clock.nphase())),
       hist_(static_cast<std::size_t>(clock.nphase()),
             std::vector<double>(static_cast<std::size_t>(s_.hist_bins), 0.0)),
-      phase_frames_(static_cast<std::size_t>(clock.nphase()), 0.0) {}
+      phase_frames_(static_cast<std::size_t>(clock.nphase()), 0.0),
+      segments_(static_cast<std::size_t>(clock.nphase())) {}
 
 FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFrame *contacts,
                                          const ContactFrame *walls, std::vector<double> *hist) {
@@ -158,7 +160,8 @@ FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFr
   const double zmax = zd.empty() ? 0.0 : *std::max_element(zd.begin(), zd.end());
   const IdIndex index(atoms.id);
   std::vector<Contact> cs;
-  auto add_contact = [&](long fi, long fj, const Vec3 &branch, const Vec3 &f, double zc) {
+  auto add_contact = [&](long fi, long fj, const Vec3 &from, const Vec3 &branch, const Vec3 &f,
+                         double zc) {
     const double len =
         std::sqrt(branch[0] * branch[0] + branch[1] * branch[1] + branch[2] * branch[2]);
     if (len <= 0) {
@@ -173,6 +176,8 @@ FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFr
     const Vec3 t{f[0] - fn * c.n[0], f[1] - fn * c.n[1], f[2] - fn * c.n[2]};
     c.ft = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
     c.z = zc;
+    c.from = from;
+    c.branch = branch;
     cs.push_back(c);
   };
   if (contacts != nullptr) {
@@ -190,9 +195,11 @@ FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFr
       const double zc = contacts->has_contact_point ? contacts->contact_point[c][2] - z0_
                                                     : 0.5 * (pi[2] + pj[2]) - z0_;
       if (si >= 0 && sj >= 0) {
-        add_contact(si, sj, b, contacts->force[c], zc);
+        add_contact(si, sj, pi, b, contacts->force[c], zc);
+      } else if (si >= 0) {
+        add_contact(si, -1, pi, b, contacts->force[c], zc);
       } else {
-        add_contact(si >= 0 ? si : sj, -1, b, contacts->force[c], zc);
+        add_contact(sj, -1, pj, Vec3{-b[0], -b[1], -b[2]}, contacts->force[c], zc);
       }
     }
   }
@@ -200,7 +207,7 @@ FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFr
     for (std::size_t c = 0; c < walls->size(); ++c) {
       const long i = index.find(walls->id_i[c]);
       if (i >= 0 && slot[static_cast<std::size_t>(i)] >= 0) {
-        add_contact(slot[static_cast<std::size_t>(i)], -1,
+        add_contact(slot[static_cast<std::size_t>(i)], -1, walls->pos_i[c],
                     min_image(walls->pos_i[c], walls->contact_point[c], box), walls->force[c],
                     walls->contact_point[c][2] - z0_);
       }
@@ -284,6 +291,22 @@ FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFr
   v[kSpans] = sp;
   v[kStrongCluster] = scl;
   v[kStrongSpans] = ssp;
+
+  // the picture: half-branches from each flow centre (whole branches to the base)
+  auto &seg = segments_[static_cast<std::size_t>(phase_)];
+  seg.clear();
+  for (const auto &c : cs) {
+    const double h = c.j >= 0 ? 0.5 : 1.0;
+    const double x1 = c.from[0], z1 = c.from[2] - z0_;
+    seg.push_back({x1, z1, x1 - h * c.branch[0], z1 - h * c.branch[2], c.fn});
+    if (c.j >= 0) {
+      // the partner's centre, wrapped back into the periodic box
+      const double L = box.length(0), xj = x1 - c.branch[0];
+      const double x2 = xj - L * std::floor((xj - box.lo[0]) / L);
+      const double z2 = z1 - c.branch[2];
+      seg.push_back({x2, z2, x2 + 0.5 * c.branch[0], z2 + 0.5 * c.branch[2], c.fn});
+    }
+  }
 
   // per depth bin
   auto &rows = depth_[static_cast<std::size_t>(phase_)];

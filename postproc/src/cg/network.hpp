@@ -48,6 +48,11 @@ public:
   const std::vector<std::vector<DepthRow>> &depth() const { return depth_; }
   const std::vector<std::vector<double>> &histogram() const { return hist_; }
   double phase_frames(int p) const { return phase_frames_[static_cast<std::size_t>(p)]; }
+  // The contacts of the last frame of each phase as x-z segments (x1, z1, x2, z2, f_n),
+  // depth coordinates, two half-branches per particle pair so that every piece starts
+  // at a particle centre inside the periodic box: the picture of the study's figure 5.
+  using Segment = std::array<double, 5>;
+  const std::vector<std::vector<Segment>> &segments() const { return segments_; }
   const NetworkSettings &settings() const { return s_; }
   int nphase() const { return clock_.nphase(); }
 
@@ -61,6 +66,7 @@ private:
   std::vector<std::vector<DepthRow>> depth_; // [phase][bin]
   std::vector<std::vector<double>> hist_;    // [phase][bin] counts
   std::vector<double> phase_frames_;
+  std::vector<std::vector<Segment>> segments_;
   double z0_ = 0; // depth origin of the frame being analysed
   int phase_ = 0;
 };
