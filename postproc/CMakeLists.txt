@@ -16,12 +16,14 @@ add_library(chutepost_core STATIC
   src/out/atomic_file.cpp
   src/out/progress.cpp
   src/out/profile_csv.cpp
+  src/out/vtk_writer.cpp
   src/app/inputs.cpp
   src/app/paired_frames.cpp
   src/app/cmd_info.cpp
   src/app/cmd_profiles.cpp
   src/app/cmd_balance.cpp
   src/app/cmd_network.cpp
+  src/app/cmd_vtk.cpp
 )
 target_include_directories(chutepost_core PUBLIC src)
 target_link_libraries(chutepost_core PUBLIC CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -9,6 +9,7 @@ add_executable(unit_tests
   unit/test_profiles.cpp
   unit/test_balance.cpp
   unit/test_network.cpp
+  unit/test_vtk.cpp
 )
 target_link_libraries(unit_tests PRIVATE chutepost_core GTest::gtest_main)
 gtest_discover_tests(unit_tests)

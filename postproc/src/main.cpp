@@ -17,6 +17,7 @@ int main(int argc, char **argv) {
   const Action profiles = add_profiles_command(app);
   const Action balance = add_balance_command(app);
   const Action network = add_network_command(app);
+  const Action vtk = add_vtk_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
@@ -37,6 +38,9 @@ int main(int argc, char **argv) {
     }
     if (name == "network") {
       return network();
+    }
+    if (name == "vtk") {
+      return vtk();
     }
     return profiles();
   } catch (const UsageError &e) {

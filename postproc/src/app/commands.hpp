@@ -14,5 +14,6 @@ Action add_info_command(CLI::App &app);
 Action add_profiles_command(CLI::App &app);
 Action add_balance_command(CLI::App &app);
 Action add_network_command(CLI::App &app);
+Action add_vtk_command(CLI::App &app);
 
 } // namespace chutepost

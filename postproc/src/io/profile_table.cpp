@@ -47,6 +47,7 @@ ProfileTable::ProfileTable(const std::string &path) : path_(path) {
     throw InputError(path, "empty file: expected a profiles CSV header");
   }
   const auto names = split_csv(line);
+  names_ = names;
   for (std::size_t k = 0; k < names.size(); ++k) {
     index_[names[k]] = k;
   }

@@ -20,11 +20,13 @@ public:
   // column.
   double at(const std::string &name, int phase, std::size_t bin) const;
   bool has(const std::string &name) const { return index_.count(name) > 0; }
+  const std::vector<std::string> &columns() const { return names_; }
   const std::string &path() const { return path_; }
 
 private:
   std::string path_;
   std::unordered_map<std::string, std::size_t> index_;
+  std::vector<std::string> names_;
   std::vector<std::vector<double>> rows_; // phase-major, bins in order
   int nphase_ = 0;
   std::size_t nbins_ = 0;
