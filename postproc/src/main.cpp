@@ -18,6 +18,7 @@ int main(int argc, char **argv) {
   const Action balance = add_balance_command(app);
   const Action network = add_network_command(app);
   const Action vtk = add_vtk_command(app);
+  const Action flowcurve = add_flowcurve_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
@@ -41,6 +42,9 @@ int main(int argc, char **argv) {
     }
     if (name == "vtk") {
       return vtk();
+    }
+    if (name == "flowcurve") {
+      return flowcurve();
     }
     return profiles();
   } catch (const UsageError &e) {

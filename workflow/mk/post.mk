@@ -1,11 +1,14 @@
 # Post-processing of each stage that dumps (flow = NV control, vibrate), by chutepost:
-# profiles.csv (+ profiles.json), then balance.csv and bulk.csv from the profiles;
+# profiles.csv (+ profiles.json), then balance.csv, bulk.csv and flowcurve.csv (+
+# _master.csv, .json) from the profiles;
 # network.csv (+ _depth, _hist, _segments) from the contact dumps.
 define post_rules
 $(1)/profiles.csv: $(2) $$(CHUTEPOST)
 	$$(CHUTEPOST) profiles --run $(1) -o $$@
 $(1)/balance.csv: $(1)/profiles.csv $$(CHUTEPOST)
 	$$(CHUTEPOST) balance $$< -o $$@ --bulk $(1)/bulk.csv
+$(1)/flowcurve.csv: $(1)/profiles.csv $$(CHUTEPOST)
+	$$(CHUTEPOST) flowcurve $$< -o $$@
 $(1)/network.csv: $(2) $$(CHUTEPOST)
 	$$(CHUTEPOST) network --run $(1) -o $$@
 endef
@@ -14,5 +17,5 @@ $(foreach t,$(ALL_THETAS),$(eval $(call post_rules,$(call flow_dir,$(t)),$(call 
 $(foreach t,$(ALL_THETAS),$(foreach f,$(ALL_FREQS),$(eval \
   $(call post_rules,$(call case_dir,$(t),$(f))/vibrate,$(call vib_stamp,$(t),$(f))))))
 
-profiles_of = $(call flow_dir,$(1))/balance.csv $(call case_dir,$(1),$(2))/vibrate/balance.csv \
+profiles_of = $(foreach d,$(call flow_dir,$(1)) $(call case_dir,$(1),$(2))/vibrate,$(d)/balance.csv $(d)/flowcurve.csv) \
               $(call case_dir,$(1),$(2))/vibrate/network.csv

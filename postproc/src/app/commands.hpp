@@ -15,5 +15,6 @@ Action add_profiles_command(CLI::App &app);
 Action add_balance_command(CLI::App &app);
 Action add_network_command(CLI::App &app);
 Action add_vtk_command(CLI::App &app);
+Action add_flowcurve_command(CLI::App &app);
 
 } // namespace chutepost

@@ -63,6 +63,10 @@ RunMeta read_run_meta(const std::string &path) {
       maybe<std::vector<std::string>>(j, "contact_keywords", path).value_or(m.contact_keywords);
   m.wall_contact_keywords = maybe<std::vector<std::string>>(j, "wall_contact_keywords", path)
                                 .value_or(m.wall_contact_keywords);
+  if (j.contains("derived") && j["derived"].is_object() && j["derived"].contains("kn") &&
+      j["derived"]["kn"].is_number()) {
+    m.kn = j["derived"]["kn"].get<double>();
+  }
   if (j.contains("scene_info") && j["scene_info"].is_object()) {
     m.base_zmean = maybe<double>(j["scene_info"], "base_zmean", path);
   }

@@ -1,0 +1,137 @@
+// chutepost flowcurve: flow-curve data, master curves and the phi_c fit (SPEC.md 7).
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "cg/flowcurve.hpp"
+#include "io/errors.hpp"
+#include "io/run_meta.hpp"
+#include "out/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace chutepost {
+namespace {
+
+struct FlowOptions {
+  std::string profiles, meta, output;
+  MasterCurve master;
+  bool fit = false;
+  std::optional<double> kn, density;
+};
+
+int run_flowcurve(const FlowOptions &o) {
+  const ProfileTable t(o.profiles);
+  const std::string meta_path =
+      !o.meta.empty() ? o.meta : (fs::path(o.profiles).parent_path() / "meta.json").string();
+  FlowSettings s;
+  if (fs::exists(meta_path)) {
+    const RunMeta m = read_run_meta(meta_path);
+    s.rho_p = m.density;
+    s.kn = m.kn > 0 ? m.kn : s.kn;
+  }
+  if (o.kn) {
+    s.kn = *o.kn;
+  }
+  if (o.density) {
+    s.rho_p = *o.density;
+  }
+  const std::vector<FlowPoint> pts = flow_points(t, s);
+  MasterCurve m = o.master;
+  nlohmann::json j;
+  j["convention"] = "P^ = P d / kn, g^ = gammadot sqrt(rho_p d^3 / kn) (rho_p = particle density; "
+                    "the alternative sqrt(m / kn) differs by sqrt(6/pi))";
+  j["kn"] = s.kn;
+  j["rho_p"] = s.rho_p;
+  j["master"] = {{"phi_c", m.phi_c},
+                 {"a_QS", m.a_qs},
+                 {"a_int", m.a_int},
+                 {"b", m.b},
+                 {"constants_verified", false}};
+  if (o.fit) {
+    const double phi_c = fit_phi_c(pts, m);
+    MasterCurve at = m;
+    at.phi_c = phi_c;
+    const double best = collapse_misfit(pts, at);
+    at.phi_c = phi_c - 0.005;
+    const double minus = collapse_misfit(pts, at);
+    at.phi_c = phi_c + 0.005;
+    const double plus = collapse_misfit(pts, at);
+    j["fit"] = {{"phi_c", phi_c},
+                {"misfit", best},
+                {"misfit_minus_0.005", minus},
+                {"misfit_plus_0.005", plus}};
+    std::cerr << "chutepost flowcurve: best collapse at phi_c = " << phi_c << " (log misfit "
+              << best << "; at -0.005: " << minus << ", +0.005: " << plus << ")\n";
+    m.phi_c = phi_c;
+  }
+  j["phi_c_used"] = m.phi_c;
+  j["misfit"] = collapse_misfit(pts, m);
+  std::size_t usable = 0;
+  for (const auto &p : pts) {
+    usable += p.flag.empty();
+  }
+  j["points"] = pts.size();
+  j["usable_points"] = usable;
+
+  const std::string out = !o.output.empty()
+                              ? o.output
+                              : (fs::path(o.profiles).parent_path() / "flowcurve.csv").string();
+  {
+    AtomicFile f(out);
+    auto &os = f.stream();
+    os << "phase_bin,phase,z_mid,phi,P,gammadot,I,P_hat,g_hat,P_star,g_star,branch,flag\n";
+    for (const auto &p : pts) {
+      double Ps = 0, gs = 0;
+      scale(p, m.phi_c, Ps, gs);
+      os << p.phase << ',' << static_cast<double>(p.phase) / t.nphase() << ',' << p.z_mid << ','
+         << p.phi << ',' << p.P << ',' << p.gammadot << ',' << p.I << ',' << p.P_hat << ','
+         << p.g_hat << ',' << Ps << ',' << gs << ',' << (p.phi < m.phi_c ? "below" : "above") << ','
+         << p.flag << '\n';
+    }
+    f.commit();
+  }
+  const fs::path base = fs::path(out).replace_extension("");
+  {
+    AtomicFile f(base.string() + "_master.csv");
+    f.stream() << "g_star,P_star_below,P_star_above\n";
+    for (int k = 0; k <= 160; ++k) {
+      const double g = std::pow(10.0, -8.0 + 0.0625 * k);
+      f.stream() << g << ',' << m.below(g) << ',' << m.above(g) << '\n';
+    }
+    f.commit();
+  }
+  AtomicFile jf(base.string() + ".json");
+  jf.stream() << j.dump(2) << '\n';
+  jf.commit();
+  std::cerr << "chutepost flowcurve: " << usable << " of " << pts.size() << " bins usable -> "
+            << out << '\n';
+  return kOk;
+}
+
+} // namespace
+
+Action add_flowcurve_command(CLI::App &app) {
+  auto *cmd =
+      app.add_subcommand("flowcurve", "flow-curve data, master curves, phi_c fit (SPEC.md 7)");
+  auto o = std::make_shared<FlowOptions>();
+  cmd->add_option("profiles", o->profiles, "profiles CSV of chutepost profiles")->required();
+  cmd->add_option("--meta", o->meta, "the run's meta.json (default: beside the CSV)");
+  cmd->add_option("-o,--output", o->output,
+                  "flow-curve CSV (default: flowcurve.csv beside the profiles)");
+  cmd->add_option("--phi-c", o->master.phi_c, "critical volume fraction")->capture_default_str();
+  cmd->add_option("--a-qs", o->master.a_qs, "quasi-static plateau a_QS")->capture_default_str();
+  cmd->add_option("--a-int", o->master.a_int, "intermediate coefficient a_int")
+      ->capture_default_str();
+  cmd->add_option("--b", o->master.b, "inertial coefficient b")->capture_default_str();
+  cmd->add_flag("--fit-phi-c", o->fit, "fit phi_c by best collapse (and report +/-0.005)");
+  cmd->add_option("--kn", o->kn, "normal stiffness (default: meta.json, else 2e5)");
+  cmd->add_option("--density", o->density,
+                  "particle density rho_p (default: meta.json, else 6/pi)");
+  return [o] { return run_flowcurve(*o); };
+}
+
+} // namespace chutepost

@@ -1,0 +1,48 @@
+// Flow curves (SPEC.md 7; Chialvo, Sun and Sundaresan 2012): scaled pressure and shear
+// rate of every (phase, depth) bin, their distance-to-phi_c scaling, the master
+// curves, and a fit of phi_c by best collapse onto them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/profile_table.hpp"
+
+namespace chutepost {
+
+// Master-curve constants. The defaults are placeholders of the right order (see
+// docs/chutepost.md): confirm them against the paper before quantitative use.
+struct MasterCurve {
+  double phi_c = 0.587, a_qs = 0.06, a_int = 0.4, b = 0.1;
+  // P* below phi_c: [1/(b^2 g*^2) + 1/(a_int g*^(1/2))]^-1 (inertial b^2 g*^2 at small g*)
+  double below(double g_star) const;
+  // P* above phi_c: a_QS + a_int g*^(1/2)
+  double above(double g_star) const;
+};
+
+struct FlowPoint {
+  int phase = 0;
+  double z_mid = 0, phi = 0, P = 0, gammadot = 0, I = 0;
+  double P_hat = 0, g_hat = 0; // P d / kn, gammadot sqrt(rho_p d^3 / kn)
+  std::string flag;            // empty when usable; else why not
+};
+
+struct FlowSettings {
+  double kn = 2e5, rho_p = 1.909859317102744, d = 1.0;
+};
+
+// Points of a profiles table; bins at the base, at the free surface, without shear or
+// pressure are flagged (kept, with the reason).
+std::vector<FlowPoint> flow_points(const ProfileTable &t, const FlowSettings &s);
+
+// Scaled coordinates for a phi_c: P* = P^ / |phi - phi_c|^(2/3), g* = g^ / |phi - phi_c|^(4/3).
+void scale(const FlowPoint &p, double phi_c, double &P_star, double &g_star);
+
+// Mean squared log misfit of the usable points to the master curve (branch by phi).
+double collapse_misfit(const std::vector<FlowPoint> &pts, const MasterCurve &m);
+
+// phi_c in [lo, hi] that minimises the misfit (scan, then golden-section refinement).
+double fit_phi_c(const std::vector<FlowPoint> &pts, MasterCurve m, double lo = 0.50,
+                 double hi = 0.70);
+
+} // namespace chutepost
