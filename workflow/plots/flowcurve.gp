@@ -16,7 +16,7 @@ set xrange [1e-8:1e2]
 set yrange [1e-8:1e2]
 set key outside right top
 set grid
-set title title.' -- Phat = P d / kn, gdot-hat = gdot sqrt(rho_p d^3 / kn), phi_c and master constants in flowcurve.json' noenhanced
+set title title.': Phat = P d/kn, gdot-hat = gdot (rho_p d^3/kn)^(1/2)' noenhanced
 set xlabel 'gdot* = gdot-hat / |phi - phi_c|^(4/3)' noenhanced
 set ylabel 'P* = Phat / |phi - phi_c|^(2/3)' noenhanced
 usable(k) = (column('phase_bin') == k && strlen(strcol('flag')) == 0) ? column('P_star') : NaN
