@@ -25,13 +25,16 @@ double PhaseClock::time(std::int64_t step) const {
   return static_cast<double>(step - start_) * dt_;
 }
 
+std::int64_t PhaseClock::into_period(std::int64_t step) const {
+  return (step - start_) - floor_div(step - start_, period_steps_) * period_steps_;
+}
+
 double PhaseClock::phase(std::int64_t step) const {
   if (!vibrated()) {
     return 0.0;
   }
   if (period_steps_ > 0) {
-    const std::int64_t r =
-        (step - start_) - floor_div(step - start_, period_steps_) * period_steps_;
+    const std::int64_t r = into_period(step);
     return static_cast<double>(r) / static_cast<double>(period_steps_);
   }
   const double x = freq_ * time(step);
@@ -45,8 +48,7 @@ int PhaseClock::bin(std::int64_t step) const {
   }
   if (period_steps_ > 0) {
     // nearest k / nphase in integers: floor((r * nphase + P/2) / P) mod nphase
-    const std::int64_t r =
-        (step - start_) - floor_div(step - start_, period_steps_) * period_steps_;
+    const std::int64_t r = into_period(step);
     const std::int64_t k = floor_div(2 * r * nphase_ + period_steps_, 2 * period_steps_);
     return static_cast<int>(k % nphase_);
   }

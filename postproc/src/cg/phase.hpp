@@ -28,6 +28,7 @@ public:
 
 private:
   PhaseClock() = default;
+  std::int64_t into_period(std::int64_t step) const; // steps since the period began
   double dt_ = 0.0, freq_ = 0.0;
   int nphase_ = 1;
   std::int64_t start_ = 0, period_steps_ = 0;
