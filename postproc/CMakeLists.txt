@@ -14,6 +14,7 @@ add_library(chutepost_core STATIC
   src/cg/balance.cpp
   src/cg/network.cpp
   src/cg/flowcurve.cpp
+  src/cg/steady.cpp
   src/out/atomic_file.cpp
   src/out/progress.cpp
   src/out/profile_csv.cpp
@@ -26,6 +27,7 @@ add_library(chutepost_core STATIC
   src/app/cmd_network.cpp
   src/app/cmd_vtk.cpp
   src/app/cmd_flowcurve.cpp
+  src/app/cmd_steady.cpp
 )
 target_include_directories(chutepost_core PUBLIC src)
 target_link_libraries(chutepost_core PUBLIC CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -11,6 +11,7 @@ add_executable(unit_tests
   unit/test_network.cpp
   unit/test_vtk.cpp
   unit/test_flowcurve.cpp
+  unit/test_steady.cpp
 )
 target_link_libraries(unit_tests PRIVATE chutepost_core GTest::gtest_main)
 gtest_discover_tests(unit_tests)

@@ -19,6 +19,7 @@ int main(int argc, char **argv) {
   const Action network = add_network_command(app);
   const Action vtk = add_vtk_command(app);
   const Action flowcurve = add_flowcurve_command(app);
+  const Action steady = add_steady_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
@@ -45,6 +46,9 @@ int main(int argc, char **argv) {
     }
     if (name == "flowcurve") {
       return flowcurve();
+    }
+    if (name == "steady") {
+      return steady();
     }
     return profiles();
   } catch (const UsageError &e) {

@@ -16,5 +16,6 @@ Action add_balance_command(CLI::App &app);
 Action add_network_command(CLI::App &app);
 Action add_vtk_command(CLI::App &app);
 Action add_flowcurve_command(CLI::App &app);
+Action add_steady_command(CLI::App &app);
 
 } // namespace chutepost

@@ -1,0 +1,121 @@
+#include "cg/steady.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace chutepost {
+
+TrendTest trend_test(const std::vector<double> &v, std::size_t s, const SteadyCriteria &c) {
+  TrendTest t;
+  const std::size_t n = v.size() > s ? v.size() - s : 0;
+  if (n < 3) {
+    return t;
+  }
+  double mx = 0, my = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    mx += static_cast<double>(k);
+    my += v[s + k];
+  }
+  mx /= static_cast<double>(n);
+  my /= static_cast<double>(n);
+  double sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    sxx += (static_cast<double>(k) - mx) * (static_cast<double>(k) - mx);
+    sxy += (static_cast<double>(k) - mx) * (v[s + k] - my);
+  }
+  t.slope = sxy / sxx;
+  double rss = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double fit = my + t.slope * (static_cast<double>(k) - mx);
+    rss += (v[s + k] - fit) * (v[s + k] - fit);
+  }
+  const double resid_var = rss / static_cast<double>(n - 2);
+  t.slope_se = std::sqrt(resid_var / sxx);
+  t.scatter = std::sqrt(resid_var);
+  t.t = t.slope_se > 0 ? std::fabs(t.slope) / t.slope_se : (t.slope == 0 ? 0.0 : INFINITY);
+  t.drift = t.scatter > 0 ? std::fabs(t.slope) * static_cast<double>(n) / t.scatter
+                          : (t.slope == 0 ? 0.0 : INFINITY);
+  t.steady = n >= c.min_window && t.t < c.t_max;
+  return t;
+}
+
+SteadyResult detect_steady(const std::vector<Series> &series, const SteadyCriteria &c) {
+  SteadyResult r;
+  std::size_t n = series.empty() ? 0 : series.front().values.size();
+  for (const auto &s : series) {
+    n = std::min(n, s.values.size());
+  }
+  const auto need = std::max<std::size_t>(
+      c.min_window, static_cast<std::size_t>(std::ceil(c.min_fraction * static_cast<double>(n))));
+  for (std::size_t start = 0; start + need <= n; ++start) {
+    std::vector<TrendTest> tests;
+    bool all = true;
+    for (const auto &s : series) {
+      tests.push_back(trend_test(s.values, start, c));
+      all = all && tests.back().steady;
+    }
+    if (all) {
+      r.steady = true;
+      r.from = start;
+      r.tests = tests;
+      return r;
+    }
+  }
+  // not steady: the evidence over the most recent window
+  r.from = n >= need ? n - need : 0;
+  for (const auto &s : series) {
+    r.tests.push_back(trend_test(s.values, r.from, c));
+  }
+  return r;
+}
+
+FrameBulk frame_bulk(const AtomFrame &atoms, const ProfileSettings &s, double z0, double skin) {
+  FrameBulk b;
+  std::vector<double> z;
+  double volume = 0, mass = 0, mu = 0, ke = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    if (!is_flow_type(s, atoms.type[i])) {
+      continue;
+    }
+    const double r = atoms.radius[i], m = atoms.mass[i];
+    z.push_back(atoms.z[i] - z0);
+    volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    mass += m;
+    mu += m * atoms.vx[i];
+    ke += 0.5 * m *
+          (atoms.vx[i] * atoms.vx[i] + atoms.vy[i] * atoms.vy[i] + atoms.vz[i] * atoms.vz[i]);
+    ++n;
+  }
+  if (n == 0) {
+    return b;
+  }
+  std::vector<double> sorted(z);
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t top = std::max<std::size_t>(1, n / 20);
+  double h = 0;
+  for (std::size_t k = n - top; k < n; ++k) {
+    h += sorted[k];
+  }
+  const double radius = atoms.radius.empty() ? 0.5 : atoms.radius[0];
+  h = h / static_cast<double>(top) + radius;
+  const Box &box = atoms.header.box;
+  b.bvf = volume / (box.length(0) * box.length(1) * h);
+  b.u_mean = mu / mass;
+  b.ke = ke / static_cast<double>(n);
+  double us = 0, ms = 0;
+  for (std::size_t i = 0, f = 0; i < atoms.size(); ++i) {
+    if (!is_flow_type(s, atoms.type[i])) {
+      continue;
+    }
+    if (z[f++] > h - radius - skin) {
+      us += atoms.mass[i] * atoms.vx[i];
+      ms += atoms.mass[i];
+    }
+  }
+  b.u_surface = ms > 0 ? us / ms : 0.0;
+  return b;
+}
+
+} // namespace chutepost

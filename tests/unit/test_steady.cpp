@@ -1,0 +1,68 @@
+// Steady-state detection on synthetic series with known transients.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "cg/steady.hpp"
+
+using namespace chutepost;
+
+namespace {
+std::vector<double> noisy(std::size_t n, unsigned seed, double sigma,
+                          const std::function<double(double)> &mean) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, sigma);
+  std::vector<double> v;
+  for (std::size_t k = 0; k < n; ++k) {
+    v.push_back(mean(static_cast<double>(k)) + g(rng));
+  }
+  return v;
+}
+} // namespace
+
+TEST(Steady, FindsTheEndOfAnExponentialTransient) {
+  // relaxation with time constant 8 cycles over 120 cycles, noise 1 % of the plateau
+  int found = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto v = noisy(120, seed, 0.01, [](double k) { return 1.0 - 0.5 * std::exp(-k / 8.0); });
+    const SteadyResult r = detect_steady({{"u", v}}, SteadyCriteria{});
+    ASSERT_TRUE(r.steady) << seed;
+    // the transient has fallen below the noise after ~ 8 ln(50) = 31 cycles
+    EXPECT_GE(r.from, 15u) << seed;
+    EXPECT_LE(r.from, 60u) << seed;
+    found += r.steady;
+  }
+  EXPECT_EQ(found, 20);
+}
+
+TEST(Steady, DoesNotCallASteadyDriftSteady) {
+  // a drift of 10 noise standard deviations over the run (5 per half), never levelling off
+  int called = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto v = noisy(200, seed, 0.01, [](double k) { return 1.0 + 0.02 * k / 200.0 * 5; });
+    called += detect_steady({{"u", v}}, SteadyCriteria{}).steady;
+  }
+  EXPECT_LE(called, 1); // at most a rare false call
+}
+
+TEST(Steady, PureNoiseIsSteadyFromTheStart) {
+  int at_start = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto v = noisy(60, seed, 0.05, [](double) { return 3.0; });
+    const SteadyResult r = detect_steady({{"u", v}}, SteadyCriteria{});
+    EXPECT_TRUE(r.steady);
+    at_start += r.from <= 3;
+  }
+  EXPECT_GE(at_start, 17);
+}
+
+TEST(Steady, AllSeriesMustBeSteady) {
+  const auto flat = noisy(80, 3, 0.01, [](double) { return 1.0; });
+  const auto late = noisy(80, 4, 0.01, [](double k) { return k < 30 ? 0.5 + k / 60.0 : 1.0; });
+  const SteadyResult r = detect_steady({{"a", flat}, {"b", late}}, SteadyCriteria{});
+  ASSERT_TRUE(r.steady);
+  EXPECT_GE(r.from, 25u);
+  EXPECT_EQ(r.tests.size(), 2u);
+}
