@@ -357,6 +357,13 @@ def check_identity(stage, stage_dir, params):
         if a is not None and b is not None and a != b:
             raise BadParameter(f"{stage_dir} was run with {name}={a}, now asked for {name}={b}; "
                                "use another RUNS directory or remove that one")
+    if stage == "vibrate" and meta.get("final_step") is not None:
+        _, _, period_steps = phase_locking(params)
+        wanted = number(params, "cycles", int) * period_steps
+        if wanted < int(meta["final_step"]):
+            done = int(meta["final_step"]) // period_steps
+            raise BadParameter(f"{stage_dir} already holds {done} cycles; asked for cycles="
+                               f"{params.get('cycles')}: ask for at least {done} (more continue it)")
 
 
 def main(argv=None):
@@ -490,10 +497,11 @@ def main(argv=None):
         theta = number(params, "theta")
         meta["theta"] = theta
         meta["gravity"] = [math.sin(math.radians(theta)), 0.0, -math.cos(math.radians(theta))]
-    last = {"base": None, "bed": None, "flow": "flow_steps", "vibrate": "vib_steps"}[args.stage]
-    if last and last in meta_run:
-        meta["final_step"] = int(float(meta_run[last]))
-    elif args.stage in ("base", "bed"):
+    # the step of final.restart, as the deck printed it (a stage asked for fewer steps
+    # than it already ran ends where it was)
+    if args.stage in ("flow", "vibrate") and "final_step" in meta_run:
+        meta["final_step"] = int(float(meta_run["final_step"]))
+    else:
         meta["final_step"] = None
     write_atomic(os.path.join(stage_dir, "meta.json"), json.dumps(meta, indent=2, sort_keys=True) + "\n")
     prune_restarts(stage_dir)

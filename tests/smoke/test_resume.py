@@ -65,6 +65,12 @@ class Resume(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         vib = S.load_meta(d)["vibration"]
         self.assertEqual(S.dump_steps(d), [k * vib["phase_steps"] for k in range(8 * 7 + 1)])
+        self.assertEqual(S.load_meta(d)["final_step"], 7 * vib["period_steps"])
+        # fewer cycles than the stage holds: refused, nothing changed
+        fewer = subprocess.run([a if a != "cycles=6" else "cycles=2" for a in command(d)],
+                               capture_output=True, text=True)
+        self.assertEqual(fewer.returncode, 2)
+        self.assertIn("already holds 7 cycles", fewer.stderr)
 
 
 if __name__ == "__main__":

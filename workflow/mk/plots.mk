@@ -23,3 +23,18 @@ plots_of = $(call case_dir,$(1),$(2))/vibrate/plots/velocity_phi.png
 
 .PHONY: plots
 plots: $(call plots_of,$(THETA),$(FREQ))
+
+# One angle, all FREQS (study figure 3): RUNS/SCENE-MODE/thetaT/plots/velocity_by_frequency.png
+ANGLE_PLOT = workflow/plots/angle.gp
+define angle_rule
+$(SCENE_DIR)/theta$(1)/plots/velocity_by_frequency.png: $(foreach f,$(FREQS),$(call profiles_of,$(1),$(f))) $(ANGLE_PLOT) | deps
+	@mkdir -p $$(@D)
+	gnuplot -e "cases='$(foreach f,$(FREQS),$(call case_dir,$(1),$(f))/vibrate)'; labels='$(foreach f,$(FREQS),f=$(f))'; \
+	  nv='$(call flow_dir,$(1))'; nphase=$(NPHASE); out='$$@'; \
+	  title='$(SCENE) scene, theta = $(1) deg, Gamma = $(GAMMA) g: u_x at T/2'" $(ANGLE_PLOT)
+	@echo "figure: $$@"
+endef
+$(foreach t,$(ALL_THETAS),$(eval $(call angle_rule,$(t))))
+
+.PHONY: plots-angle
+plots-angle: $(SCENE_DIR)/theta$(THETA)/plots/velocity_by_frequency.png
