@@ -2,9 +2,11 @@
 # profiles.csv (+ profiles.json), then balance.csv, bulk.csv and flowcurve.csv (+
 # _master.csv, .json) from the profiles;
 # network.csv (+ _depth, _hist, _segments) from the contact dumps.
+# With CYCLES=auto a vibrated case averages only its steady cycles (steady.json).
+FROM_STEADY = $(if $(filter auto,$(CYCLES)),--from-steady $(1)/steady.json)
 define post_rules
 $(1)/profiles.csv: $(2) $$(CHUTEPOST)
-	$$(CHUTEPOST) profiles --run $(1) -o $$@
+	$$(CHUTEPOST) profiles --run $(1) -o $$@ $(3)
 $(1)/balance.csv: $(1)/profiles.csv $$(CHUTEPOST)
 	$$(CHUTEPOST) balance $$< -o $$@ --bulk $(1)/bulk.csv
 $(1)/flowcurve.csv: $(1)/profiles.csv $$(CHUTEPOST)
@@ -15,7 +17,7 @@ endef
 
 $(foreach t,$(ALL_THETAS),$(eval $(call post_rules,$(call flow_dir,$(t)),$(call flow_dir,$(t))/done)))
 $(foreach t,$(ALL_THETAS),$(foreach f,$(ALL_FREQS),$(eval \
-  $(call post_rules,$(call case_dir,$(t),$(f))/vibrate,$(call vib_stamp,$(t),$(f))))))
+  $(call post_rules,$(call case_dir,$(t),$(f))/vibrate,$(call vib_stamp,$(t),$(f)),$(call FROM_STEADY,$(call case_dir,$(t),$(f))/vibrate)))))
 
 profiles_of = $(foreach d,$(call flow_dir,$(1)) $(call case_dir,$(1),$(2))/vibrate,$(d)/balance.csv $(d)/flowcurve.csv) \
               $(call case_dir,$(1),$(2))/vibrate/network.csv

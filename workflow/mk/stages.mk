@@ -17,11 +17,19 @@ $(call flow_dir,$(1))/done: $(SCENE_DIR)/bed/done | deps
 	$$(STAGE) flow --dir $$(@D) --upstream $(SCENE_DIR)/bed $$(STAGE_ARGS) --var theta=$(1) --stamp $$@
 endef
 
+# CYCLES=auto: chunks until steady, then SAMPLE_CYCLES more (workflow/auto_cycles.py).
+SAMPLE_CYCLES ?= 20
+MAX_CYCLES    ?= 200
+CHUNK_CYCLES  ?= 10
+VIB_RUNNER = $(if $(filter auto,$(CYCLES)),$(PYTHON) workflow/auto_cycles.py --chutepost $(CHUTEPOST) \
+  --chunk $(CHUNK_CYCLES) --sample $(SAMPLE_CYCLES) --max $(MAX_CYCLES),$(STAGE) vibrate)
+VIB_CYCLES = $(if $(filter auto,$(CYCLES)),,--var cycles=$(CYCLES))
+
 define vibrate_rule
-$(call vib_stamp,$(1),$(2)): $(call flow_dir,$(1))/done | deps
-	$$(STAGE) vibrate --dir $$(@D) --upstream $(call flow_dir,$(1)) $$(STAGE_ARGS) \
+$(call vib_stamp,$(1),$(2)): $(call flow_dir,$(1))/done $(if $(filter auto,$(CYCLES)),$$(CHUTEPOST)) | deps
+	$$(VIB_RUNNER) --dir $$(@D) --upstream $(call flow_dir,$(1)) $$(STAGE_ARGS) \
 	  --var theta=$(1) --var freq=$(2) --var Gamma=$(GAMMA) --var nphase=$(NPHASE) \
-	  --var cycles=$(CYCLES) --stamp $$@
+	  $$(VIB_CYCLES) --stamp $$@
 endef
 
 ALL_THETAS := $(sort $(THETA) $(THETAS))

@@ -1,6 +1,7 @@
 // chutepost profiles: phase-averaged depth profiles of one run (SPEC.md 3-4).
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -30,6 +31,7 @@ struct ProfileOptions {
   std::optional<double> freq, dt, amplitude, theta, base_top, base_rest_z;
   std::int64_t start_step = 0;
   std::string base_motion = "auto";
+  std::string from_steady; // steady.json of chutepost steady: --from its from_time
   std::vector<int> flow_types;
   std::int64_t frames_per_block = 10;
 };
@@ -110,9 +112,28 @@ ProfileSettings make_settings(const ProfileOptions &o, const ResolvedInputs &r) 
 int run_profiles(const ProfileOptions &o) {
   const ResolvedInputs r = resolve_inputs(o.in);
   const PhaseClock clock = make_clock(o, r);
+  double from = o.from;
+  if (!o.from_steady.empty()) {
+    std::ifstream in(o.from_steady);
+    if (!in) {
+      throw IoError(o.from_steady + ": cannot open");
+    }
+    nlohmann::json sj;
+    try {
+      sj = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error &e) {
+      throw InputError(o.from_steady, std::string("not valid JSON: ") + e.what());
+    }
+    if (!sj.value("steady", false)) {
+      throw InputError(o.from_steady,
+                       "the run is not steady (chutepost steady): nothing to average");
+    }
+    from = std::max(from,
+                    sj.at("from_first_time").get<double>()); // the first steady cycle's first frame
+  }
   ProfileAccumulator acc(make_settings(o, r), clock);
   PairingReport report = for_each_paired_frame(
-      r, clock, o.from, "profiles",
+      r, clock, from, "profiles",
       [&](const AtomFrame &af, const ContactFrame *cf, const ContactFrame *wf) {
         if (!af.has_velocity) {
           throw InputError(af.header.file, "profiles need velocities (vx vy vz)");
@@ -192,6 +213,8 @@ Action add_profiles_command(CLI::App &app) {
   cmd->add_option("--zmax", o->zmax, "leave out bins starting at or above this depth, d");
   cmd->add_option("--from", o->from,
                   "skip frames before this time (t0, since the vibration start)");
+  cmd->add_option("--from-steady", o->from_steady,
+                  "steady.json of chutepost steady: skip the frames before the steady start");
   cmd->add_option("--freq", o->freq,
                   "vibration frequency, 1/t0 (foreign dumps; default: meta.json)");
   cmd->add_option("--dt", o->dt, "time step, t0 (default: meta.json)");

@@ -44,7 +44,8 @@ int run_steady(const SteadyOptions &o) {
   ps.amplitude = vib ? vib->amplitude : 0.0;
   ps.flow_types = {m.flow_type};
   // per cycle (or block of frames): sums of the frame values and the time
-  std::map<std::int64_t, std::array<double, 6>> blocks; // n, t, u_surface, u_mean, bvf, ke
+  // n, sum t, u_surface, u_mean, bvf, ke, first t
+  std::map<std::int64_t, std::array<double, 7>> blocks;
   std::uint64_t frame = 0;
   for_each_paired_frame(r, clock, -std::numeric_limits<double>::infinity(), "steady",
                         [&](const AtomFrame &af, const ContactFrame *, const ContactFrame *) {
@@ -54,7 +55,11 @@ int run_steady(const SteadyOptions &o) {
                                   : static_cast<std::int64_t>(frame) / o.frames_per_block;
                           ++frame;
                           const FrameBulk b = frame_bulk(af, ps, depth_origin(ps, clock, af));
-                          auto &s = blocks[key];
+                          auto [it, fresh] = blocks.try_emplace(key);
+                          auto &s = it->second;
+                          if (fresh) {
+                            s[6] = clock.time(af.header.step);
+                          }
                           s[0] += 1;
                           s[1] += clock.time(af.header.step);
                           s[2] += b.u_surface;
@@ -68,7 +73,7 @@ int run_steady(const SteadyOptions &o) {
   const char *names[4] = {"u_surface", "u_mean", "bvf", "ke"};
   std::vector<Series> series(4);
   std::vector<std::int64_t> keys;
-  std::vector<double> times;
+  std::vector<double> times, first_times;
   for (int q = 0; q < 4; ++q) {
     series[static_cast<std::size_t>(q)].name = names[q];
   }
@@ -83,6 +88,7 @@ int run_steady(const SteadyOptions &o) {
     }
     keys.push_back(key);
     times.push_back(s[1] / s[0]);
+    first_times.push_back(s[6]);
     for (int q = 0; q < 4; ++q) {
       series[static_cast<std::size_t>(q)].values.push_back(s[static_cast<std::size_t>(q) + 2] /
                                                            s[0]);
@@ -111,6 +117,7 @@ int run_steady(const SteadyOptions &o) {
   j["from_index"] = res.from;
   j["from_unit"] = keys.empty() ? 0 : keys[res.from];
   j["from_time"] = times.empty() ? 0.0 : times[res.from];
+  j["from_first_time"] = first_times.empty() ? 0.0 : first_times[res.from];
   j["units_total"] = keys.size();
   j["criteria"] = {
       {"t_max", o.criteria.t_max},
