@@ -41,7 +41,7 @@ DEFAULTS = {
 # Parameters that define what a stage directory holds: a second run of the same
 # directory with other values would mix two cases, so it is refused.
 IDENTITY = {
-    "base": ["Lx", "Ly", "zlo", "seed", "density", "kn", "gamman", "mu"],
+    "base": ["Lx", "Ly", "zlo", "seed", "density", "kn", "gamman", "mu", "soften"],
     "bed": ["n_flow", "mode"],
     "flow": ["theta", "flow_time", "nv_sample_time", "nv_dump_every", "atom_format",
              "contact_dumps"],
@@ -335,6 +335,23 @@ def parse_args(argv):
     return p.parse_args(argv)
 
 
+def soften(params):
+    """soften=s (>= 1) makes contacts s times softer at the same restitution and the
+    same time step per contact time: kn -> kn/s, gamma_n, gamma_t -> gamma/sqrt(s),
+    dt_max -> dt_max sqrt(s) (t_c grows as sqrt(s), so gamma t_c and e are unchanged;
+    kt/kn is kept). The derived values are passed to the decks; meta.json records both."""
+    s = number(params, "soften") if "soften" in params else 1.0
+    if s < 1:
+        raise BadParameter(f"parameter soften={params.get('soften')} must be >= 1")
+    if s == 1:
+        return
+    root = math.sqrt(s)
+    params["kn"] = repr(number(params, "kn") / s)
+    params["gamman"] = repr(number(params, "gamman") / root)
+    params["gammat"] = repr(float(params.get("gammat", 25.0)) / root)
+    params["dt_max"] = repr(number(params, "dt_max") * root)
+
+
 def collect_params(args):
     params = read_scene(args.scene)
     for item in args.var:
@@ -342,6 +359,7 @@ def collect_params(args):
             raise BadParameter(f"--var {item!r}: expected NAME=VALUE")
         name, value = item.split("=", 1)
         params[name.strip()] = value.strip()
+    soften(params)
     if args.stage == "vibrate":
         params.setdefault("cycles", str(DEFAULTS["cycles"]))
     return params
