@@ -6,6 +6,8 @@
 #   make plots THETA=.. FREQ=..   figures of a case (after make run)
 #   make run THETA=24 FREQ=0.1 GAMMA=0.5 MODE=particles SCENE=paper CYCLES=20 NP=2
 #   make sweep THETAS="19 24" FREQS="0.1 0.2 1 10"
+#   make run ... CYCLES=auto      vibrate until steady, then sample (SAMPLE_CYCLES)
+#   make bench-liggghts / bench-post   throughput benchmarks (not part of make test)
 #
 # The launcher is a variable: MPIRUN="srun" on a cluster.
 .DEFAULT_GOAL := help
@@ -24,4 +26,4 @@ include workflow/mk/bench.mk
 
 .PHONY: help
 help:
-	@sed -n '2,12p' Makefile | sed 's/^# \{0,1\}//'
+	@sed -n '/^# vibrochute/,/^[^#]/p' Makefile | grep '^#' | sed 's/^# \{0,1\}//'
