@@ -36,9 +36,7 @@ int run_network(const NetworkOptions &o) {
   }
   const RunMeta &m = *r.meta;
   const auto &vib = m.vibration;
-  const PhaseClock clock =
-      vib ? PhaseClock(vib->dt, vib->freq, vib->nphase, vib->start_step, vib->period_steps)
-          : PhaseClock::none(m.dt);
+  const PhaseClock clock = run_clock(m);
   NetworkSettings s;
   s.profile.bins = DepthBins{o.zmin, o.dz};
   s.profile.base_top = o.base_top ? *o.base_top : m.base_top;

@@ -35,9 +35,7 @@ int run_steady(const SteadyOptions &o) {
   }
   const RunMeta &m = *r.meta;
   const auto &vib = m.vibration;
-  const PhaseClock clock =
-      vib ? PhaseClock(vib->dt, vib->freq, vib->nphase, vib->start_step, vib->period_steps)
-          : PhaseClock::none(m.dt);
+  const PhaseClock clock = run_clock(m);
   ProfileSettings ps;
   ps.base_top = m.base_top;
   ps.motion = vib && vib->amplitude > 0 ? BaseMotion::Analytic : BaseMotion::None;

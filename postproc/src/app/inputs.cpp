@@ -29,6 +29,12 @@ void InputOptions::add_to(CLI::App &cmd) {
                  "column (default: meta.json, else 6/pi)");
 }
 
+PhaseClock run_clock(const RunMeta &m) {
+  const auto &vib = m.vibration;
+  return vib ? PhaseClock(vib->dt, vib->freq, vib->nphase, vib->start_step, vib->period_steps)
+             : PhaseClock::none(m.dt);
+}
+
 ResolvedInputs resolve_inputs(const InputOptions &opt) {
   ResolvedInputs r;
   std::string meta_path = opt.meta_file;

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cg/phase.hpp"
 #include "io/atom_dump.hpp"
 #include "io/contact_dump.hpp"
 #include "io/run_meta.hpp"
@@ -31,6 +32,9 @@ struct ResolvedInputs {
   AtomReadOptions atom_options;
   ContactLayout pair_layout, wall_layout;
 };
+
+// The phase clock of a run of the pipeline, as its meta.json describes it.
+PhaseClock run_clock(const RunMeta &m);
 
 // Throws UsageError when nothing or something inconsistent was given.
 ResolvedInputs resolve_inputs(const InputOptions &opt);
