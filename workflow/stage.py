@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Run one LIGGGHTS stage of a vibrochute case: validate, (re)start, monitor, record.
 
-    stage.py STAGE --dir DIR [--upstream DIR] [--scene NAME] [--var NAME=VALUE ...]
+    stage.py STAGE --dir DIR [--upstream DIR] [--scene NAME] [--accuracy NAME] [--var NAME=VALUE ...]
 
 STAGE is base, bed, flow or vibrate (decks/in.STAGE). The stage runs in DIR: restarts
 in DIR/restart, dumps in DIR/dumps, the LIGGGHTS log in DIR/log.lammps, the metadata
@@ -26,6 +26,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECKS = os.path.join(ROOT, "decks")
 SCENES = os.path.join(ROOT, "workflow", "scenes")
+PRESETS = os.path.join(ROOT, "workflow", "presets")
 STAGES = ("base", "bed", "flow", "vibrate")
 MODES = ("particles", "mesh")
 
@@ -44,9 +45,9 @@ IDENTITY = {
     "base": ["Lx", "Ly", "zlo", "seed", "density", "kn", "gamman", "mu", "soften"],
     "bed": ["n_flow", "mode"],
     "flow": ["theta", "flow_time", "nv_sample_time", "nv_dump_every", "atom_format",
-             "contact_dumps"],
+             "contact_dumps", "kn", "dt_max"],
     "vibrate": ["theta", "freq", "Gamma", "nphase", "mode", "atom_format",
-                "contact_dumps"],
+                "contact_dumps", "kn", "dt_max"],
 }
 
 # Columns of the dumps the decks write (lib/dumps.lig); chutepost reads these.
@@ -61,11 +62,12 @@ class BadParameter(Exception):
     pass
 
 
-def read_scene(name):
-    path = os.path.join(SCENES, name + ".vars")
+def read_vars(folder, kind, name):
+    """NAME VALUE lines of folder/name.vars (a scene or an accuracy preset)."""
+    path = os.path.join(folder, name + ".vars")
     if not os.path.exists(path):
-        known = sorted(f[:-5] for f in os.listdir(SCENES) if f.endswith(".vars"))
-        raise BadParameter(f"unknown scene '{name}' (no {path}); known: {', '.join(known)}")
+        known = sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".vars"))
+        raise BadParameter(f"unknown {kind} '{name}' (no {path}); known: {', '.join(known)}")
     out = {}
     with open(path) as fh:
         for lineno, line in enumerate(fh, 1):
@@ -326,6 +328,8 @@ def parse_args(argv):
     p.add_argument("--dir", required=True, help="stage directory")
     p.add_argument("--upstream", help="directory of the previous stage (its final.restart)")
     p.add_argument("--scene", default="paper", help="scene preset (workflow/scenes/NAME.vars)")
+    p.add_argument("--accuracy", default="reference",
+                   help="accuracy preset (workflow/presets/NAME.vars; docs/measured/accuracy.md)")
     p.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                    help="deck parameter (repeatable); overrides the scene")
     p.add_argument("--mpirun", default=os.environ.get("MPIRUN", "mpirun -np 2"),
@@ -353,7 +357,9 @@ def soften(params):
 
 
 def collect_params(args):
-    params = read_scene(args.scene)
+    # scene sizes, then the accuracy preset's contact and time-step knobs, then --var
+    params = read_vars(SCENES, "scene", args.scene)
+    params.update(read_vars(PRESETS, "accuracy preset", args.accuracy))
     for item in args.var:
         if "=" not in item:
             raise BadParameter(f"--var {item!r}: expected NAME=VALUE")
@@ -472,6 +478,7 @@ def main(argv=None):
         "stage": args.stage,
         "status": "done",
         "scene": args.scene,
+        "accuracy": args.accuracy,
         "mode": mode,
         "params": params,
         "upstream": os.path.abspath(args.upstream) if args.upstream else None,

@@ -9,3 +9,11 @@ bench-liggghts: deps
 # chutepost on >= 1 GB of paper-scene dumps (generated once under RUNS/bench-post).
 bench-post: deps $(CHUTEPOST)
 	$(PYTHON) workflow/bench_post.py --runs $(RUNS) --mpirun "$(MPIRUN)"
+
+.PHONY: bench-accuracy
+# Speed against error (long: about an hour on the smoke scene): every knob that buys speed
+# against the study's contacts, written to docs/measured/accuracy.md with its figures.
+BENCH_KNOBS ?= soften,dt,domain,preset
+bench-accuracy: deps $(CHUTEPOST)
+	$(PYTHON) workflow/bench_accuracy.py --runs $(RUNS)/bench-accuracy --scene smoke \
+	  --mpirun "$(MPIRUN)" --chutepost $(CHUTEPOST) --knobs $(BENCH_KNOBS)

@@ -1,5 +1,7 @@
 # Case parameters (defaults = the study's; SPEC.md 2) and where runs go.
 SCENE   ?= paper
+# Contact stiffness and time step (workflow/presets; measured errors: docs/measured/accuracy.md)
+ACCURACY ?= reference
 MODE    ?= particles
 THETA   ?= 24
 FREQ    ?= 0.1
@@ -15,8 +17,8 @@ RUNS    ?= runs
 VARS    ?=
 PYTHON  ?= python3
 
-# runs/<scene>-<mode>/{base,bed}, .../theta<T>/flow, .../theta<T>/f<F>-G<G>-n<N>/vibrate
-SCENE_DIR  = $(RUNS)/$(SCENE)-$(MODE)
+# runs/<scene>-<mode>[-<accuracy>]/{base,bed}, .../theta<T>/flow, .../theta<T>/f<F>-G<G>-n<N>/vibrate
+SCENE_DIR  = $(RUNS)/$(SCENE)-$(MODE)$(if $(filter-out reference,$(ACCURACY)),-$(ACCURACY))
 flow_dir   = $(SCENE_DIR)/theta$(1)/flow
 case_dir   = $(SCENE_DIR)/theta$(1)/f$(2)-G$(GAMMA)-n$(NPHASE)
 vib_stamp  = $(call case_dir,$(1),$(2))/vibrate/done.c$(CYCLES)

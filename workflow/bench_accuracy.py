@@ -1,0 +1,487 @@
+#!/usr/bin/env python3
+"""Speed against error (make bench-accuracy): every knob that buys speed, measured.
+
+Runs one scene (default: smoke, at the study's physics) at 24 degrees without vibration
+(NV) and vibrated (f, Gamma below), once per setting of each knob, and compares each
+with the reference (the study's contact parameters and time step):
+
+  soften   contacts S times softer at the same restitution, kt/kn and dt/t_c
+  dt       time step at the study's kn, from t_c/100 to near the stability limit
+  domain   base width and length at the same depth, up to the study's 20 x 10, at the
+           contacts of ACCURACY=fast (the full size at the study's contacts does not
+           fit a session) and compared with the 20 x 10 run
+  preset   the pipeline's ACCURACY presets (workflow/presets), each from its own base
+  and, from the reference run's dumps alone: averaging length, dump cadence, and dump
+  precision (the dumps rewritten at LIGGGHTS's default %g, 6 significant digits).
+
+Quantities: surface velocity, depth-averaged velocity and bulk volume fraction (means
+over the steady part of `chutepost steady` series, standard errors by blocking), the
+sigma_zz profile (`chutepost profiles`), and the relative change of the surface
+velocity under vibration. Cost: atom-steps and loop time from LIGGGHTS (meta.json).
+Writes docs/measured/accuracy.md, its CSV tables and PNG figures (gnuplot). Runs are
+kept under --runs and reused: a rerun only computes what is missing.
+
+    python3 workflow/bench_accuracy.py [--runs runs/bench-accuracy] [--scene smoke]
+        [--mpirun "mpirun -np 2"] [--knobs soften,dt,domain,preset]
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "workflow"))
+import stage as stage_py  # noqa: E402  (contact time, scene files, atomic writes)
+
+THETA = 24
+SCALARS = ("u_surface", "u_mean", "bvf")
+
+
+# ----------------------------------------------------------------------------- cases
+def t_c_reference():
+    return stage_py.contact_time({})
+
+
+def cases(scene, knobs):
+    """(name, knob, label, vars, own_scene) for every run; vars go to flow and vibrate."""
+    t_c = t_c_reference()
+    out = [("reference", "reference", "study: kn 2e5, dt 1e-4", {}, False)]
+    if "soften" in knobs:
+        for s in (3, 10, 30):
+            out.append((f"soften{s}", "soften", f"kn/{s}, dt x {math.sqrt(s):.2f}", {"soften": s}, False))
+    if "dt" in knobs:
+        for n in (100, 20, 10, 6):
+            v = {"dt_max": f"{t_c / n:.6g}"}
+            if n < 20:
+                v["dt_override"] = 1
+            out.append((f"dt{n}", "dt", f"dt = t_c/{n}", v, False))
+    if "domain" in knobs:
+        base = stage_py.read_vars(stage_py.SCENES, "scene", scene)
+        lx, ly, n = float(base["Lx"]), float(base["Ly"]), float(base["n_flow"])
+        for big_lx, big_ly in ((12, 8), (20, 10)):
+            if big_lx * big_ly <= lx * ly:
+                continue
+            nf = round(n * big_lx * big_ly / (lx * ly))
+            out.append((f"domain{big_lx}x{big_ly}", "domain", f"{big_lx} x {big_ly} d base, {nf} particles, fast",
+                        {"Lx": big_lx, "Ly": big_ly, "n_flow": nf, "accuracy": "fast"}, True))
+    if "preset" in knobs or "domain" in knobs:
+        for name in ("balanced", "fast"):
+            out.append((f"preset-{name}", "preset", f"ACCURACY={name}", {"accuracy": name}, True))
+    return out
+
+
+# ------------------------------------------------------------------------- running
+class Runner:
+    def __init__(self, a):
+        self.a, self.root = a, os.path.abspath(a.runs)
+
+    def stage(self, name, d, upstream, extra):
+        if os.path.exists(os.path.join(d, "done")):
+            return
+        extra = dict(extra)
+        accuracy = extra.pop("accuracy", "reference")
+        cmd = [sys.executable, os.path.join(ROOT, "workflow", "stage.py"), name, "--dir", d,
+               "--scene", self.a.scene, "--accuracy", accuracy, "--mpirun", self.a.mpirun,
+               "--stamp", os.path.join(d, "done")]
+        if upstream:
+            cmd += ["--upstream", upstream]
+        for k, v in extra.items():
+            cmd += ["--var", f"{k}={v}"]
+        print(f"[bench-accuracy] {os.path.relpath(d, self.root)}", file=sys.stderr, flush=True)
+        subprocess.run(cmd, check=True)
+
+    def scene_state(self, name, scene_vars):
+        """base and bed of a scene variant (own folder); returns the bed directory."""
+        d = os.path.join(self.root, name)
+        self.stage("base", os.path.join(d, "base"), None, scene_vars)
+        self.stage("bed", os.path.join(d, "bed"), os.path.join(d, "base"), scene_vars)
+        return os.path.join(d, "bed")
+
+    def case(self, name, knob_vars, own_scene):
+        a = self.a
+        scene_vars = {k: v for k, v in knob_vars.items() if k in ("Lx", "Ly", "n_flow", "accuracy")}
+        bed = self.scene_state(name if own_scene else "reference", scene_vars)
+        dt = effective_dt(a.scene, knob_vars)
+        flow_vars = dict(knob_vars, theta=THETA, flow_time=a.flow_time, nv_sample_time=a.sample_time,
+                         nv_dump_every=max(1, round(a.dump_interval / dt)),
+                         restart_every=max(1, round(50 / dt)), atom_format="text", atom_ext="txt")
+        flow = os.path.join(self.root, name, "flow")
+        self.stage("flow", flow, bed, flow_vars)
+        vib_vars = dict(knob_vars, theta=THETA, freq=a.freq, Gamma=a.gamma, nphase=8, cycles=a.cycles,
+                        restart_every=max(1, round(50 / dt)), atom_format="text", atom_ext="txt")
+        vib = os.path.join(self.root, name, "vibrate")
+        self.stage("vibrate", vib, flow, vib_vars)
+        return flow, vib
+
+
+def effective_dt(scene, knob_vars):
+    """dt of the flow stage after the preset and softening rules of stage.py."""
+    params = stage_py.read_vars(stage_py.SCENES, "scene", scene)
+    params.update(stage_py.read_vars(stage_py.PRESETS, "accuracy preset", str(knob_vars.get("accuracy", "reference"))))
+    params.update({k: str(v) for k, v in knob_vars.items() if k != "accuracy"})
+    stage_py.soften(params)
+    return stage_py.number(params, "dt_max")
+
+
+# ------------------------------------------------------------------------ analysis
+def chutepost(a, *args):
+    res = subprocess.run([a.chutepost, *args], capture_output=True, text=True)
+    if res.returncode != 0:
+        sys.exit(f"bench-accuracy: chutepost {' '.join(args)} failed:\n{res.stderr}")
+    return res
+
+
+def read_csv(path):
+    with open(path) as fh:
+        head = fh.readline().strip().split(",")
+        return [dict(zip(head, map(float, line.split(",")))) for line in fh if line.strip()]
+
+
+def blocked_se(xs):
+    """Standard error of the mean of a correlated series: the largest over block
+    lengths 1, 2, 4, ... that leave at least 8 blocks (Flyvbjerg and Petersen)."""
+    best, m = 0.0, 1
+    while len(xs) // m >= 8:
+        blocks = [sum(xs[i * m:(i + 1) * m]) / m for i in range(len(xs) // m)]
+        mean = sum(blocks) / len(blocks)
+        var = sum((b - mean) ** 2 for b in blocks) / (len(blocks) - 1)
+        best = max(best, math.sqrt(var / len(blocks)))
+        m *= 2
+    if best == 0.0 and len(xs) > 1:
+        mean = sum(xs) / len(xs)
+        best = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1) / len(xs))
+    return best
+
+
+def series_stats(a, run, extra=(), tag="steady"):
+    """Mean and SE of each bulk series over its steady part (all of it if not steady)."""
+    out = os.path.join(run, f"{tag}.csv")
+    if not os.path.exists(out):
+        chutepost(a, "steady", *extra, "--run", run, "--no-contacts", "--frames-per-block",
+                  str(a.frames_per_block), "-o", out)
+    with open(out[:-4] + ".json") as fh:
+        verdict = json.load(fh)
+    rows = read_csv(out)
+    start = verdict["from_index"] if verdict["steady"] else 0
+    rows = rows[start:]
+    stats = {k: (sum(r[k] for r in rows) / len(rows), blocked_se([r[k] for r in rows])) for k in SCALARS}
+    stats["steady"] = verdict["steady"]
+    stats["units"] = len(rows)
+    stats["from_time"] = verdict.get("from_time")
+    return stats
+
+
+def profile(a, run, extra=(), name="profiles.csv"):
+    out = os.path.join(run, name)
+    if not os.path.exists(out):
+        chutepost(a, "profiles", *extra, "--run", run, "--frames-per-block", str(a.frames_per_block), "-o", out)
+    return read_csv(out)
+
+
+def szz_difference(rows, ref):
+    """sigma_zz profile against the reference over the bins inside the bed (phi > 0.3
+    in both): rms relative difference and rms of the difference in standard errors."""
+    rel, z = [], []
+    for r, q in zip(rows, ref):
+        if r["phi"] > 0.3 and q["phi"] > 0.3 and abs(q["s_zz"]) > 0:
+            rel.append((r["s_zz"] - q["s_zz"]) / abs(q["s_zz"]))
+            z.append((r["s_zz"] - q["s_zz"]) / max(1e-300, math.hypot(r["s_zz_se"], q["s_zz_se"])))
+    if not rel:
+        return float("nan"), float("nan")
+    return (math.sqrt(sum(x * x for x in rel) / len(rel)), math.sqrt(sum(x * x for x in z) / len(z)))
+
+
+def cost(run):
+    with open(os.path.join(run, "meta.json")) as fh:
+        meta = json.load(fh)
+    tp = meta.get("throughput", {})
+    loop, rate = tp.get("loop_time_s", float("nan")), tp.get("atom_steps_per_s", float("nan"))
+    return loop, loop * rate, meta
+
+
+def headline(vib, nv):
+    """relative change of the surface velocity under vibration and its SE."""
+    (v, sv), (n, sn) = vib["u_surface"], nv["u_surface"]
+    r = v / n - 1
+    return r, (v / n) * math.hypot(sv / v, sn / n)
+
+
+# ----------------------------------------------------------- from the reference dumps
+def averaging_length(a, ref_flow):
+    """SE obtained against the sampled time: the steady series cut to its first n units."""
+    with open(os.path.join(ref_flow, "steady.json")) as fh:
+        v = json.load(fh)
+    rows = read_csv(os.path.join(ref_flow, "steady.csv"))[v["from_index"] if v["steady"] else 0:]
+    full = sum(r["u_surface"] for r in rows) / len(rows)
+    unit = a.frames_per_block * a.dump_interval
+    out, n = [], 8
+    while n <= len(rows):
+        xs = [r["u_surface"] for r in rows[:n]]
+        mean = sum(xs) / n
+        out.append((n * unit, blocked_se(xs) / full, (mean - full) / full))
+        n *= 2
+    if out and out[-1][0] != len(rows) * unit:
+        xs = [r["u_surface"] for r in rows]
+        out.append((len(rows) * unit, blocked_se(xs) / full, 0.0))
+    return out
+
+
+def ref_frames(run, kind):
+    names = glob.glob(os.path.join(run, "dumps", f"{kind}.*.txt"))
+    return sorted(names, key=lambda p: int(os.path.basename(p).split(".")[1]))
+
+
+def cadence(a, ref_flow, ref_prof):
+    """Profiles from every k-th NV frame against those from every frame."""
+    atoms, contacts = ref_frames(ref_flow, "atoms"), ref_frames(ref_flow, "contacts")
+    out = []
+    for k in (1, 2, 4, 8, 16):
+        if len(atoms) // k < 8:
+            break
+        name = f"profiles_every{k}.csv"
+        extra = [*atoms[::k], "--contacts", *contacts[::k]] if k > 1 else []
+        rows = ref_prof if k == 1 else profile(a, ref_flow, extra, name)
+        rel, zs = szz_difference(rows, ref_prof)
+        us, us_ref = surface_ux(rows), surface_ux(ref_prof)
+        out.append((k * a.dump_interval, len(atoms[::k]), (us[0] - us_ref[0]) / us_ref[0], us[1] / us_ref[0], rel))
+    return out
+
+
+def surface_ux(rows):
+    """u_x (and SE) of the highest bin with phi above half the bed's maximum."""
+    top = max(r["phi"] for r in rows)
+    row = [r for r in rows if r["phi"] > 0.5 * top][-1]
+    return row["ux"], row["ux_se"]
+
+
+def rewrite_g6(src, dst):
+    """A text dump as LIGGGHTS writes it without dump_modify format: numbers at %g."""
+    with open(src) as fh, open(dst + ".tmp", "w") as out:
+        in_items = False
+        for line in fh:
+            if line.startswith("ITEM:"):
+                in_items = line.startswith("ITEM: ATOMS") or line.startswith("ITEM: ENTRIES")
+                out.write(line)
+            elif in_items:
+                out.write(" ".join(v if v.lstrip("-").isdigit() else "%g" % float(v) for v in line.split()) + "\n")
+            else:
+                out.write(line)
+    os.replace(dst + ".tmp", dst)
+
+
+def precision(a, ref_flow, ref_prof):
+    d = os.path.join(ref_flow, "g6")
+    os.makedirs(d, exist_ok=True)
+    names = {}
+    for kind in ("atoms", "contacts"):
+        names[kind] = []
+        for src in ref_frames(ref_flow, kind):
+            dst = os.path.join(d, os.path.basename(src))
+            if not os.path.exists(dst):
+                rewrite_g6(src, dst)
+            names[kind].append(dst)
+    rows = profile(a, ref_flow, [*names["atoms"], "--contacts", *names["contacts"]], "profiles_g6.csv")
+    worst = {}
+    for field in ("phi", "ux", "s_zz", "s_zx", "mu_zz"):
+        z = [abs(r[field] - q[field]) / q[field + "_se"] for r, q in zip(rows, ref_prof)
+             if q["phi"] > 0.3 and q[field + "_se"] > 0]
+        rel = [abs(r[field] - q[field]) / abs(q[field]) for r, q in zip(rows, ref_prof)
+               if q["phi"] > 0.3 and q[field] != 0]
+        worst[field] = (max(rel), max(z))
+    return worst
+
+
+# ---------------------------------------------------------------------- reporting
+def fmt_err(d, s):
+    """relative difference and its noise (both in %), flagged when within 2 SE."""
+    tag = " (noise)" if abs(d) < 2 * s else ""
+    return f"{100 * d:+.1f} ± {100 * s:.1f}{tag}"
+
+
+def write_atomic(path, text):
+    stage_py.write_atomic(path, text)
+
+
+def plot(figdir, results, navg):
+    gp = os.path.join(ROOT, "workflow", "plots", "accuracy.gp")
+    names = " ".join(r["name"] for r in results if "failed" not in r)
+    res = subprocess.run(["gnuplot", "-e", f"dir='{figdir}'; names='{names}'; navg={navg}", gp], capture_output=True, text=True)
+    if res.returncode != 0:
+        print(f"bench-accuracy: gnuplot failed (figures not written):\n{res.stderr}", file=sys.stderr)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--runs", default=os.path.join("runs", "bench-accuracy"))
+    p.add_argument("--scene", default="smoke")
+    p.add_argument("--mpirun", default="mpirun -np 2")
+    p.add_argument("--chutepost", default=os.path.join(ROOT, "build", "postproc", "chutepost"))
+    p.add_argument("--knobs", default="soften,dt,domain,preset")
+    p.add_argument("--flow-time", type=float, default=250.0, help="NV flow per case, t0")
+    p.add_argument("--sample-time", type=float, default=200.0, help="its dumped final stretch, t0")
+    p.add_argument("--dump-interval", type=float, default=0.5, help="NV dump cadence, t0")
+    p.add_argument("--frames-per-block", type=int, default=10)
+    p.add_argument("--freq", type=float, default=0.2)
+    p.add_argument("--gamma", type=float, default=0.5)
+    p.add_argument("--cycles", type=int, default=30)
+    p.add_argument("--out", default=os.path.join(ROOT, "docs", "measured", "accuracy.md"))
+    a = p.parse_args()
+    knobs = set(a.knobs.split(","))
+    run = Runner(a)
+    started = time.time()
+    results = []
+    todo = cases(a.scene, knobs)
+    for k, (name, knob, label, kv, own) in enumerate(todo, 1):
+        print(f"[bench-accuracy] case {k}/{len(todo)}: {name} ({label}); "
+              f"{time.time() - started:.0f} s so far", file=sys.stderr, flush=True)
+        try:
+            flow, vib = run.case(name, kv, own)
+        except subprocess.CalledProcessError as exc:
+            results.append(dict(name=name, knob=knob, label=label, failed=f"stage failed (exit {exc.returncode})"))
+            continue
+        nv, vb = series_stats(a, flow), series_stats(a, vib)
+        loop_f, as_f, meta_f = cost(flow)
+        loop_v, as_v, _ = cost(vib)
+        results.append(dict(name=name, knob=knob, label=label, nv=nv, vib=vb, flow=flow, vibdir=vib,
+                            prof=profile(a, flow), loop=loop_f + loop_v, atom_steps=as_f + as_v,
+                            dt=meta_f.get("dt"), kn=meta_f["params"].get("kn", "2e5")))
+    ref = results[0]
+    if "failed" in ref:
+        sys.exit("bench-accuracy: the reference case failed; nothing to compare with")
+    report(a, results, ref)
+
+
+def report(a, results, ref):
+    figdir = os.path.splitext(a.out)[0]
+    os.makedirs(figdir, exist_ok=True)
+    rh, rhs = headline(ref["vib"], ref["nv"])
+    lines = [
+        "# Speed against error (generated by workflow/bench_accuracy.py)",
+        "",
+        f"Command: `python3 workflow/bench_accuracy.py --runs {a.runs} --scene {a.scene} --mpirun \"{a.mpirun}\" "
+        f"--knobs {a.knobs}` (also `make bench-accuracy`). Machine: {platform.node()}, {os.cpu_count()} cores, "
+        f"{time.strftime('%Y-%m-%d')}; runs kept in `{a.runs}`.",
+        "",
+        f"Scene `{a.scene}` at {THETA} degrees: NV flow {a.flow_time:g} t0 with its last {a.sample_time:g} t0 "
+        f"dumped every {a.dump_interval:g} t0; vibrated from that state at f = {a.freq:g}, Gamma = {a.gamma:g} "
+        f"for {a.cycles} cycles (8 phases). Means over the steady part of each `chutepost steady` series "
+        f"(blocks of {a.frames_per_block} frames NV, one cycle vibrated), standard errors by blocking. "
+        "Errors are relative to the reference, ± the combined standard error of both; "
+        "'(noise)' marks a difference within 2 standard errors. sigma_zz: rms relative difference "
+        "of the profile over the bed (phi > 0.3) and, in brackets, its rms in standard errors (about 1 = noise). "
+        "Domain rows (fast contacts) are compared with the 20 x 10 run instead. "
+        "Vibration effect: surface velocity vibrated / NV - 1. Cost: LIGGGHTS loop time and atom-steps "
+        "of the flow and vibrate stages; speed-up = reference loop time / case loop time "
+        "(same simulated time), on the launcher above, in one run on one shared machine.",
+        "",
+        f"Reference: u_surface {ref['nv']['u_surface'][0]:.3f} ± {ref['nv']['u_surface'][1]:.3f}, "
+        f"u_mean {ref['nv']['u_mean'][0]:.3f} ± {ref['nv']['u_mean'][1]:.3f}, "
+        f"bvf {ref['nv']['bvf'][0]:.4f} ± {ref['nv']['bvf'][1]:.4f}; vibration effect "
+        f"{100 * rh:+.1f} ± {100 * rhs:.1f} %.",
+        "",
+        "| case | knob | setting | dt (t0) | steady NV/vib | u_surface % | u_mean % | bvf % | sigma_zz rms % | "
+        "vibration effect % (ref " + f"{100 * rh:+.1f})" + " | atom-steps | loop s | speed-up |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    csv = ["case,knob,dt,speedup,us_err,us_se,um_err,um_se,bvf_err,bvf_se,szz_rms,szz_z,vib_effect,vib_effect_se"]
+    for r in results:
+        if "failed" in r:
+            lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | | {r['failed']} | | | | | | | | |")
+            continue
+        base = baseline(r, results, ref)
+        errs = {}
+        for k in SCALARS:
+            (x, s), (x0, s0) = r["nv"][k], base["nv"][k]
+            errs[k] = ((x - x0) / x0, math.hypot(s, s0) / x0)
+        szz, szz_z = szz_difference(r["prof"], base["prof"])
+        h, hs = headline(r["vib"], r["nv"])
+        speed = ref["loop"] / r["loop"]
+        steady = ("yes" if r["nv"]["steady"] else "no") + "/" + ("yes" if r["vib"]["steady"] else "no")
+        lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | {r['dt']:.3g} | {steady} | "
+                     + " | ".join(fmt_err(*errs[k]) for k in SCALARS)
+                     + f" | {100 * szz:.1f} ({szz_z:.1f}) | {100 * h:+.1f} ± {100 * hs:.1f} | "
+                     f"{r['atom_steps']:.3g} | {r['loop']:.0f} | {speed:.2f} |")
+        csv.append(",".join(str(v) for v in (r["name"], r["knob"], r["dt"], speed, *errs["u_surface"],
+                                               *errs["u_mean"], *errs["bvf"], szz, szz_z, h, hs)))
+    write_atomic(os.path.join(figdir, "cases.csv"), "\n".join(csv) + "\n")
+
+    lines += domain_table(results)
+    ref_flow = ref["flow"]
+    avg = averaging_length(a, ref_flow)
+    lines += ["", "## Averaging length (reference NV run, its steady series cut to the first T)", "",
+              "| sampled T (t0) | SE of u_surface % | first-T mean - full mean % |", "|---|---|---|"]
+    lines += [f"| {t:g} | {100 * se:.2f} | {100 * dv:+.2f} |" for t, se, dv in avg]
+    write_atomic(os.path.join(figdir, "averaging.csv"),
+                 "T,se_rel,dev_rel\n" + "".join(f"{t},{se},{dv}\n" for t, se, dv in avg))
+
+    cad = cadence(a, ref_flow, ref["prof"])
+    lines += ["", "## Dump cadence (reference NV run: profiles from every k-th frame against every frame)", "",
+              "| dump interval (t0) | frames | surface u_x change % | its SE % | sigma_zz rms % |", "|---|---|---|---|---|"]
+    lines += [f"| {t:g} | {n} | {100 * du:+.2f} | {100 * se:.2f} | {100 * rz:.2f} |" for t, n, du, se, rz in cad]
+    write_atomic(os.path.join(figdir, "cadence.csv"),
+                 "interval,frames,du_rel,se_rel,szz_rms\n" + "".join(",".join(map(str, c)) + "\n" for c in cad))
+
+    prec = precision(a, ref_flow, ref["prof"])
+    lines += ["", "## Dump precision (reference NV dumps rewritten at %g, 6 significant digits, "
+              "as LIGGGHTS writes text dumps without dump_modify format)", "",
+              "| field | largest relative change | largest change in SE |", "|---|---|---|"]
+    lines += [f"| {f} | {rel:.2e} | {z:.3f} |" for f, (rel, z) in prec.items()]
+
+    write_atomic(os.path.join(figdir, "profiles.csv"), profiles_table(results))
+    plot(figdir, results, len(avg))
+    lines += ["", "Figures (from the CSV files beside them, `workflow/plots/accuracy.gp`):", "",
+              f"![error against speed-up]({os.path.basename(figdir)}/error_speed.png)",
+              f"![standard error against averaging length]({os.path.basename(figdir)}/averaging.png)",
+              f"![sigma_zz and u_x profiles]({os.path.basename(figdir)}/profiles.png)", ""]
+    write_atomic(a.out, "\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+def baseline(r, results, ref):
+    """What a case is compared with: the reference, except the domain sizes (fast
+    contacts), which are compared with the largest of them, the study's 20 x 10 base."""
+    full = [q for q in results if q["name"] == "domain20x10" and "failed" not in q]
+    return full[0] if r["knob"] == "domain" and full else ref
+
+
+def domain_table(results):
+    """6 x 4 (preset-fast), 12 x 8 and 20 x 10 at the same (fast) contacts against 20 x 10."""
+    rows = {q["name"]: q for q in results if "failed" not in q}
+    if "domain20x10" not in rows or "preset-fast" not in rows:
+        return []
+    full = rows["domain20x10"]
+    lines = ["", "## Domain size (contacts of ACCURACY=fast; errors against the 20 x 10 base)", "",
+             "| base | u_surface % | u_mean % | bvf % | vibration effect % | loop s |", "|---|---|---|---|---|---|"]
+    for name, size in (("preset-fast", "smoke scene"), ("domain12x8", "12 x 8"), ("domain20x10", "20 x 10")):
+        if name not in rows:
+            continue
+        q = rows[name]
+        cells = []
+        for k in SCALARS:
+            (x, s), (x0, s0) = q["nv"][k], full["nv"][k]
+            cells.append(fmt_err((x - x0) / x0, math.hypot(s, s0) / x0))
+        h, hs = headline(q["vib"], q["nv"])
+        lines.append(f"| {size} | " + " | ".join(cells) + f" | {100 * h:+.1f} ± {100 * hs:.1f} | {q['loop']:.0f} |")
+    return lines
+
+
+def profiles_table(results):
+    """z, u_x and sigma_zz of every case's NV profile, one block per case (gnuplot index)."""
+    out = []
+    for r in results:
+        if "failed" in r:
+            continue
+        out.append(f"# {r['name']}\n# z,ux,ux_se,s_zz,s_zz_se,phi")
+        out += [f"{q['z_mid']},{q['ux']},{q['ux_se']},{q['s_zz']},{q['s_zz_se']},{q['phi']}" for q in r["prof"]]
+        out.append("\n")
+    return "\n".join(out)
+
+
+if __name__ == "__main__":
+    main()
