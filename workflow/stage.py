@@ -438,11 +438,9 @@ def main(argv=None):
         run_vars["outdir"] = stage_dir
         run_vars["deckdir"] = DECKS
         log_path = os.path.join(stage_dir, "log.lammps")
-        if os.path.exists(log_path):  # keep every attempt's log
-            k = 1
-            while os.path.exists(f"{log_path}.{k}"):
-                k += 1
-            os.replace(log_path, f"{log_path}.{k}")
+        # keep every attempt's log and energy budget (LIGGGHTS would overwrite them)
+        for kept in (log_path, os.path.join(stage_dir, "energy.txt")):
+            keep_attempt(kept)
         cmd = shlex.split(args.mpirun) + ["stdbuf", "-o0", "-e0", args.liggghts,
                                           "-in", os.path.join(DECKS, f"in.{args.stage}"),
                                           "-log", log_path, "-echo", "none"]
@@ -534,6 +532,16 @@ def main(argv=None):
         write_atomic(args.stamp, time.strftime("%Y-%m-%dT%H:%M:%S\n"))
     print(f"[{label}] done", file=sys.stderr)
     return 0
+
+
+def keep_attempt(path):
+    """Move path aside as path.1, path.2, ... (the first free number)."""
+    if not os.path.exists(path):
+        return
+    k = 1
+    while os.path.exists(f"{path}.{k}"):
+        k += 1
+    os.replace(path, f"{path}.{k}")
 
 
 def prune_restarts(stage_dir, keep=2):
