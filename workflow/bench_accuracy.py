@@ -37,6 +37,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "workflow"))
+import energy_budget  # noqa: E402
 import stage as stage_py  # noqa: E402  (contact time, scene files, atomic writes)
 
 THETA = 24
@@ -205,6 +206,23 @@ def cost(run):
     return loop, loop * rate, meta
 
 
+def energy(run, from_time):
+    """Energy budget of a stage over its steady part (None for runs made before the decks
+    integrated it)."""
+    if not os.path.exists(os.path.join(run, "energy.txt")):
+        return None
+    rows = energy_budget.windows(run, energy_budget.stage_dt(run))
+    return energy_budget.summarise(rows, from_time)
+
+
+def fmt_energy(e):
+    if e is None:
+        return "n/a"
+    g = e["injected_minus_dissipated"]
+    base = e["totals"]["base"] / e["totals"]["injected"]
+    return f"{100 * base:.1f} / {100 * g['relative']:+.1f} ± {100 * g['se']:.1f} / {e['relative_residual']:.1e}"
+
+
 def headline(vib, nv):
     """relative change of the surface velocity under vibration and its SE."""
     (v, sv), (n, sn) = vib["u_surface"], nv["u_surface"]
@@ -348,7 +366,8 @@ def main():
         nv, vb = series_stats(a, flow), series_stats(a, vib)
         loop_f, as_f, meta_f = cost(flow)
         loop_v, as_v, _ = cost(vib)
-        results.append(dict(name=name, knob=knob, label=label, nv=nv, vib=vb, flow=flow, vibdir=vib,
+        vib_energy = energy(vib, vb["from_time"] if vb["steady"] else None)
+        results.append(dict(name=name, knob=knob, label=label, nv=nv, vib=vb, flow=flow, vibdir=vib, energy=vib_energy,
                             prof=profile(a, flow), loop=loop_f + loop_v, atom_steps=as_f + as_v,
                             dt=meta_f.get("dt"), kn=meta_f["params"].get("kn", "2e5")))
     ref = results[0]
@@ -376,7 +395,9 @@ def report(a, results, ref):
         "'(noise)' marks a difference within 2 standard errors. sigma_zz: rms relative difference "
         "of the profile over the bed (phi > 0.3) and, in brackets, its rms in standard errors (about 1 = noise). "
         "Domain rows (fast contacts) are compared with the 20 x 10 run instead. "
-        "Vibration effect: surface velocity vibrated / NV - 1. Cost: LIGGGHTS loop time and atom-steps "
+        "Vibration effect: surface velocity vibrated / NV - 1. Vibrated energy (workflow/energy_budget.py over "
+        "the steady cycles): the base's share of the injected energy, injected - dissipated (the kinetic "
+        "energy change; 0 in a steady state) ± its SE, and the integration residual. Cost: LIGGGHTS loop time and atom-steps "
         "of the flow and vibrate stages; speed-up = reference loop time / case loop time "
         "(same simulated time), on the launcher above, in one run on one shared machine.",
         "",
@@ -386,13 +407,14 @@ def report(a, results, ref):
         f"{100 * rh:+.1f} ± {100 * rhs:.1f} %.",
         "",
         "| case | knob | setting | dt (t0) | steady NV/vib | u_surface % | u_mean % | bvf % | sigma_zz rms % | "
-        "vibration effect % (ref " + f"{100 * rh:+.1f})" + " | atom-steps | loop s | speed-up |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "vibration effect % (ref " + f"{100 * rh:+.1f})" + " | vibrated energy: base share % / "
+        "injected - dissipated % / residual | atom-steps | loop s | speed-up |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     csv = ["case,knob,dt,speedup,us_err,us_se,um_err,um_se,bvf_err,bvf_se,szz_rms,szz_z,vib_effect,vib_effect_se"]
     for r in results:
         if "failed" in r:
-            lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | | {r['failed']} | | | | | | | | |")
+            lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | | {r['failed']} | | | | | | | | | |")
             continue
         base = baseline(r, results, ref)
         errs = {}
@@ -406,7 +428,7 @@ def report(a, results, ref):
         lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | {r['dt']:.3g} | {steady} | "
                      + " | ".join(fmt_err(*errs[k]) for k in SCALARS)
                      + f" | {100 * szz:.1f} ({szz_z:.1f}) | {100 * h:+.1f} ± {100 * hs:.1f} | "
-                     f"{r['atom_steps']:.3g} | {r['loop']:.0f} | {speed:.2f} |")
+                     f"{fmt_energy(r['energy'])} | {r['atom_steps']:.3g} | {r['loop']:.0f} | {speed:.2f} |")
         csv.append(",".join(str(v) for v in (r["name"], r["knob"], r["dt"], speed, *errs["u_surface"],
                                                *errs["u_mean"], *errs["bvf"], szz, szz_z, h, hs)))
     write_atomic(os.path.join(figdir, "cases.csv"), "\n".join(csv) + "\n")

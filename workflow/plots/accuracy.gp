@@ -2,6 +2,8 @@
 # gnuplot -e "dir='docs/measured/accuracy'; names='reference soften3 ...'; navg=N" accuracy.gp
 # (navg: rows of averaging.csv)
 set datafile separator ','
+set fit quiet
+set fit logfile '/dev/null'
 set terminal pngcairo size 1200,520 font ',11'
 knobs = 'soften dt domain preset'
 
