@@ -7,7 +7,10 @@
 #   make run THETA=24 FREQ=0.1 GAMMA=0.5 MODE=particles SCENE=paper CYCLES=20 NP=2
 #   make sweep THETAS="19 24" FREQS="0.1 0.2 1 10"
 #   make run ... CYCLES=auto      vibrate until steady, then sample (SAMPLE_CYCLES)
+#   make run ... ACCURACY=fast    contact stiffness / time step preset (workflow/presets)
 #   make bench-liggghts / bench-post   throughput benchmarks (not part of make test)
+#   make bench-accuracy           speed against error (long; docs/measured/accuracy.md)
+#   make bench-options            what the decks' options cost (docs/measured/option-costs.md)
 #
 # The launcher is a variable: MPIRUN="srun" on a cluster.
 .DEFAULT_GOAL := help

@@ -118,6 +118,10 @@ class Runner:
                         restart_every=max(1, round(50 / dt)), atom_format="text", atom_ext="txt")
         vib = os.path.join(self.root, name, "vibrate")
         self.stage("vibrate", vib, flow, vib_vars)
+        # the energy budget over a few more cycles from the steady vibrated state (its
+        # every-step integrals slow LIGGGHTS down, so not during the timed stages)
+        self.stage("vibrate", os.path.join(self.root, name, "energy"), vib,
+                   dict(vib_vars, cycles=a.energy_cycles, energy_cycles=1, contact_dumps=0))
         return flow, vib
 
 
@@ -348,6 +352,7 @@ def main():
     p.add_argument("--freq", type=float, default=0.2)
     p.add_argument("--gamma", type=float, default=0.5)
     p.add_argument("--cycles", type=int, default=30)
+    p.add_argument("--energy-cycles", type=int, default=6, help="cycles of the energy budget run")
     p.add_argument("--out", default=os.path.join(ROOT, "docs", "measured", "accuracy.md"))
     a = p.parse_args()
     knobs = set(a.knobs.split(","))
@@ -366,7 +371,7 @@ def main():
         nv, vb = series_stats(a, flow), series_stats(a, vib)
         loop_f, as_f, meta_f = cost(flow)
         loop_v, as_v, _ = cost(vib)
-        vib_energy = energy(vib, vb["from_time"] if vb["steady"] else None)
+        vib_energy = energy(os.path.join(os.path.dirname(vib), "energy"), None)
         results.append(dict(name=name, knob=knob, label=label, nv=nv, vib=vb, flow=flow, vibdir=vib, energy=vib_energy,
                             prof=profile(a, flow), loop=loop_f + loop_v, atom_steps=as_f + as_v,
                             dt=meta_f.get("dt"), kn=meta_f["params"].get("kn", "2e5")))
@@ -396,7 +401,7 @@ def report(a, results, ref):
         "of the profile over the bed (phi > 0.3) and, in brackets, its rms in standard errors (about 1 = noise). "
         "Domain rows (fast contacts) are compared with the 20 x 10 run instead. "
         "Vibration effect: surface velocity vibrated / NV - 1. Vibrated energy (workflow/energy_budget.py over "
-        "the steady cycles): the base's share of the injected energy, injected - dissipated (the kinetic "
+        f"{a.energy_cycles} more cycles from the vibrated state, not timed): the base's share of the injected energy, injected - dissipated (the kinetic "
         "energy change; 0 in a steady state) ± its SE, and the integration residual. Cost: LIGGGHTS loop time and atom-steps "
         "of the flow and vibrate stages; speed-up = reference loop time / case loop time "
         "(same simulated time), on the launcher above, in one run on one shared machine.",

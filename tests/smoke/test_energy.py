@@ -30,7 +30,10 @@ class EnergyBudget(unittest.TestCase):
     def budget(self, stage, name, *vars_):
         d = os.path.join(self.tmp, name)
         upstream = FLOW19 if "theta=19" in vars_ else FLOW24
-        args = [stage, "--dir", d, "--upstream", upstream, "--var", "contact_dumps=0"]
+        if "mode=mesh" in vars_:
+            upstream = os.path.join(S.scene_dir("mesh"), "theta24", "flow")
+        on = "energy_time=1" if stage == "flow" else "energy_cycles=1"
+        args = [stage, "--dir", d, "--upstream", upstream, "--var", "contact_dumps=0", "--var", on]
         for v in vars_:
             args += ["--var", v]
         res = S.stage(*args)
@@ -52,6 +55,12 @@ class EnergyBudget(unittest.TestCase):
         self.assertEqual(s["windows"], 5)  # one per period, the first has no start value
         self.assertLess(abs(s["relative_residual"]), 1e-4)  # measured 4e-6
         self.assertGreater(s["totals"]["base"], 0.0)  # measured 19 m g d over 5 periods
+
+    def test_the_moving_plane_of_mode_mesh_is_counted(self):
+        s = self.budget("vibrate", "mesh", "mode=mesh", "theta=24", "freq=0.5", "Gamma=0.5", "cycles=4")
+        self.assertEqual(s["windows"], 3)
+        self.assertLess(abs(s["relative_residual"]), 1e-4)  # measured 3e-6
+        self.assertGreater(s["totals"]["base"], 0.0)  # measured 64 m g d over 3 periods
 
     def test_hard_landings_and_a_large_time_step_still_close(self):
         # Gamma = 1.2 g > g cos(19 deg): the bed lands hard once a cycle (measured 7e-5)

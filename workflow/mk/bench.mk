@@ -17,3 +17,9 @@ BENCH_KNOBS ?= soften,dt,domain,preset
 bench-accuracy: deps $(CHUTEPOST)
 	$(PYTHON) workflow/bench_accuracy.py --runs $(RUNS)/bench-accuracy --scene smoke \
 	  --mpirun "$(MPIRUN)" --chutepost $(CHUTEPOST) --knobs $(BENCH_KNOBS)
+
+.PHONY: bench-options
+# What the decks' options cost, from a flowing state of the scene's 24 degree flow stage.
+OPTIONS_STATE ?= $(call flow_dir,24)/final.restart
+bench-options: deps
+	$(PYTHON) workflow/bench_options.py --state $(OPTIONS_STATE) --scene $(SCENE) --np $(NP)
