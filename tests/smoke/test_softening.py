@@ -36,6 +36,27 @@ class Softening(unittest.TestCase):
         ratio = stage.contact_time(p) / stage.contact_time({"kn": "2e5", "gamman": "50"})
         self.assertAlmostEqual(ratio, math.sqrt(30), places=9)
 
+    def test_accuracy_presets(self):
+        args = stage.parse_args(["flow", "--dir", "x", "--scene", "smoke", "--accuracy", "fast"])
+        p = stage.collect_params(args)
+        self.assertAlmostEqual(float(p["kn"]), 2e5 / 30)
+        self.assertAlmostEqual(float(p["dt_max"]), 2.4e-4 * math.sqrt(30))
+        stage.validate("flow", p)  # dt below t_c/20 after the scaling
+        # --var still wins over the preset
+        args = stage.parse_args(["flow", "--dir", "x", "--scene", "smoke", "--accuracy", "balanced",
+                                 "--var", "soften=3"])
+        self.assertAlmostEqual(float(stage.collect_params(args)["kn"]), 2e5 / 3)
+        # an unknown preset is refused with the known ones
+        res = S.stage("flow", "--dir", "/tmp/vc-no-such", "--accuracy", "fastest")
+        self.assertEqual(res.returncode, 2)
+        self.assertIn("unknown accuracy preset 'fastest'", res.stderr)
+        self.assertIn("balanced, fast, reference", res.stderr)
+        # the pipeline keeps each preset's runs apart and passes the preset on
+        out = subprocess.run(["make", "-n", "-C", S.REPO, "--no-print-directory", "run", "SCENE=smoke",
+                              "ACCURACY=fast", "RUNS=/tmp/vc-presets"], capture_output=True, text=True).stdout
+        self.assertIn("/tmp/vc-presets/smoke-particles-fast/base", out)
+        self.assertIn("--accuracy fast", out)
+
     def test_restitution_is_kept(self):
         e_ref, expected = restitution({})
         soft = {"soften": "30", "kn": "2e5", "gamman": "50", "gammat": "25", "dt_max": "1e-4"}
