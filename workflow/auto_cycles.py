@@ -56,9 +56,9 @@ def main():
             return 5
         cycles = min(a.max, cycles + max(a.chunk, a.sample - after))
     if a.stamp:
-        with open(a.stamp + ".tmp", "w") as fh:
-            fh.write(f"{cycles}\n")
-        os.replace(a.stamp + ".tmp", a.stamp)
+        sys.path.insert(0, os.path.join(ROOT, "workflow"))
+        from stage import write_atomic
+        write_atomic(a.stamp, f"{cycles}\n")
     return 0
 
 

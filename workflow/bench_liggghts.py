@@ -69,9 +69,9 @@ def main():
     for np_, rate, loop, wall in rows:
         lines.append(f"| {np_} | {rate / 1e6:.2f} | {rate / base:.2f} | {loop:.1f} | {wall:.1f} |")
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
-    with open(a.out + ".tmp", "w") as fh:
-        fh.write("\n".join(lines) + "\n")
-    os.replace(a.out + ".tmp", a.out)
+    sys.path.insert(0, os.path.join(ROOT, "workflow"))
+    from stage import write_atomic
+    write_atomic(a.out, "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 

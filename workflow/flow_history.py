@@ -8,10 +8,12 @@ steady state. Writes docs/measured/flow-history-<name>.md.
 import argparse
 import glob
 import os
-import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "workflow"))
+from stage import write_atomic  # noqa: E402
+from thermo import thermo_rows  # noqa: E402
 
 
 def thermo(stage_dir):
@@ -20,20 +22,8 @@ def thermo(stage_dir):
                   key=lambda p: int(p.rsplit(".", 1)[1])) + [os.path.join(stage_dir, "log.lammps")]
     rows = {}
     for log in logs:
-        if not os.path.exists(log):
-            continue
-        on = False
-        with open(log) as fh:
-            for line in fh:
-                if re.match(r"^\s*Step\s+time\s+ke_pp", line):
-                    on = True
-                    continue
-                if on:
-                    try:
-                        f = [float(x) for x in line.split()]
-                        rows[int(f[0])] = (f[1], f[2], f[3])
-                    except (ValueError, IndexError):
-                        on = False
+        if os.path.exists(log):
+            rows.update({int(f[0]): (f[1], f[2], f[3]) for f in thermo_rows(log) if len(f) >= 4})
     return [rows[k] for k in sorted(rows)]
 
 
@@ -59,9 +49,7 @@ def main():
             lines.append(f"| {t_next:g} | {sum(w[1] for w in window) / n:.4g} | {sum(w[0] for w in window) / n:.4g} |")
             window, t_next = [], t_next + a.every
     out = os.path.join(ROOT, "docs", "measured", f"flow-history-{a.name}.md")
-    with open(out + ".tmp", "w") as fh:
-        fh.write("\n".join(lines) + "\n")
-    os.replace(out + ".tmp", out)
+    write_atomic(out, "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 

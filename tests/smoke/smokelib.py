@@ -15,6 +15,8 @@ STAGE = [sys.executable, os.path.join(REPO, "workflow", "stage.py")]
 # Smoke states shared by the tests (built by make_states.py, the CTest fixture).
 RUNS = os.environ.get("VC_SMOKE_RUNS", os.path.join(REPO, "build", "smoke-runs"))
 TEXT_DUMPS = ["--var", "atom_format=text", "--var", "atom_ext=txt"]
+sys.path.insert(0, os.path.join(REPO, "workflow"))
+from thermo import thermo_rows  # noqa: E402,F401  (the tests read logs through smokelib)
 
 
 def make(*targets, runs=RUNS, mode="particles", extra=()):
@@ -107,22 +109,6 @@ def read_stl_z(path):
 
 def mean(values):
     return sum(values) / len(values)
-
-
-def thermo_rows(log_path):
-    """Thermo rows (step, time, ke_pp, vx_mean, ovmax, atoms) of a LIGGGHTS log."""
-    rows, on = [], False
-    with open(log_path) as fh:
-        for line in fh:
-            if re.match(r"^\s*Step\s+time\s+ke_pp", line):
-                on = True
-                continue
-            if on:
-                try:
-                    rows.append([float(x) for x in line.split()])
-                except ValueError:
-                    on = False
-    return rows
 
 
 def base_z_and_precision(stage_dir, step, meta):
