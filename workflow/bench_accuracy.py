@@ -59,7 +59,7 @@ def cases(scene, knobs):
     if "dt" in knobs:
         for n in (100, 20, 10, 6):
             v = {"dt_max": f"{t_c / n:.6g}"}
-            if n < 20:
+            if n <= 20:  # t_c/20 is the limit itself: rounding may put it a hair above
                 v["dt_override"] = 1
             out.append((f"dt{n}", "dt", f"dt = t_c/{n}", v, False))
     if "domain" in knobs:
@@ -227,6 +227,23 @@ def fmt_energy(e):
     return f"{100 * base:.1f} / {100 * g['relative']:+.1f} ± {100 * g['se']:.1f} / {e['relative_residual']:.1e}"
 
 
+def collision(scene, knob_vars):
+    """Normal restitution of a head-on collision (decks/in.collision) with the contact
+    parameters and time step a case runs with, and the continuous model's value: an
+    error free of sampling noise."""
+    params = stage_py.read_vars(stage_py.PRESETS, "accuracy preset", str(knob_vars.get("accuracy", "reference")))
+    params.update({k: str(v) for k, v in knob_vars.items() if k not in ("accuracy", "Lx", "Ly", "n_flow")})
+    stage_py.soften(params)
+    params.pop("soften", None)
+    cmd = ["liggghts", "-in", os.path.join(ROOT, "decks", "in.collision"), "-log", "none", "-echo", "none",
+           "-var", "deckdir", os.path.join(ROOT, "decks")]
+    for k, v in params.items():
+        cmd += ["-var", k, str(v)]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    got = {ln.split()[1]: float(ln.split()[2]) for ln in out.splitlines() if ln.startswith("VC-RESULT")}
+    return got["restitution"], got["expected"]
+
+
 def headline(vib, nv):
     """relative change of the surface velocity under vibration and its SE."""
     (v, sv), (n, sn) = vib["u_surface"], nv["u_surface"]
@@ -372,7 +389,9 @@ def main():
         loop_f, as_f, meta_f = cost(flow)
         loop_v, as_v, _ = cost(vib)
         vib_energy = energy(os.path.join(os.path.dirname(vib), "energy"), None)
+        e_n = collision(a.scene, kv)
         results.append(dict(name=name, knob=knob, label=label, nv=nv, vib=vb, flow=flow, vibdir=vib, energy=vib_energy,
+                            restitution=e_n,
                             prof=profile(a, flow), loop=loop_f + loop_v, atom_steps=as_f + as_v,
                             dt=meta_f.get("dt"), kn=meta_f["params"].get("kn", "2e5")))
     ref = results[0]
@@ -403,8 +422,10 @@ def report(a, results, ref):
         "Vibration effect: surface velocity vibrated / NV - 1. Vibrated energy (workflow/energy_budget.py over "
         f"{a.energy_cycles} more cycles from the vibrated state, not timed): the base's share of the injected energy, injected - dissipated (the kinetic "
         "energy change; 0 in a steady state) ± its SE, and the integration residual. Cost: LIGGGHTS loop time and atom-steps "
-        "of the flow and vibrate stages; speed-up = reference loop time / case loop time "
-        "(same simulated time), on the launcher above, in one run on one shared machine.",
+        "of the flow and vibrate stages (same simulated time). Speed-up from atom-steps is the "
+        "machine-independent one (the figures use it; it leaves out that larger steps rebuild "
+        "neighbour lists more often); from loop time it is what this shared machine gave, on the "
+        "launcher above, with other jobs running: compare it only between rows run back to back.",
         "",
         f"Reference: u_surface {ref['nv']['u_surface'][0]:.3f} ± {ref['nv']['u_surface'][1]:.3f}, "
         f"u_mean {ref['nv']['u_mean'][0]:.3f} ± {ref['nv']['u_mean'][1]:.3f}, "
@@ -413,13 +434,13 @@ def report(a, results, ref):
         "",
         "| case | knob | setting | dt (t0) | steady NV/vib | u_surface % | u_mean % | bvf % | sigma_zz rms % | "
         "vibration effect % (ref " + f"{100 * rh:+.1f})" + " | vibrated energy: base share % / "
-        "injected - dissipated % / residual | atom-steps | loop s | speed-up |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "injected - dissipated % / residual | atom-steps | speed-up (atom-steps) | loop s | speed-up (loop time) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     csv = ["case,knob,dt,speedup,us_err,us_se,um_err,um_se,bvf_err,bvf_se,szz_rms,szz_z,vib_effect,vib_effect_se"]
     for r in results:
         if "failed" in r:
-            lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | | {r['failed']} | | | | | | | | | |")
+            lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | | {r['failed']} | | | | | | | | | | |")
             continue
         base = baseline(r, results, ref)
         errs = {}
@@ -429,16 +450,23 @@ def report(a, results, ref):
         szz, szz_z = szz_difference(r["prof"], base["prof"])
         h, hs = headline(r["vib"], r["nv"])
         speed = ref["loop"] / r["loop"]
+        speed_as = ref["atom_steps"] / r["atom_steps"]
         steady = ("yes" if r["nv"]["steady"] else "no") + "/" + ("yes" if r["vib"]["steady"] else "no")
         lines.append(f"| {r['name']} | {r['knob']} | {r['label']} | {r['dt']:.3g} | {steady} | "
                      + " | ".join(fmt_err(*errs[k]) for k in SCALARS)
                      + f" | {100 * szz:.1f} ({szz_z:.1f}) | {100 * h:+.1f} ± {100 * hs:.1f} | "
-                     f"{fmt_energy(r['energy'])} | {r['atom_steps']:.3g} | {r['loop']:.0f} | {speed:.2f} |")
-        csv.append(",".join(str(v) for v in (r["name"], r["knob"], r["dt"], speed, *errs["u_surface"],
+                     f"{fmt_energy(r['energy'])} | {r['atom_steps']:.3g} | {ref['atom_steps'] / r['atom_steps']:.2f} | "
+                     f"{r['loop']:.0f} | {speed:.2f} |")
+        csv.append(",".join(str(v) for v in (r["name"], r["knob"], r["dt"], speed_as, *errs["u_surface"],
                                                *errs["u_mean"], *errs["bvf"], szz, szz_z, h, hs)))
     write_atomic(os.path.join(figdir, "cases.csv"), "\n".join(csv) + "\n")
 
     lines += domain_table(results)
+    e_ref = ref["restitution"][0]
+    lines += ["", "## Binary-collision restitution (decks/in.collision, each case's contacts and dt; no noise)", "",
+              "| case | e_n | continuous model | e_n - reference |", "|---|---|---|---|"]
+    lines += [f"| {r['name']} | {r['restitution'][0]:.5f} | {r['restitution'][1]:.5f} | "
+              f"{r['restitution'][0] - e_ref:+.5f} |" for r in results if "failed" not in r and r["knob"] != "domain"]
     ref_flow = ref["flow"]
     avg = averaging_length(a, ref_flow)
     lines += ["", "## Averaging length (reference NV run, its steady series cut to the first T)", "",

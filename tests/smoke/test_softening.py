@@ -39,8 +39,8 @@ class Softening(unittest.TestCase):
     def test_accuracy_presets(self):
         args = stage.parse_args(["flow", "--dir", "x", "--scene", "smoke", "--accuracy", "fast"])
         p = stage.collect_params(args)
-        self.assertAlmostEqual(float(p["kn"]), 2e5 / 30)
-        self.assertAlmostEqual(float(p["dt_max"]), 2.4e-4 * math.sqrt(30))
+        self.assertAlmostEqual(float(p["kn"]), 2e5 / 10)
+        self.assertAlmostEqual(float(p["dt_max"]), 2.4e-4 * math.sqrt(10))
         stage.validate("flow", p)  # dt below t_c/20 after the scaling
         # --var still wins over the preset
         args = stage.parse_args(["flow", "--dir", "x", "--scene", "smoke", "--accuracy", "balanced",

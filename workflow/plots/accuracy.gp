@@ -12,12 +12,12 @@ set output dir.'/error_speed.png'
 set multiplot layout 1,2
 set grid
 set logscale x
-set xlabel 'speed-up over the reference (same simulated time)'
+set xlabel 'speed-up over the reference in atom-steps (same simulated time)'
 set key top left
 set ylabel 'NV surface velocity - reference (%)'
 set title 'NV u_x at the surface (error bars: combined SE)'
 plot 0 with lines lc 'black' dt 2 notitle, \
-     for [k in knobs] dir.'/cases.csv' skip 1 using (strcol(2) eq k ? $4 : NaN):(100*$5):(100*$6) with yerrorbars pt 7 title k, \
+     for [k in 'reference '.knobs] dir.'/cases.csv' skip 1 using (strcol(2) eq k ? $4 : NaN):(100*$5):(100*$6) with yerrorbars pt 7 title k, \
      dir.'/cases.csv' skip 1 using 4:(100*$5):1 with labels offset 0,1 font ',8' notitle
 set ylabel 'surface velocity vibrated / NV - 1 (%)'
 set title 'vibration effect on the surface velocity'
@@ -31,15 +31,16 @@ set output dir.'/averaging.png'
 set terminal pngcairo size 800,560 font ',11'
 set logscale xy
 set xlabel 'sampled time T (t_0)'
-set ylabel 'relative standard error of u_x at the surface'
+set ylabel 'relative error of the mean u_x at the surface'
 set title 'averaging length (reference NV run)'
 set key top right
 a = 0.01
 f(x) = a / sqrt(x)
 if (navg >= 2) { fit f(x) dir.'/averaging.csv' skip 1 using 1:2 via a }
 if (navg >= 1) {
-  plot dir.'/averaging.csv' skip 1 using 1:2 with linespoints pt 7 title 'blocked SE', \
-       f(x) with lines dt 2 title 'a T^{-1/2} (fit)'
+  plot dir.'/averaging.csv' skip 1 using 1:2 with linespoints pt 7 title 'blocked SE of the first-T mean', \
+       dir.'/averaging.csv' skip 1 using 1:($3 != 0 ? abs($3) : NaN) with points pt 5 ps 1.5 title '|first-T mean - full mean| / full mean', \
+       f(x) with lines dt 2 title 'a T^{-1/2} (fit to the SE)'
 }
 unset logscale xy
 
