@@ -5,7 +5,7 @@ set datafile separator ','
 set fit quiet
 set fit logfile '/dev/null'
 set terminal pngcairo size 1200,520 font ',11'
-knobs = 'soften dt domain preset'
+knobs = 'reference soften dt domain preset'
 
 # 1. error of the NV surface velocity and of the vibration effect against the speed-up
 set output dir.'/error_speed.png'
@@ -17,11 +17,11 @@ set key top left
 set ylabel 'NV surface velocity - reference (%)'
 set title 'NV u_x at the surface (error bars: combined SE)'
 plot 0 with lines lc 'black' dt 2 notitle, \
-     for [k in 'reference '.knobs] dir.'/cases.csv' skip 1 using (strcol(2) eq k ? $4 : NaN):(100*$5):(100*$6) with yerrorbars pt 7 title k, \
+     for [i=1:words(knobs)] dir.'/cases.csv' skip 1 using (strcol(2) eq word(knobs, i) ? $4 : NaN):(100*$5):(100*$6) with yerrorbars pt 7 lc i title word(knobs, i), \
      dir.'/cases.csv' skip 1 using 4:(100*$5):1 with labels offset 0,1 font ',8' notitle
 set ylabel 'surface velocity vibrated / NV - 1 (%)'
 set title 'vibration effect on the surface velocity'
-plot for [k in 'reference '.knobs] dir.'/cases.csv' skip 1 using (strcol(2) eq k ? $4 : NaN):(100*$13):(100*$14) with yerrorbars pt 7 title k, \
+plot for [i=1:words(knobs)] dir.'/cases.csv' skip 1 using (strcol(2) eq word(knobs, i) ? $4 : NaN):(100*$13):(100*$14) with yerrorbars pt 7 lc i title word(knobs, i), \
      dir.'/cases.csv' skip 1 using 4:(100*$13):1 with labels offset 0,1 font ',8' notitle
 unset multiplot
 unset logscale x
