@@ -252,14 +252,14 @@ def headline(vib, nv):
 
 
 # ----------------------------------------------------------- from the reference dumps
-def averaging_length(a, ref_flow):
-    """SE obtained against the sampled time: the steady series cut to its first n units."""
-    with open(os.path.join(ref_flow, "steady.json")) as fh:
+def averaging_length(run, unit, first=8):
+    """SE obtained against the sampled time: the steady series (units of `unit` t0: NV
+    blocks, or cycles) cut to its first n units, n = first, 2 first, ..., all."""
+    with open(os.path.join(run, "steady.json")) as fh:
         v = json.load(fh)
-    rows = read_csv(os.path.join(ref_flow, "steady.csv"))[v["from_index"] if v["steady"] else 0:]
+    rows = read_csv(os.path.join(run, "steady.csv"))[v["from_index"] if v["steady"] else 0:]
     full = sum(r["u_surface"] for r in rows) / len(rows)
-    unit = a.frames_per_block * a.dump_interval
-    out, n = [], 8
+    out, n = [], first
     while n <= len(rows):
         xs = [r["u_surface"] for r in rows[:n]]
         mean = sum(xs) / n
@@ -468,10 +468,14 @@ def report(a, results, ref):
     lines += [f"| {r['name']} | {r['restitution'][0]:.5f} | {r['restitution'][1]:.5f} | "
               f"{r['restitution'][0] - e_ref:+.5f} |" for r in results if "failed" not in r and r["knob"] != "domain"]
     ref_flow = ref["flow"]
-    avg = averaging_length(a, ref_flow)
+    avg = averaging_length(ref_flow, a.frames_per_block * a.dump_interval)
     lines += ["", "## Averaging length (reference NV run, its steady series cut to the first T)", "",
               "| sampled T (t0) | SE of u_surface % | first-T mean - full mean % |", "|---|---|---|"]
     lines += [f"| {t:g} | {100 * se:.2f} | {100 * dv:+.2f} |" for t, se, dv in avg]
+    cyc = averaging_length(ref["vibdir"], 1.0, first=4)
+    lines += ["", f"## Averaging length, vibrated (reference, f = {a.freq:g}: its steady cycles cut to the first n)", "",
+              "| cycles | SE of the cycle-mean u_surface % | first-n mean - all-cycles mean % |", "|---|---|---|"]
+    lines += [f"| {n:g} | {100 * se:.2f} | {100 * dv:+.2f} |" for n, se, dv in cyc]
     write_atomic(os.path.join(figdir, "averaging.csv"),
                  "T,se_rel,dev_rel\n" + "".join(f"{t},{se},{dv}\n" for t, se, dv in avg))
 
