@@ -351,8 +351,8 @@ def plot(figdir, results, navg):
     gp = os.path.join(ROOT, "workflow", "plots", "accuracy.gp")
     names = " ".join(r["name"] for r in results if "failed" not in r)
     res = subprocess.run(["gnuplot", "-e", f"dir='{figdir}'; names='{names}'; navg={navg}", gp], capture_output=True, text=True)
-    if res.returncode != 0:
-        print(f"bench-accuracy: gnuplot failed (figures not written):\n{res.stderr}", file=sys.stderr)
+    if res.returncode != 0:  # a report must not point at empty figures
+        sys.exit(f"bench-accuracy: gnuplot failed on {gp}; report not written:\n{res.stderr}")
 
 
 def main():

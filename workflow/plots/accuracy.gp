@@ -52,8 +52,8 @@ set key bottom right font ',9'
 set ylabel 'z / d (above the base top)'
 set xlabel 'u_x / (g d)^{1/2}'
 set title 'NV velocity profiles'
-plot for [i=1:words(names)] dir.'/profiles.csv' index (i-1) using ($6 > 0.05 ? $2 : NaN):1 with lines lw 1.5 dt (int((i-1)/8)+1) title word(names, i)
+plot for [i=1:words(names)] dir.'/profiles.csv' index (i-1) using ($6 > 0.05 ? $2 : NaN):1 with lines lw 1.5 dt 1+int((i-1)/8) title word(names, i)
 set xlabel 'sigma_{zz} / (m g / d^2)'
 set title 'NV normal stress profiles'
-plot for [i=1:words(names)] dir.'/profiles.csv' index (i-1) using ($6 > 0.05 ? $4 : NaN):1 with lines lw 1.5 dt (int((i-1)/8)+1) title word(names, i)
+plot for [i=1:words(names)] dir.'/profiles.csv' index (i-1) using ($6 > 0.05 ? $4 : NaN):1 with lines lw 1.5 dt 1+int((i-1)/8) title word(names, i)
 unset multiplot
