@@ -46,8 +46,7 @@ void finish_positions(AtomFrame &f, const AtomColumnMap &m) {
 void resize(AtomFrame &f, std::size_t n) {
   f.id.resize(n);
   f.type.resize(n);
-  for (auto *v : {&f.x, &f.y, &f.z, &f.vx, &f.vy, &f.vz, &f.fx, &f.fy, &f.fz, &f.wx, &f.wy, &f.wz,
-                  &f.radius, &f.mass}) {
+  for (auto *v : {&f.x, &f.y, &f.z, &f.vx, &f.vy, &f.vz, &f.fx, &f.fy, &f.fz, &f.radius, &f.mass}) {
     v->resize(n);
   }
 }
@@ -65,9 +64,6 @@ void store_row(AtomFrame &f, std::size_t i, const AtomColumnMap &m, const AtomRe
   f.fx[i] = m.fx >= 0 ? row(m.fx) : 0.0;
   f.fy[i] = m.fy >= 0 ? row(m.fy) : 0.0;
   f.fz[i] = m.fz >= 0 ? row(m.fz) : 0.0;
-  f.wx[i] = m.wx >= 0 ? row(m.wx) : 0.0;
-  f.wy[i] = m.wy >= 0 ? row(m.wy) : 0.0;
-  f.wz[i] = m.wz >= 0 ? row(m.wz) : 0.0;
   const double r = m.radius >= 0     ? row(m.radius)
                    : m.diameter >= 0 ? 0.5 * row(m.diameter)
                                      : *opt.radius;
@@ -123,7 +119,6 @@ public:
     }
     f.has_velocity = map_.vx >= 0 && map_.vy >= 0 && map_.vz >= 0;
     f.has_force = map_.fx >= 0 && map_.fy >= 0 && map_.fz >= 0;
-    f.has_omega = map_.wx >= 0 && map_.wy >= 0 && map_.wz >= 0;
     const std::size_t n = f.header.count;
     resize(f, n);
     std::string_view fields[kMaxColumns];
@@ -265,7 +260,6 @@ private:
     resize(f, n);
     f.has_velocity = map_.vx >= 0 && map_.vy >= 0 && map_.vz >= 0;
     f.has_force = map_.fx >= 0 && map_.fy >= 0 && map_.fz >= 0;
-    f.has_omega = map_.wx >= 0 && map_.wy >= 0 && map_.wz >= 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double *row = values_.data() + i * nc;
       for (std::size_t k = 0; k < nc; ++k) {
@@ -339,9 +333,6 @@ AtomColumnMap map_atom_columns(const std::vector<std::string> &columns, const At
   m.fx = find({"fx"});
   m.fy = find({"fy"});
   m.fz = find({"fz"});
-  m.wx = find({"omegax"});
-  m.wy = find({"omegay"});
-  m.wz = find({"omegaz"});
   m.radius = find({"radius"});
   m.diameter = find({"diameter"});
   m.mass = find({"mass"});

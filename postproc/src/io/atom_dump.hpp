@@ -23,7 +23,7 @@ struct AtomReadOptions {
 // Where each quantity sits in a row (-1: absent).
 struct AtomColumnMap {
   int id = -1, type = -1, x = -1, y = -1, z = -1, vx = -1, vy = -1, vz = -1, fx = -1, fy = -1,
-      fz = -1, wx = -1, wy = -1, wz = -1, radius = -1, diameter = -1, mass = -1;
+      fz = -1, radius = -1, diameter = -1, mass = -1;
   bool scaled = false, unwrapped = false;
   std::size_t ncols = 0;
 };

@@ -31,8 +31,8 @@ struct AtomFrame {
   FrameHeader header;
   std::vector<std::int64_t> id;
   std::vector<int> type;
-  std::vector<double> x, y, z, vx, vy, vz, fx, fy, fz, wx, wy, wz, radius, mass;
-  bool has_velocity = false, has_force = false, has_omega = false; // wx..: angular velocity
+  std::vector<double> x, y, z, vx, vy, vz, fx, fy, fz, radius, mass;
+  bool has_velocity = false, has_force = false;
   std::size_t size() const { return id.size(); }
 };
 
