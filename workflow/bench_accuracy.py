@@ -45,13 +45,9 @@ SCALARS = ("u_surface", "u_mean", "bvf")
 
 
 # ----------------------------------------------------------------------------- cases
-def t_c_reference():
-    return stage_py.contact_time({})
-
-
 def cases(scene, knobs):
     """(name, knob, label, vars, own_scene) for every run; vars go to flow and vibrate."""
-    t_c = t_c_reference()
+    t_c = stage_py.contact_time({})  # the study's contacts
     out = [("reference", "reference", "study: kn 2e5, dt 1e-4", {}, False)]
     if "soften" in knobs:
         for s in (3, 10, 30):
@@ -125,13 +121,15 @@ class Runner:
         return flow, vib
 
 
+def knob_params(scene, knob_vars):
+    """The parameters a case's stages run with (stage.py's own rules)."""
+    overrides = {k: v for k, v in knob_vars.items() if k != "accuracy"}
+    return stage_py.resolve_params(scene, str(knob_vars.get("accuracy", "reference")), overrides)
+
+
 def effective_dt(scene, knob_vars):
     """dt of the flow stage after the preset and softening rules of stage.py."""
-    params = stage_py.read_vars(stage_py.SCENES, "scene", scene)
-    params.update(stage_py.read_vars(stage_py.PRESETS, "accuracy preset", str(knob_vars.get("accuracy", "reference"))))
-    params.update({k: str(v) for k, v in knob_vars.items() if k != "accuracy"})
-    stage_py.soften(params)
-    return stage_py.number(params, "dt_max")
+    return stage_py.number(knob_params(scene, knob_vars), "dt_max")
 
 
 # ------------------------------------------------------------------------ analysis
@@ -164,11 +162,11 @@ def blocked_se(xs):
     return best
 
 
-def series_stats(a, run, extra=(), tag="steady"):
+def series_stats(a, run):
     """Mean and SE of each bulk series over its steady part (all of it if not steady)."""
-    out = os.path.join(run, f"{tag}.csv")
+    out = os.path.join(run, "steady.csv")
     if not os.path.exists(out):
-        chutepost(a, "steady", *extra, "--run", run, "--no-contacts", "--frames-per-block",
+        chutepost(a, "steady", "--run", run, "--no-contacts", "--frames-per-block",
                   str(a.frames_per_block), "-o", out)
     with open(out[:-4] + ".json") as fh:
         verdict = json.load(fh)
@@ -231,10 +229,8 @@ def collision(scene, knob_vars):
     """Normal restitution of a head-on collision (decks/in.collision) with the contact
     parameters and time step a case runs with, and the continuous model's value: an
     error free of sampling noise."""
-    params = stage_py.read_vars(stage_py.PRESETS, "accuracy preset", str(knob_vars.get("accuracy", "reference")))
-    params.update({k: str(v) for k, v in knob_vars.items() if k not in ("accuracy", "Lx", "Ly", "n_flow")})
-    stage_py.soften(params)
-    params.pop("soften", None)
+    params = knob_params(scene, knob_vars)
+    params.pop("soften", None)  # already applied to kn, gamma and dt_max
     cmd = ["liggghts", "-in", os.path.join(ROOT, "decks", "in.collision"), "-log", "none", "-echo", "none",
            "-var", "deckdir", os.path.join(ROOT, "decks")]
     for k, v in params.items():
@@ -341,10 +337,6 @@ def fmt_err(d, s):
     """relative difference and its noise (both in %), flagged when within 2 SE."""
     tag = " (noise)" if abs(d) < 2 * s else ""
     return f"{100 * d:+.1f} ± {100 * s:.1f}{tag}"
-
-
-def write_atomic(path, text):
-    stage_py.write_atomic(path, text)
 
 
 def plot(figdir, results, navg):
@@ -459,7 +451,7 @@ def report(a, results, ref):
                      f"{r['loop']:.0f} | {speed:.2f} |")
         csv.append(",".join(str(v) for v in (r["name"], r["knob"], r["dt"], speed_as, *errs["u_surface"],
                                                *errs["u_mean"], *errs["bvf"], szz, szz_z, h, hs)))
-    write_atomic(os.path.join(figdir, "cases.csv"), "\n".join(csv) + "\n")
+    stage_py.write_atomic(os.path.join(figdir, "cases.csv"), "\n".join(csv) + "\n")
 
     lines += domain_table(results)
     e_ref = ref["restitution"][0]
@@ -476,14 +468,14 @@ def report(a, results, ref):
     lines += ["", f"## Averaging length, vibrated (reference, f = {a.freq:g}: its steady cycles cut to the first n)", "",
               "| cycles | SE of the cycle-mean u_surface % | first-n mean - all-cycles mean % |", "|---|---|---|"]
     lines += [f"| {n:g} | {100 * se:.2f} | {100 * dv:+.2f} |" for n, se, dv in cyc]
-    write_atomic(os.path.join(figdir, "averaging.csv"),
+    stage_py.write_atomic(os.path.join(figdir, "averaging.csv"),
                  "T,se_rel,dev_rel\n" + "".join(f"{t},{se},{dv}\n" for t, se, dv in avg))
 
     cad = cadence(a, ref_flow, ref["prof"])
     lines += ["", "## Dump cadence (reference NV run: profiles from every k-th frame against every frame)", "",
               "| dump interval (t0) | frames | surface u_x change % | its SE % | sigma_zz rms % |", "|---|---|---|---|---|"]
     lines += [f"| {t:g} | {n} | {100 * du:+.2f} | {100 * se:.2f} | {100 * rz:.2f} |" for t, n, du, se, rz in cad]
-    write_atomic(os.path.join(figdir, "cadence.csv"),
+    stage_py.write_atomic(os.path.join(figdir, "cadence.csv"),
                  "interval,frames,du_rel,se_rel,szz_rms\n" + "".join(",".join(map(str, c)) + "\n" for c in cad))
 
     prec = precision(a, ref_flow, ref["prof"])
@@ -492,13 +484,13 @@ def report(a, results, ref):
               "| field | largest relative change | largest change in SE |", "|---|---|---|"]
     lines += [f"| {f} | {rel:.2e} | {z:.3f} |" for f, (rel, z) in prec.items()]
 
-    write_atomic(os.path.join(figdir, "profiles.csv"), profiles_table(results))
+    stage_py.write_atomic(os.path.join(figdir, "profiles.csv"), profiles_table(results))
     plot(figdir, results, len(avg))
     lines += ["", "Figures (from the CSV files beside them, `workflow/plots/accuracy.gp`):", "",
               f"![error against speed-up]({os.path.basename(figdir)}/error_speed.png)",
               f"![standard error against averaging length]({os.path.basename(figdir)}/averaging.png)",
               f"![sigma_zz and u_x profiles]({os.path.basename(figdir)}/profiles.png)", ""]
-    write_atomic(a.out, "\n".join(lines) + "\n")
+    stage_py.write_atomic(a.out, "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 

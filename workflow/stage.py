@@ -356,16 +356,24 @@ def soften(params):
     params["dt_max"] = repr(number(params, "dt_max") * root)
 
 
+def resolve_params(scene, accuracy="reference", overrides=None):
+    """The deck parameters of a stage: the scene's sizes, then the accuracy preset's
+    contact and time-step knobs, then the overrides, with the softening rule applied."""
+    params = read_vars(SCENES, "scene", scene)
+    params.update(read_vars(PRESETS, "accuracy preset", accuracy))
+    params.update({k: str(v) for k, v in (overrides or {}).items()})
+    soften(params)
+    return params
+
+
 def collect_params(args):
-    # scene sizes, then the accuracy preset's contact and time-step knobs, then --var
-    params = read_vars(SCENES, "scene", args.scene)
-    params.update(read_vars(PRESETS, "accuracy preset", args.accuracy))
+    overrides = {}
     for item in args.var:
         if "=" not in item:
             raise BadParameter(f"--var {item!r}: expected NAME=VALUE")
         name, value = item.split("=", 1)
-        params[name.strip()] = value.strip()
-    soften(params)
+        overrides[name.strip()] = value.strip()
+    params = resolve_params(args.scene, args.accuracy, overrides)
     if args.stage == "vibrate":
         params.setdefault("cycles", str(DEFAULTS["cycles"]))
     return params
