@@ -35,14 +35,16 @@ int run_network(const NetworkOptions &o) {
     throw UsageError("network needs the run's meta.json (--run or --meta)");
   }
   const RunMeta &m = *r.meta;
-  const auto &vib = m.vibration;
   const PhaseClock clock = run_clock(m);
   NetworkSettings s;
+  s.profile = run_profile_settings(m);
   s.profile.bins = DepthBins{o.zmin, o.dz};
-  s.profile.base_top = o.base_top ? *o.base_top : m.base_top;
-  s.profile.motion = vib && vib->amplitude > 0 ? BaseMotion::Analytic : BaseMotion::None;
-  s.profile.amplitude = vib ? vib->amplitude : 0.0;
-  s.profile.flow_types = !o.flow_types.empty() ? o.flow_types : std::vector<int>{m.flow_type};
+  if (o.base_top) {
+    s.profile.base_top = *o.base_top;
+  }
+  if (!o.flow_types.empty()) {
+    s.profile.flow_types = o.flow_types;
+  }
   s.profile.frames_per_block = o.frames_per_block;
   s.mu = o.mu ? *o.mu : 0.5;
   NetworkAccumulator acc(s, clock);

@@ -34,13 +34,8 @@ int run_steady(const SteadyOptions &o) {
     throw UsageError("steady needs the run's meta.json (--run or --meta)");
   }
   const RunMeta &m = *r.meta;
-  const auto &vib = m.vibration;
   const PhaseClock clock = run_clock(m);
-  ProfileSettings ps;
-  ps.base_top = m.base_top;
-  ps.motion = vib && vib->amplitude > 0 ? BaseMotion::Analytic : BaseMotion::None;
-  ps.amplitude = vib ? vib->amplitude : 0.0;
-  ps.flow_types = {m.flow_type};
+  const ProfileSettings ps = run_profile_settings(m);
   // per cycle (or block of frames): sums of the frame values and the time
   // n, sum t, u_surface, u_mean, bvf, ke, first t
   std::map<std::int64_t, std::array<double, 7>> blocks;

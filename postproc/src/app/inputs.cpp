@@ -35,6 +35,16 @@ PhaseClock run_clock(const RunMeta &m) {
              : PhaseClock::none(m.dt);
 }
 
+ProfileSettings run_profile_settings(const RunMeta &m) {
+  const auto &vib = m.vibration;
+  ProfileSettings s;
+  s.base_top = m.base_top;
+  s.motion = vib && vib->amplitude > 0 ? BaseMotion::Analytic : BaseMotion::None;
+  s.amplitude = vib ? vib->amplitude : 0.0;
+  s.flow_types = {m.flow_type};
+  return s;
+}
+
 ResolvedInputs resolve_inputs(const InputOptions &opt) {
   ResolvedInputs r;
   std::string meta_path = opt.meta_file;

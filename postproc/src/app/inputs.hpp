@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cg/phase.hpp"
+#include "cg/profile_sums.hpp"
 #include "io/atom_dump.hpp"
 #include "io/contact_dump.hpp"
 #include "io/run_meta.hpp"
@@ -35,6 +36,10 @@ struct ResolvedInputs {
 
 // The phase clock of a run of the pipeline, as its meta.json describes it.
 PhaseClock run_clock(const RunMeta &m);
+
+// Depth frame and flow types of a run as its meta.json describes them: base height,
+// base motion (analytic when vibrated), amplitude, flow particle type.
+ProfileSettings run_profile_settings(const RunMeta &m);
 
 // Throws UsageError when nothing or something inconsistent was given.
 ResolvedInputs resolve_inputs(const InputOptions &opt);
