@@ -72,31 +72,30 @@ class EnergyBudget(unittest.TestCase):
                         "dt_max=1e-3", "dt_override=1")
         self.assertLess(abs(s["relative_residual"]), 1e-3)
 
-    def test_a_budget_that_does_not_close_is_flagged(self):
-        d = os.path.join(self.tmp, "fake")
-        os.makedirs(d)
+    def fake_stage(self, name, energy_txt):
+        """A stage directory with dt = 1e-3 and the given energy.txt."""
+        d = os.path.join(self.tmp, name)
+        os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, "meta.json"), "w") as fh:
             json.dump({"dt": 1e-3}, fh)
+        with open(os.path.join(d, "energy.txt"), "w") as fh:
+            fh.write(energy_txt)
+        return d
+
+    def test_a_budget_that_does_not_close_is_flagged(self):
         # windows of 1000 steps = 1 t0: P_gravity 10, P_base 0, P_contact -10, so K must
         # stay put; the third window gains 0.5 from nowhere
-        with open(os.path.join(d, "energy.txt"), "w") as fh:
-            fh.write("# Fix print output\n1000 10 0 -10 5\n2000 10 0 -10 5\n3000 10 0 -10 5.5\n")
+        d = self.fake_stage("fake", "# Fix print output\n1000 10 0 -10 5\n2000 10 0 -10 5\n3000 10 0 -10 5.5\n")
         self.assertEqual(energy_budget.main([d, "--check"]), 1)
         with open(os.path.join(d, "energy.json")) as fh:
             s = json.load(fh)
         self.assertAlmostEqual(s["relative_residual"], 0.5 / 20)
         # the same with the kinetic energy constant closes
-        with open(os.path.join(d, "energy.txt"), "w") as fh:
-            fh.write("1000 10 0 -10 5\n2000 10 0 -10 5\n3000 10 0 -10 5\n")
+        d = self.fake_stage("fake", "1000 10 0 -10 5\n2000 10 0 -10 5\n3000 10 0 -10 5\n")
         self.assertEqual(energy_budget.main([d, "--check"]), 0)
 
     def test_a_malformed_line_names_the_file_and_line(self):
-        d = os.path.join(self.tmp, "bad")
-        os.makedirs(d)
-        with open(os.path.join(d, "meta.json"), "w") as fh:
-            json.dump({"dt": 1e-3}, fh)
-        with open(os.path.join(d, "energy.txt"), "w") as fh:
-            fh.write("1000 10 0 -10 5\n2000 ten 0 -10 5\n")
+        d = self.fake_stage("bad", "1000 10 0 -10 5\n2000 ten 0 -10 5\n")
         with self.assertRaises(SystemExit) as ctx:
             energy_budget.main([d])
         self.assertIn("energy.txt:2", str(ctx.exception))
