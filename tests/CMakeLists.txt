@@ -44,7 +44,7 @@ set_tests_properties(smoke.vibration smoke.resume smoke.plots smoke.auto_cycles 
                      smoke.replicas PROPERTIES RESOURCE_LOCK smoke_tree)
 
 # The workflow's pure-Python pieces on fabricated inputs.
-foreach(name findings flow_check progress master_fit master_defaults pack_window)
+foreach(name findings flow_check flow_history progress master_fit master_defaults pack_window)
   add_test(NAME workflow.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_${name}.py -v)
   set_tests_properties(workflow.${name} PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

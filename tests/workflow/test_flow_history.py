@@ -1,0 +1,58 @@
+"""workflow/flow_history.py on fabricated flow stages: the logs of all attempts are read
+in order (a later attempt wins at a step both hold), --until cuts the history at a time,
+and the extrapolation is taken at the NV window before that time, not before flow_time;
+a series without noise has no SE and is reported, not divided by zero."""
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                                "workflow"))
+import flow_history as FH  # noqa: E402
+
+HEADER = "Step time ke_pp vx_mean ovmax atoms\n"
+
+
+def write_log(path, steps, vx_of_step):
+    """A log with one thermo block: time = step / 10, KE = vx^2 / 2."""
+    with open(path, "w") as fh:
+        fh.write("LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0)\n" + HEADER)
+        for s in steps:
+            vx = vx_of_step(s)
+            fh.write(f"{s} {s / 10:g} {0.5 * vx * vx:g} {vx:g} 0.001 100\n")
+        fh.write("Loop time of 1 on 1 procs for 10 steps with 100 atoms\n")
+
+
+class Thermo(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+        # first attempt to step 500 (t = 50), the resumed one from step 400 (t = 40) to 1200
+        write_log(os.path.join(self.dir, "log.lammps.1"), range(0, 501, 10), lambda s: 1.0)
+        write_log(os.path.join(self.dir, "log.lammps"), range(400, 1201, 10), lambda s: 2.0)
+
+    def test_later_attempt_wins_and_until_cuts(self):
+        rows = FH.thermo(self.dir)
+        self.assertEqual(rows[-1][0], 120.0)
+        self.assertEqual([r[2] for r in rows if r[0] == 39.0], [1.0])
+        self.assertEqual([r[2] for r in rows if r[0] == 45.0], [2.0])
+        cut = FH.thermo(self.dir, until=100)
+        self.assertEqual(cut[-1][0], 100.0)
+        self.assertEqual(len(cut), 101)
+
+    def test_extrapolation_at_the_window_before_until(self):
+        with open(os.path.join(self.dir, "meta.json"), "w") as fh:
+            json.dump({"params": {"flow_time": "3000", "nv_sample_time": "200"}}, fh)
+        table = {float(t): (5.0 - 4.0 * 2.718281828 ** (-t / 300.0), 1.0) for t in range(10, 2501, 10)}
+        lines, fit = FH.steadiness(table, self.dir, 200.0, until=2500.0)
+        self.assertTrue(any("(t = 2300 t0)" in line for line in lines), lines)
+        # the constant KE has a zero SE: reported as an exact slope, not a crash
+        self.assertTrue(any(line.startswith("| KE") and "| exact |" in line for line in lines), lines)
+        self.assertAlmostEqual(fit[0], 300.0, delta=30.0)
+        lines, _ = FH.steadiness(table, self.dir, 200.0)
+        self.assertTrue(any("(t = 2800 t0)" in line for line in lines), lines)
+
+
+if __name__ == "__main__":
+    unittest.main()
