@@ -141,7 +141,8 @@ def steadiness(table, stage_dir, fit_from, until=None):
                 meta = json.load(f)
             p = meta.get("params", meta)
             try:
-                t_s = (until or float(p["flow_time"])) - float(p["nv_sample_time"])
+                end = until if until is not None else float(p["flow_time"])
+                t_s = end - float(p["nv_sample_time"])
                 gap = d * math.exp(-t_s / tau)
                 lines.append(f"Extrapolated to the start of the NV sample window (t = {t_s:g} t0): "
                              f"u_inf - u = {gap:.2g} (g d)^1/2, {gap / u_inf:.2%} of u_inf.")
