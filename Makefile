@@ -6,7 +6,7 @@
 #   make plots THETA=.. FREQ=..   figures of a case (after make run)
 #   make run THETA=24 FREQ=0.1 GAMMA=0.5 MODE=particles SCENE=paper CYCLES=20 NP=2
 #   make sweep THETAS="19 24" FREQS="0.1 0.2 1 10"
-#   make run ... CYCLES=auto      vibrate until steady, then sample (SAMPLE_CYCLES)
+#   make run ... CYCLES=auto      vibrate until steady, then sample SAMPLE_TIME t0
 #   make run ... ACCURACY=fast    contact stiffness / time step preset (workflow/presets)
 #   make campaign SCENE=paper     the sweep, all figures, the study's findings checked
 #   make findings                 findings.md of the sweep's finished cases (SPEC.md 8)

@@ -1,66 +1,95 @@
 #!/usr/bin/env python3
-"""Run a vibrate stage until it is steady, then sample (CYCLES=auto).
+"""Run a vibrate stage until it is steady, then sample it (CYCLES=auto). Durations are
+physical times in t0, converted to whole cycles of the case's frequency: the flow
+relaxes on its own time scale (218 t0 on the paper scene), whatever the period.
 
-Runs the stage (workflow/stage.py) in chunks of --chunk cycles; after each chunk asks
-`chutepost steady` whether the per-cycle bulk series have reached a steady state; stops
-once --sample cycles have been run after the steady start, or says so and exits 5 when
---max cycles pass without that. Every chunk is resumable like any stage. The steady
-start is in DIR/steady.json (from_time), which `chutepost profiles --from-steady`
-reads so that only the steady cycles are averaged.
+Runs the stage (workflow/stage.py) in chunks of --chunk-time t0; after each chunk asks
+`chutepost steady --block-time B --min-time W` whether the bulk series, averaged over
+blocks of B t0, have been free of a trend over a window of at least W t0; stops once
+--sample-time t0 have been run after the steady start, or says so and exits 5 when
+--max-time passes without that. Defaults: the scene's vib_chunk_time, vib_sample_time,
+vib_max_time, steady_block_time, steady_min_time (workflow/scenes/NAME.vars). Every
+chunk is resumable like any stage. The steady start is in DIR/steady.json (from_time),
+which `chutepost profiles --from-steady` reads so that only the steady part is averaged.
 
     auto_cycles.py --dir DIR --chutepost BIN [stage.py vibrate options ...]
 """
 import argparse
 import json
+import math
 import os
 import shlex
 import subprocess
 import sys
 
+from stage import BadParameter, collect_params, number, parse_args, write_atomic
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
+         "max_time": "vib_max_time", "block_time": "steady_block_time",
+         "min_time": "steady_min_time"}
+
+
+def scene_times(stage_args, given):
+    """The durations in t0: given on the command line, else the scene's; and f."""
+    params = collect_params(parse_args(["vibrate", "--dir", ".", *stage_args]))
+    out = {}
+    for key, scene_key in TIMES.items():
+        value = given[key] if given[key] is not None else params.get(scene_key)
+        if value is None:
+            raise BadParameter(f"no --{key.replace('_', '-')} and no {scene_key} in the scene")
+        out[key] = float(value)
+        if not out[key] > 0:
+            raise BadParameter(f"--{key.replace('_', '-')}={value} must be > 0 (t0)")
+    return out, number(params, "freq")
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--dir", required=True)
     p.add_argument("--chutepost", required=True)
-    p.add_argument("--chunk", type=int, default=10, help="cycles per chunk")
-    p.add_argument("--sample", type=int, default=20, help="cycles to sample once steady")
-    p.add_argument("--max", type=int, default=200, help="give up after this many cycles")
-    p.add_argument("--steady-args", default="", help="options of chutepost steady, e.g. '--rel-tol 1e-3'")
+    for key in TIMES:
+        p.add_argument(f"--{key.replace('_', '-')}", type=float, help=f"t0 (default: the scene's {TIMES[key]})")
+    p.add_argument("--steady-args", default="", help="further options of chutepost steady, e.g. '--rel-tol 1e-3'")
     p.add_argument("--stamp")
     a, stage_args = p.parse_known_args()
-    if min(a.chunk, a.sample, a.max) < 1:
-        sys.exit("auto_cycles: --chunk, --sample and --max must be >= 1")
-    cycles = a.chunk
+    try:
+        t, freq = scene_times(stage_args, vars(a))
+    except BadParameter as exc:
+        sys.exit(f"auto_cycles: {exc}")
+    to_cycles = lambda time: max(1, math.ceil(time * freq - 1e-9))  # noqa: E731
+    chunk, sample, most = to_cycles(t["chunk_time"]), to_cycles(t["sample_time"]), to_cycles(t["max_time"])
+    cycles = chunk
+    label = f"[auto {os.path.relpath(a.dir)}]"
     while True:
         cmd = [sys.executable, os.path.join(ROOT, "workflow", "stage.py"), "vibrate", "--dir", a.dir,
                *stage_args, "--var", f"cycles={cycles}"]
         rc = subprocess.run(cmd).returncode
         if rc != 0:
             return rc
-        res = subprocess.run([a.chutepost, "steady", "--run", a.dir, *shlex.split(a.steady_args)],
+        res = subprocess.run([a.chutepost, "steady", "--run", a.dir, "--block-time", repr(t["block_time"]),
+                              "--min-time", repr(t["min_time"]), *shlex.split(a.steady_args)],
                              capture_output=True, text=True)
         if res.returncode != 0:
             sys.stderr.write(res.stderr)
             return res.returncode
         with open(os.path.join(a.dir, "steady.json")) as fh:
             steady = json.load(fh)
-        after = steady["units_total"] - steady["from_index"] if steady["steady"] else 0
-        print(f"[auto {os.path.relpath(a.dir)}] {cycles} cycles: "
-              + (f"steady from cycle {steady['from_unit']}, {after} sampled" if steady["steady"] else "not steady yet"),
-              file=sys.stderr)
-        if steady["steady"] and after >= a.sample:
+        ran = cycles / freq
+        after = ran - steady["from_first_time"] if steady["steady"] else 0.0
+        print(f"{label} {ran:g} t0 ({cycles} cycles): "
+              + (f"steady from t = {steady['from_first_time']:g} t0, {after:g} t0 sampled"
+                 if steady["steady"] else "not steady yet"), file=sys.stderr)
+        if steady["steady"] and after >= t["sample_time"] - 1e-9:
             break
-        if cycles >= a.max:
-            print(f"[auto {os.path.relpath(a.dir)}] not steady with {a.sample} cycles to sample within "
-                  f"--max {a.max} cycles; stopping (the run so far is kept; raise MAX_CYCLES to go on)",
+        if cycles >= most:
+            print(f"{label} not steady with {t['sample_time']:g} t0 to sample within --max-time "
+                  f"{t['max_time']:g} t0; stopping (the run so far is kept; raise MAX_TIME to go on)",
                   file=sys.stderr)
             return 5
-        cycles = min(a.max, cycles + max(a.chunk, a.sample - after))
+        missing = to_cycles(t["sample_time"] - after) if steady["steady"] else chunk
+        cycles = min(most, cycles + max(chunk if not steady["steady"] else 1, missing))
     if a.stamp:
-        sys.path.insert(0, os.path.join(ROOT, "workflow"))
-        from stage import write_atomic
         write_atomic(a.stamp, f"{cycles}\n")
     return 0
 

@@ -24,6 +24,8 @@ import subprocess
 import sys
 import time
 
+from warm_start import WarmStartError, warm_start
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECKS = os.path.join(ROOT, "decks")
 SCENES = os.path.join(ROOT, "workflow", "scenes")
@@ -47,9 +49,9 @@ IDENTITY = {
     "bed": ["n_flow", "mode", "seed"],
     # flow_time is checked apart: a longer one continues a finished stage (--extend)
     "flow": ["theta", "nv_sample_time", "nv_dump_every", "atom_format",
-             "contact_dumps", "kn", "dt_max"],
+             "contact_dumps", "kn", "dt_max", "flow_init", "flow_init_us"],
     "vibrate": ["theta", "freq", "Gamma", "nphase", "mode", "atom_format",
-                "contact_dumps", "kn", "dt_max"],
+                "contact_dumps", "kn", "dt_max", "vib_sample_time", "frame_budget"],
 }
 
 # Columns of the dumps the decks write (lib/dumps.lig); chutepost reads these.
@@ -169,6 +171,36 @@ def validate(stage, params):
             raise BadParameter(f"amplitude A={amplitude:.4g} d (freq={params.get('freq')}, "
                                f"Gamma={params.get('Gamma')}) exceeds the room below the base "
                                f"({room:.3g} d); rebuild the base with zlo < {-(amplitude + 0.1):.3g}")
+
+
+def vibration_record(params, printed):
+    """meta.json's vibration block from what the deck printed (VC-META): dt, steps per
+    phase and period, amplitude and the base check of the first step. The values asked
+    for (phase_locking, A = Gamma g / (2 pi f)^2) must agree with them: a deck that did
+    something else than was asked is an error, not a footnote."""
+    needed = ("dt", "phase_steps", "period_steps", "amplitude")
+    missing = [k for k in needed if k not in printed]
+    if missing:
+        raise BadParameter(f"the deck did not print VC-META {', '.join(missing)}")
+    dt, phase_steps, period_steps = phase_locking(params)
+    freq, gamma = number(params, "freq"), number(params, "Gamma")
+    asked = {"dt": dt, "phase_steps": phase_steps, "period_steps": period_steps,
+             "amplitude": gamma / (2 * math.pi * freq) ** 2}
+    record = {k: as_number(printed[k]) for k in needed}
+    for k in needed:
+        if not math.isclose(float(record[k]), asked[k], rel_tol=1e-12, abs_tol=1e-300):
+            raise BadParameter(f"the deck ran with {k}={printed[k]}, asked for {asked[k]!r}")
+    record.update({
+        "freq": freq, "Gamma": gamma, "nphase": number(params, "nphase", int),
+        "cycles": number(params, "cycles", int), "start_step": 0,
+        "displacement": "A sin(2 pi f (t - t_v)), t_v at the stage's step 0",
+    })
+    if "dump_cycles" in printed:  # every dump_cycles-th cycle is dumped (frame budget)
+        record["dump_cycles"] = as_number(printed["dump_cycles"])
+    if "base_check_error" in printed:  # mode particles: the deck's check of the first step
+        record["base_check"] = {"step": as_number(printed.get("base_check_step")),
+                                "error_d": float(printed["base_check_error"])}
+    return record
 
 
 def as_number(text):
@@ -523,6 +555,16 @@ def main(argv=None):
         params["mesh_file"] = stl
     if new_box:
         params["new_box"] = "1"
+    warm_record = None
+    if args.stage == "flow":
+        bed_meta = load_json(os.path.join(os.path.abspath(args.upstream), "meta.json")) or {}
+        try:
+            formula, warm_record = warm_start(params, bed_meta.get("scene_info", {}))
+        except WarmStartError as exc:
+            print(f"stage.py flow: error: {exc}", file=sys.stderr)
+            return 2
+        if formula:
+            params["warm_start"], params["warm_ux"] = "1", formula
 
     # Written first so that an interrupted stage still knows what it was running.
     old_meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
@@ -610,14 +652,12 @@ def main(argv=None):
         "wall_contact_keywords": WALL_CONTACT_KEYWORDS if mode == "mesh" else None,
     }
     if args.stage == "vibrate":
-        dt, phase_steps, period_steps = phase_locking(params)
-        meta["vibration"] = {
-            "freq": number(params, "freq"), "Gamma": number(params, "Gamma"),
-            "amplitude": number(params, "Gamma") / (2 * math.pi * number(params, "freq")) ** 2,
-            "dt": dt, "phase_steps": phase_steps, "period_steps": period_steps,
-            "nphase": number(params, "nphase", int), "cycles": number(params, "cycles", int),
-            "start_step": 0, "displacement": "A sin(2 pi f (t - t_v)), t_v at step 0",
-        }
+        try:
+            meta["vibration"] = vibration_record(params, meta_run)
+        except BadParameter as exc:
+            print(f"stage.py vibrate: error in {stage_dir}: {exc}\n  full log: {log_path}",
+                  file=sys.stderr)
+            return 3
     upstream_meta = load_json(os.path.join(args.upstream, "meta.json")) if args.upstream else None
     # Facts about the scene found by earlier stages (base and bed particle counts, base
     # heights) travel down the chain so that every stage's meta.json is complete.
@@ -628,6 +668,8 @@ def main(argv=None):
     meta["scene_info"] = scene_info
     if extended_from:
         meta["extended_from"] = extended_from
+    if warm_record:
+        meta["warm_start"] = warm_record
     meta["box"] = {"Lx": number(params, "Lx"), "Ly": number(params, "Ly"),
                    "zlo": number(params, "zlo")}
     meta["density"] = number(params, "density")

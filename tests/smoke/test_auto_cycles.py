@@ -1,6 +1,7 @@
-"""CYCLES=auto: the vibrate stage runs in chunks until chutepost steady finds a steady
-state, samples the requested cycles after it, and the profiles average only those;
-without a steady state within MAX_CYCLES it stops and says so."""
+"""CYCLES=auto: the vibrate stage runs in chunks of CHUNK_TIME t0 until chutepost steady
+finds a steady window of at least MIN_TIME t0, samples SAMPLE_TIME t0 after it, and the
+profiles average only those; without a steady state within MAX_TIME it stops and says
+so. Durations are times: the same settings give the same times at any frequency."""
 import json
 import os
 import subprocess
@@ -8,7 +9,7 @@ import unittest
 
 import smokelib as S
 
-ARGS = ["SCENE=smoke", f"RUNS={S.RUNS}", "NP=1", "CYCLES=auto", "CHUNK_CYCLES=10",
+ARGS = ["SCENE=smoke", f"RUNS={S.RUNS}", "NP=1", "CYCLES=auto", "CHUNK_TIME=1",
         "VARS=atom_format=text atom_ext=txt"]
 
 
@@ -19,23 +20,40 @@ def make(*extra):
 
 class AutoCycles(unittest.TestCase):
     def test_static_bed_is_steady_and_sampled(self):
-        res = make("THETA=19", "FREQ=10", "SAMPLE_CYCLES=10", "MAX_CYCLES=60")
+        res = make("THETA=19", "FREQ=10", "SAMPLE_TIME=1", "MAX_TIME=6", "BLOCK_TIME=0.2",
+                   "MIN_TIME=1")
         self.assertEqual(res.returncode, 0, res.stderr[-2000:])
         d = os.path.join(S.scene_dir(), "theta19", "f10-G0.5-n8", "vibrate")
         with open(os.path.join(d, "steady.json")) as fh:
             steady = json.load(fh)
         self.assertTrue(steady["steady"])
-        self.assertGreaterEqual(steady["units_total"] - steady["from_index"], 10)
+        # a window of at least MIN_TIME: 5 blocks of 0.2 t0 (2 cycles each)
+        self.assertGreaterEqual(steady["criteria"]["min_window"], 5)
+        self.assertGreaterEqual(steady["units_total"] - steady["from_index"], 5)
+        vib = S.load_meta(d)["vibration"]
+        self.assertGreaterEqual(S.load_meta(d)["final_step"] * vib["dt"] - steady["from_first_time"],
+                                1 - 1e-9)
         with open(os.path.join(d, "profiles.json")) as fh:
             prof = json.load(fh)
-        vib = S.load_meta(d)["vibration"]
         self.assertGreaterEqual(prof["first_step"] * vib["dt"] + 1e-9, steady["from_first_time"])
         self.assertEqual(prof["frames_skipped_before_from"] > 0, steady["from_index"] > 0)
 
     def test_gives_up_after_max_cycles_and_says_so(self):
-        res = make("THETA=19", "FREQ=1", "SAMPLE_CYCLES=1000", "MAX_CYCLES=20")
+        res = make("THETA=19", "FREQ=1", "SAMPLE_TIME=1000", "MAX_TIME=20")
         self.assertNotEqual(res.returncode, 0)
-        self.assertIn("within --max 20 cycles; stopping", res.stderr)
+        self.assertIn("within --max-time 20 t0; stopping", res.stderr)
+
+    def test_a_window_shorter_than_min_time_is_never_steady(self):
+        d = os.path.join(S.scene_dir(), "theta19", "f10-G0.5-n8", "vibrate")
+        if not os.path.exists(os.path.join(d, "meta.json")):
+            self.test_static_bed_is_steady_and_sampled()
+        ran = S.load_meta(d)["final_step"] * S.load_meta(d)["vibration"]["dt"]
+        res = subprocess.run([S.CHUTEPOST, "steady", "--run", d, "-o", os.path.join(d, "short.csv"),
+                              "--block-time", "0.2", "--min-time", str(2 * ran)],
+                             capture_output=True, text=True)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(d, "short.json")) as fh:
+            self.assertFalse(json.load(fh)["steady"])
 
 
 if __name__ == "__main__":

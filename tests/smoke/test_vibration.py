@@ -2,10 +2,14 @@
 high frequency in both modes; dumps fall exactly on the nphase phases of every period;
 dt is adapted when no whole step count fits.
 
-Mode particles (fix move wiggle) sets positions from the formula: exact to dump
-precision. Mode mesh (fix move/mesh wiggle) advances the plane by v dt each step (its
-velocity is exact), so its position is off A sin by up to one step of motion, A omega dt
-(measured: 7.96e-5 d at f = 0.1, 7.96e-7 d at f = 10), periodic, no drift."""
+Both modes drive the base from the vibrate stage's own step count (decks/lib/vibrate_*.lig):
+mode particles sets positions from the formula, mode mesh moves the plane by exactly the
+sine's increment each step; both are on A sin(2 pi f t) to round-off.
+
+PhaseOrigin chooses flows that would expose a clock counted from the flow stage's last
+step: f = 0.125 after a 20 t0 flow (2.5 periods: the sine's sign flips) and the balanced
+preset at f = 0.2 (the flow's and the vibration's time steps differ: a fraction of a
+period, and a jump at the first step)."""
 import math
 import os
 import unittest
@@ -34,7 +38,7 @@ class BaseMotion(unittest.TestCase):
                                 abs(phase - (k % nphase) / nphase - 1)), 1e-9)
         # base position: z0 + A sin(2 pi f t), to dump precision
         z0 = S.base_z(d, 0, meta)
-        lag = self.mesh_lag(vib) if mode == "mesh" else 0.0
+        lag = 0.0
         for s in steps:
             z, precision = S.base_z_and_precision(d, s, meta)
             error = abs(z - z0 - S.expected_displacement(meta, s))
@@ -58,17 +62,12 @@ class BaseMotion(unittest.TestCase):
         d, meta, steps = self.check_case("mesh", 10, 3)
         self.check_stl(d, meta, steps)
 
-    @staticmethod
-    def mesh_lag(vib):
-        """One step of the plane's motion at its fastest, A omega dt."""
-        return vib["amplitude"] * 2 * math.pi * vib["freq"] * vib["dt"]
-
     def check_stl(self, d, meta, steps):
         """The STL dump of the plane keeps 6 significant digits only."""
-        z_top, lag = meta["base_top"], self.mesh_lag(meta["vibration"])
+        z_top = meta["base_top"]
         for s in steps:
             for z in S.read_stl_z(S.dump_path(d, s, "mesh")):
-                self.assertLess(abs(z - z_top - S.expected_displacement(meta, s)), 1e-5 + lag)
+                self.assertLess(abs(z - z_top - S.expected_displacement(meta, s)), 1e-5)
 
     def test_period_not_a_whole_number_of_steps(self):
         # T = 1/0.3 is not a multiple of 8 * 1e-4: dt shrinks so that it is.
@@ -78,6 +77,51 @@ class BaseMotion(unittest.TestCase):
         self.assertAlmostEqual(vib["dt"] * vib["period_steps"], 1 / 0.3, places=12)
         self.assertEqual(vib["period_steps"] % 8, 0)
         self.assertEqual(S.dump_steps(d)[-1], vib["period_steps"])
+
+
+def base_heights(stage_dir, step, meta):
+    """{id: z} of the base spheres in one dumped frame."""
+    _, cols = S.read_atoms(S.dump_path(stage_dir, step), meta["atom_columns"])
+    return {i: z for i, z, t in zip(cols["id"], cols["z"], cols["type"]) if t == meta["base_type"]}
+
+
+class PhaseOrigin(unittest.TestCase):
+    def check_on_sine(self, extra, theta, freq, cycles):
+        S.make("simulate", extra=[f"THETA={theta}", f"FREQ={freq}", f"CYCLES={cycles}", *extra])
+        scene = S.scene_dir() + "".join(f"-{e.split('=')[1]}" for e in extra if e.startswith("ACCURACY="))
+        flow = os.path.join(scene, f"theta{theta}", "flow")
+        d = os.path.join(scene, f"theta{theta}", f"f{freq}-G0.5-n8", "vibrate")
+        meta, vib = S.load_meta(d), S.load_meta(d)["vibration"]
+        # the rest heights: the base in the flow stage's last frame (an independent record)
+        rest = base_heights(flow, S.dump_steps(flow)[-1], S.load_meta(flow))
+        self.assertLess(abs(vib["base_check"]["error_d"]), 1e-9)
+        for step in S.dump_steps(d):
+            want = vib["amplitude"] * math.sin(2 * math.pi * freq * step * vib["dt"])
+            got = base_heights(d, step, meta)
+            worst = max(abs(z - rest[i] - want) for i, z in got.items())
+            self.assertLess(worst, 1e-9, f"f={freq} step {step}: base off z_rest + A sin by {worst:.3g} d")
+        return d, flow, meta
+
+    def check_profiles_agree(self, d):
+        """Depth origin from the base atoms' mean height and from A sin: the same profiles."""
+        analytic = S.profiles(d, "--base-motion", "analytic", out=os.path.join(d, "p-analytic.csv"))
+        atoms = S.profiles(d, "--base-motion", "atoms", out=os.path.join(d, "p-atoms.csv"))
+        self.assertEqual(len(analytic), len(atoms))
+        for a, b in zip(analytic, atoms):
+            for key in a:
+                self.assertAlmostEqual(a[key], b[key], delta=1e-9 * (1 + abs(a[key])),
+                                       msg=f"{key} at phase {a['phase']} z {a['z_mid']}")
+
+    def test_period_not_dividing_the_flow_length(self):
+        # 20 t0 of flow are 2.5 periods of f = 0.125: a clock started at the flow's end
+        # would run the base at -A sin.
+        d, _, _ = self.check_on_sine([], 19, 0.125, 1)
+        self.check_profiles_agree(d)
+
+    def test_preset_with_another_time_step(self):
+        # balanced: flow dt 3.162e-4, vibrate dt 3.161e-4 at f = 0.2 (5 t0 = 15816 steps)
+        d, _, _ = self.check_on_sine(["ACCURACY=balanced"], 24, 0.2, 1)
+        self.check_profiles_agree(d)
 
 
 if __name__ == "__main__":

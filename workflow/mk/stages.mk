@@ -22,10 +22,16 @@ FLOW_AUTO   = $(filter auto,$(FLOW_TIME))
 FLOW_RUNNER = $(if $(FLOW_AUTO),$(PYTHON) workflow/auto_flow.py --chutepost $(CHUTEPOST) \
   --chunk $(FLOW_CHUNK) --max $(FLOW_MAX),$(STAGE) flow)
 FLOW_TIME_ARG = $(if $(FLOW_AUTO),,$(if $(FLOW_TIME),--var flow_time=$(FLOW_TIME)))
+# FLOW_INIT: how an NV flow starts: rest (default), bagnold (u_x = u_s (1 - (1 - z/H)^1.5),
+# u_s = FLOW_US or estimated from the scene's measured rheology) or the profiles.csv of an
+# earlier run at the same angle (workflow/warm_start.py). Part of the flow's identity.
+FLOW_INIT ?=
+FLOW_US   ?=
+FLOW_INIT_ARG = $(if $(FLOW_INIT),--var flow_init=$(FLOW_INIT)) $(if $(FLOW_US),--var flow_init_us=$(FLOW_US))
 
 define flow_rule
 $(call flow_dir,$(1))/done: $(SCENE_DIR)/bed/done $(if $(FLOW_AUTO),$$(CHUTEPOST)) | deps
-	$$(FLOW_RUNNER) --dir $$(@D) --upstream $(SCENE_DIR)/bed $$(STAGE_ARGS) $$(FLOW_TIME_ARG) \
+	$$(FLOW_RUNNER) --dir $$(@D) --upstream $(SCENE_DIR)/bed $$(STAGE_ARGS) $$(FLOW_TIME_ARG) $$(FLOW_INIT_ARG) \
 	  --var theta=$(1) --stamp $$@
 endef
 
@@ -45,14 +51,21 @@ extend-flow: | deps
 flow-check: $(foreach t,$(THETAS),$(call flow_dir,$(t))/done) $(CHUTEPOST)
 	$(foreach t,$(THETAS),$(PYTHON) workflow/flow_check.py $(call flow_dir,$(t)) --chutepost $(CHUTEPOST) &&) true
 
-# CYCLES=auto: chunks until steady, then SAMPLE_CYCLES more (workflow/auto_cycles.py).
-SAMPLE_CYCLES ?= 20
-MAX_CYCLES    ?= 200
-CHUNK_CYCLES  ?= 10
-# options of chutepost steady, e.g. STEADY_ARGS="--rel-tol 1e-3" (docs/chutepost.md)
+# CYCLES=auto: chunks until steady, then SAMPLE_TIME more (workflow/auto_cycles.py); all
+# durations in t0 (empty: the scene's vib_chunk_time, vib_sample_time, vib_max_time,
+# steady_block_time, steady_min_time; docs/pipeline.md "Durations in t0").
+CHUNK_TIME  ?=
+SAMPLE_TIME ?=
+MAX_TIME    ?=
+BLOCK_TIME  ?=
+MIN_TIME    ?=
+# further options of chutepost steady, e.g. STEADY_ARGS="--rel-tol 1e-3" (docs/chutepost.md)
 STEADY_ARGS   ?=
+AUTO_TIMES = $(if $(CHUNK_TIME),--chunk-time $(CHUNK_TIME)) $(if $(SAMPLE_TIME),--sample-time $(SAMPLE_TIME)) \
+  $(if $(MAX_TIME),--max-time $(MAX_TIME)) $(if $(BLOCK_TIME),--block-time $(BLOCK_TIME)) \
+  $(if $(MIN_TIME),--min-time $(MIN_TIME))
 VIB_RUNNER = $(if $(filter auto,$(CYCLES)),$(PYTHON) workflow/auto_cycles.py --chutepost $(CHUTEPOST) \
-  --chunk $(CHUNK_CYCLES) --sample $(SAMPLE_CYCLES) --max $(MAX_CYCLES) --steady-args="$(STEADY_ARGS)",$(STAGE) vibrate)
+  $(AUTO_TIMES) --steady-args="$(STEADY_ARGS)",$(STAGE) vibrate)
 VIB_CYCLES = $(if $(filter auto,$(CYCLES)),,--var cycles=$(CYCLES))
 
 define vibrate_rule

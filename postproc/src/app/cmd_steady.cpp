@@ -1,4 +1,5 @@
 // chutepost steady: is the run in a (dynamic) steady state, and from which cycle?
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -24,7 +25,45 @@ struct SteadyOptions {
   std::string output;
   SteadyCriteria criteria;
   std::int64_t frames_per_block = 10;
+  double block_time = 0; // t0; > 0: blocks of this duration (whole cycles when vibrated)
+  double min_time = 0;   // t0; a window shorter than this is never steady
 };
+
+// Block of a frame: whole cycles (vibrated) or frames (NV) grouped into blocks of
+// block_time t0 when it is given, else one cycle or frames_per_block frames.
+std::int64_t block_key(const SteadyOptions &o, const PhaseClock &clock, double freq,
+                       std::int64_t step, std::uint64_t frame, double t_first) {
+  if (clock.vibrated()) {
+    const auto per_block =
+        o.block_time > 0 ? std::max<std::int64_t>(1, std::llround(o.block_time * freq)) : 1;
+    const std::int64_t c = clock.cycle(step);
+    return (c >= 0 ? c : c - per_block + 1) / per_block;
+  }
+  if (o.block_time > 0) {
+    return static_cast<std::int64_t>(
+        std::floor((clock.time(step) - t_first) / o.block_time + 1e-9));
+  }
+  return static_cast<std::int64_t>(frame) / o.frames_per_block;
+}
+
+// Fewest blocks in a window: min_window, and enough blocks (at their median spacing)
+// to span min_time.
+std::size_t window_blocks(const SteadyOptions &o, const std::vector<double> &times) {
+  std::size_t need = o.criteria.min_window;
+  if (o.min_time > 0 && times.size() >= 2) {
+    std::vector<double> gaps;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      gaps.push_back(times[k] - times[k - 1]);
+    }
+    std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2),
+                     gaps.end());
+    const double spacing = gaps[gaps.size() / 2];
+    if (spacing > 0) {
+      need = std::max(need, static_cast<std::size_t>(std::ceil(o.min_time / spacing - 1e-9)));
+    }
+  }
+  return need;
+}
 
 int run_steady(const SteadyOptions &o) {
   InputOptions in = o.in;
@@ -40,12 +79,15 @@ int run_steady(const SteadyOptions &o) {
   // n, sum t, u_surface, u_mean, bvf, ke, first t
   std::map<std::int64_t, std::array<double, 7>> blocks;
   std::uint64_t frame = 0;
+  const double freq = m.vibration ? m.vibration->freq : 0.0;
+  double t_first = std::numeric_limits<double>::quiet_NaN();
   for_each_paired_frame(r, clock, -std::numeric_limits<double>::infinity(), "steady",
                         [&](const AtomFrame &af, const ContactFrame *, const ContactFrame *) {
+                          if (std::isnan(t_first)) {
+                            t_first = clock.time(af.header.step);
+                          }
                           const std::int64_t key =
-                              clock.vibrated()
-                                  ? clock.cycle(af.header.step)
-                                  : static_cast<std::int64_t>(frame) / o.frames_per_block;
+                              block_key(o, clock, freq, af.header.step, frame, t_first);
                           ++frame;
                           const FrameBulk b = frame_bulk(af, ps, depth_origin(ps, clock, af));
                           auto [it, fresh] = blocks.try_emplace(key);
@@ -87,7 +129,9 @@ int run_steady(const SteadyOptions &o) {
                                                            s[0]);
     }
   }
-  const SteadyResult res = detect_steady(series, o.criteria);
+  SteadyCriteria criteria = o.criteria;
+  criteria.min_window = window_blocks(o, times);
+  const SteadyResult res = detect_steady(series, criteria);
   const std::string out = !o.output.empty()       ? o.output
                           : !o.in.run_dir.empty() ? (fs::path(o.in.run_dir) / "steady.csv").string()
                                                   : "steady.csv";
@@ -105,8 +149,12 @@ int run_steady(const SteadyOptions &o) {
   }
   nlohmann::json j;
   j["steady"] = res.steady;
-  j["unit"] =
-      clock.vibrated() ? "cycle" : "block of " + std::to_string(o.frames_per_block) + " frames";
+  j["unit"] = o.block_time > 0   ? "block of " + std::to_string(o.block_time) + " t0"
+              : clock.vibrated() ? "cycle"
+                                 : "block of " + std::to_string(o.frames_per_block) + " frames";
+  j["block_time"] = o.block_time;
+  j["min_time"] = o.min_time;
+  j["window_time"] = res.steady && !times.empty() ? times.back() - times[res.from] : 0.0;
   j["from_index"] = res.from;
   j["from_unit"] = keys.empty() ? 0 : keys[res.from];
   j["from_time"] = times.empty() ? 0.0 : times[res.from];
@@ -114,7 +162,7 @@ int run_steady(const SteadyOptions &o) {
   j["units_total"] = keys.size();
   j["criteria"] = {
       {"t_max", o.criteria.t_max},
-      {"min_window", o.criteria.min_window},
+      {"min_window", criteria.min_window},
       {"min_fraction", o.criteria.min_fraction},
       {"rel_tol", o.criteria.rel_tol},
       {"test", "least-squares slope over the window within t_max standard errors (or, with "
@@ -162,7 +210,17 @@ Action add_steady_command(CLI::App &app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--frames-per-block", o->frames_per_block, "frames per block without vibration")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--block-time", o->block_time,
+                  "blocks of this many t0 (whole cycles when vibrated) instead of cycles or "
+                  "--frames-per-block frames (0: off)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--min-time", o->min_time,
+                  "a window shorter than this many t0 is never steady (0: --min-window alone)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   return [o] { return run_steady(*o); };
 }
 
