@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <random>
 
 #include "cg/profile_fields.hpp"
 #include "synthetic.hpp"
@@ -249,4 +250,83 @@ TEST(Profiles, ManyBlocksAreMergedInPairs) {
     frames += b.frames[0];
   }
   EXPECT_EQ(frames, 9.0);
+}
+
+namespace {
+
+// Standard error of the mean of n values of a stationary AR(1) series x_k = rho x_{k-1}
+// + e_k, var(e) = 1: var(mean) = s2 / n (1 + 2 sum_k (1 - k/n) rho^k), s2 = 1/(1-rho^2).
+double ar1_true_se(double rho, std::size_t n) {
+  double sum = 1.0, rk = 1.0;
+  for (std::size_t k = 1; k < n; ++k) {
+    rk *= rho;
+    sum += 2.0 * (1.0 - static_cast<double>(k) / static_cast<double>(n)) * rk;
+  }
+  return std::sqrt(sum / (1.0 - rho * rho) / static_cast<double>(n));
+}
+
+// One realisation: one flow particle whose x velocity is an AR(1) series, one frame each;
+// returns the fields' ux of its bin (value, se, plateau).
+std::array<double, 3> ar1_profile(double rho, std::size_t n, std::mt19937 &gen) {
+  std::normal_distribution<double> noise(0.0, 1.0);
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  double x = noise(gen) / std::sqrt(1.0 - rho * rho); // stationary start
+  for (std::size_t s = 0; s < n; ++s) {
+    auto f = column(static_cast<std::int64_t>(s), {1.5});
+    f.vx[0] = x;
+    acc.add(f, nullptr, nullptr);
+    x = rho * x + noise(gen);
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  const std::size_t g = t.index(0, 1, t.field("ux"));
+  return {t.value[g], t.se[g], t.plateau[g]};
+}
+
+} // namespace
+
+TEST(Profiles, BlockingFindsTheErrorOfCorrelatedSeries) {
+  // correlation time (1 + rho) / (1 - rho) / 2 = 9.5 frames; 512 frames
+  const double rho = 0.9;
+  const std::size_t n = 512;
+  const double truth = ar1_true_se(rho, n);
+  std::mt19937 gen(20261215);
+  double se2 = 0;
+  const int realisations = 200;
+  int plateaus = 0;
+  for (int r = 0; r < realisations; ++r) {
+    const auto [value, se, plateau] = ar1_profile(rho, n, gen);
+    se2 += se * se;
+    plateaus += plateau > 0 ? 1 : 0;
+  }
+  const double rms = std::sqrt(se2 / realisations);
+  EXPECT_NEAR(rms / truth, 1.0, 0.2) << "true SE " << truth << ", blocked " << rms;
+  EXPECT_GT(plateaus, realisations * 3 / 4);
+}
+
+TEST(Profiles, BlockingFlagsASeriesShorterThanItsMemory) {
+  // correlation time about 100 frames in a 64-frame series: no plateau can be reached
+  std::mt19937 gen(15485863);
+  int flagged = 0;
+  for (int r = 0; r < 50; ++r) {
+    flagged += ar1_profile(0.99, 64, gen)[2] == 0.0 ? 1 : 0;
+  }
+  EXPECT_GE(flagged, 45);
+}
+
+TEST(Profiles, BlockingLeavesOutTheOldestUnitsForEqualBlocks) {
+  // 9 frames: blocks of 2 hold frames (1,2) ... (7,8); frame 0 (ux 100) is left out of
+  // them, so SE(2) = 0, which the criterion takes
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  const double ux[9] = {100, 1, 1, 1, 1, 1, 1, 1, 1};
+  for (int s = 0; s < 9; ++s) {
+    auto f = column(s, {1.5});
+    f.vx[0] = ux[s];
+    acc.add(f, nullptr, nullptr);
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  const std::size_t g = t.index(0, 1, t.field("ux"));
+  EXPECT_NEAR(t.value[g], 108.0 / 9.0, 1e-12); // the mean uses every frame
+  EXPECT_GT(t.block_units[g], 1.0);
+  EXPECT_EQ(t.block_count[g], 8.0 / t.block_units[g]);
+  EXPECT_EQ(t.se[g], 0.0);
 }

@@ -33,7 +33,7 @@ struct ProfileOptions {
   std::string base_motion = "auto";
   std::string from_steady; // steady.json of chutepost steady: --from its from_time
   std::vector<int> flow_types;
-  std::int64_t frames_per_block = 10;
+  std::int64_t frames_per_block = 1;
 };
 
 PhaseClock make_clock(const ProfileOptions &o, const ResolvedInputs &r) {
@@ -178,6 +178,27 @@ int run_profiles(const ProfileOptions &o) {
   j["block_length"] = acc.block_length();
   j["block_unit"] = clock.vibrated() ? "cycles" : "frames x " + std::to_string(o.frames_per_block);
   j["frames_per_phase"] = table.frames;
+  // blocking analysis: *_blk in the CSV counts blocks of block_length block_units
+  std::size_t values = 0, flagged = 0;
+  for (std::size_t g = 0; g < table.se.size(); ++g) {
+    if (std::isfinite(table.se[g])) {
+      ++values;
+      flagged += table.plateau[g] == 0.0 ? 1 : 0;
+    }
+  }
+  j["standard_errors"] = {
+      {"method", "blocking analysis per value: SE(L) of blocks of L units, L = 1, 2, 4, ... "
+                 "(at least 4 blocks), read where L^3 > 2 N (SE(L)/SE(1))^4 (Lee et al. 2011)"},
+      {"columns", "F_se, F_blk (block length in units of block_length x block_unit), F_nblk "
+                  "(blocks), F_plateau (0: no plateau within the series, SE a lower bound)"},
+      {"values", values},
+      {"without_plateau", flagged}};
+  if (flagged > 0) {
+    warnings.push_back(std::to_string(flagged) + " of " + std::to_string(values) +
+                       " standard errors reached no plateau of the blocking analysis (the "
+                       "series is short for its correlation time): *_plateau = 0");
+    std::cerr << "chutepost profiles: warning: " << warnings.back() << '\n';
+  }
   j["bins"] = {{"dz", o.dz}, {"zmin", o.zmin}, {"count", table.nbins}};
   j["base_top"] = acc.settings().base_top;
   j["base_motion"] = o.base_motion;
@@ -234,7 +255,7 @@ Action add_profiles_command(CLI::App &app) {
                   "atom types of flow particles (default: meta.json)")
       ->delimiter(',');
   cmd->add_option("--frames-per-block", o->frames_per_block,
-                  "frames per error block without vibration")
+                  "frames per blocking unit without vibration (the blocking analysis groups units)")
       ->capture_default_str();
   return [o] { return run_profiles(*o); };
 }

@@ -1,5 +1,6 @@
 #include "cg/profile_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -8,6 +9,7 @@ namespace chutepost {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMinBlocks = 4; // fewest blocks an SE is taken from
 const char *const kAxes[3] = {"x", "y", "z"};
 
 std::vector<std::string> field_names() {
@@ -117,6 +119,103 @@ void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double 
   }
 }
 
+// Running count, mean and sum of squares (Welford) of one value over blocks.
+struct Running {
+  double n = 0, mean = 0, m2 = 0;
+  void add(double x) {
+    n += 1.0;
+    const double delta = x - mean;
+    mean += delta / n;
+    m2 += delta * (x - mean);
+  }
+  double se() const { return n >= 2 ? std::sqrt(m2 / (n - 1.0) / n) : kNaN; }
+};
+
+// The whole units of phase p: blocks holding as many frames of that phase as the
+// fullest one (a run's first or last cycle may be cut), in time order.
+std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p) {
+  double most = 0;
+  for (const auto &[key, b] : acc.blocks()) {
+    most = std::max(most, b.frames[p]);
+  }
+  std::vector<const BlockSums *> units;
+  for (const auto &[key, b] : acc.blocks()) {
+    if (most > 0 && b.frames[p] == most) {
+      units.push_back(&b);
+    }
+  }
+  return units;
+}
+
+// Blocking analysis (Flyvbjerg and Petersen 1989), per value: the units of a phase (one
+// cycle, or frames_per_block frames, each) are grouped into equal blocks of L = 1, 2, 4,
+// ... consecutive units (the oldest N mod L left out) while at least kMinBlocks remain;
+// each block's field is computed from its summed sums, and SE(L) is the scatter of the
+// block values over sqrt(blocks). The SE reported is SE(L) at the smallest L with
+// L^3 > 2 N (SE(L) / SE(1))^4 (Lee, Needs and others, Phys. Rev. E 83, 066706 (2011);
+// (SE(L)/SE(1))^2 estimates 2 tau / unit, so this asks for blocks well beyond the
+// correlation time); when no L qualifies the largest L is reported and flagged
+// (plateau = 0): the series is too short for its memory.
+void blocking_errors(const ProfileAccumulator &acc,
+                     const std::vector<std::vector<std::array<double, 3>>> &u, double rho_p,
+                     FieldTable &t) {
+  const auto np = static_cast<std::size_t>(t.nphase), nb = t.nbins;
+  const double dz = acc.settings().bins.dz;
+  const std::size_t per_phase = nb * kCount;
+  t.block_units.assign(t.value.size(), kNaN);
+  t.block_count.assign(t.value.size(), 0.0);
+  t.plateau.assign(t.value.size(), 0.0);
+  std::vector<double> one(per_phase);
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto units = whole_units(acc, p);
+    const std::size_t n = units.size();
+    std::vector<double> se1(per_phase, kNaN), n1(per_phase, 0.0);
+    std::vector<bool> chosen(per_phase, false);
+    for (std::size_t len = 1; n / len >= kMinBlocks; len *= 2) {
+      const std::size_t blocks = n / len, skip = n - blocks * len;
+      std::vector<Running> stats(per_phase);
+      for (std::size_t j = 0; j < blocks; ++j) {
+        std::vector<BinSums> sums(nb);
+        double frames = 0, cframes = 0;
+        for (std::size_t k = 0; k < len; ++k) {
+          const BlockSums &b = *units[skip + j * len + k];
+          for (std::size_t i = 0; i < nb; ++i) {
+            sums[i].add(b.bins[p * nb + i]);
+          }
+          frames += b.frames[p];
+          cframes += b.contact_frames[p];
+        }
+        fields_of_phase(sums.data(), nb, frames, cframes, &u[p], rho_p, dz, one.data(), nullptr);
+        for (std::size_t i = 0; i < per_phase; ++i) {
+          if (std::isfinite(one[i])) {
+            stats[i].add(one[i]);
+          }
+        }
+      }
+      for (std::size_t i = 0; i < per_phase; ++i) {
+        const double se = stats[i].se();
+        if (!std::isfinite(se) || chosen[i]) {
+          continue;
+        }
+        if (len == 1) {
+          se1[i] = se;
+          n1[i] = stats[i].n;
+        }
+        const std::size_t g = p * per_phase + i;
+        t.se[g] = se;
+        t.block_units[g] = static_cast<double>(len);
+        t.block_count[g] = stats[i].n;
+        const double ratio = se1[i] > 0 ? se / se1[i] : 0.0; // SE(1) = 0: exact
+        const double l = static_cast<double>(len);
+        if (l * l * l > 2.0 * n1[i] * ratio * ratio * ratio * ratio) {
+          chosen[i] = true;
+          t.plateau[g] = 1.0;
+        }
+      }
+    }
+  }
+}
+
 } // namespace
 
 std::size_t FieldTable::field(const std::string &name) const {
@@ -161,35 +260,7 @@ FieldTable compute_fields(const ProfileAccumulator &acc, double rho_p) {
     fields_of_phase(total.data() + p * nb, nb, frames[p], cframes[p], nullptr, rho_p, dz,
                     t.value.data() + p * nb * kCount, &u[p]);
   }
-  // block scatter: running count, mean and sum of squares (Welford) per value
-  struct Running {
-    double n = 0, mean = 0, m2 = 0;
-  };
-  std::vector<Running> stats(t.value.size());
-  std::vector<double> one(nb * kCount);
-  for (const auto &[key, b] : acc.blocks()) {
-    for (std::size_t p = 0; p < np; ++p) {
-      if (b.frames[p] <= 0) {
-        continue;
-      }
-      fields_of_phase(b.bins.data() + p * nb, nb, b.frames[p], b.contact_frames[p], &u[p], rho_p,
-                      dz, one.data(), nullptr);
-      for (std::size_t i = 0; i < one.size(); ++i) {
-        if (std::isfinite(one[i])) {
-          Running &r = stats[p * nb * kCount + i];
-          r.n += 1.0;
-          const double delta = one[i] - r.mean;
-          r.mean += delta / r.n;
-          r.m2 += delta * (one[i] - r.mean);
-        }
-      }
-    }
-  }
-  for (std::size_t g = 0; g < t.se.size(); ++g) {
-    if (stats[g].n >= 2) {
-      t.se[g] = std::sqrt(stats[g].m2 / (stats[g].n - 1.0) / stats[g].n);
-    }
-  }
+  blocking_errors(acc, u, rho_p, t);
   for (std::size_t i = 0; i < np * nb; ++i) {
     t.samples[i] = total[i].samples;
   }

@@ -1,7 +1,8 @@
 // Fields of the phase-averaged profiles (SPEC.md 4) from the accumulated sums, each
-// with its block-averaging standard error: the field is computed from every block's
-// sums (kinetic stress about the all-block mean velocity) and the scatter of the block
-// values gives the error of their mean.
+// with its standard error from a blocking analysis (profile_fields.cpp): the field is
+// computed from the sums of blocks of L consecutive units (kinetic stress about the
+// all-block mean velocity), L chosen per value where SE(L) has levelled off; the block
+// length, the number of blocks and whether a plateau was reached are kept beside it.
 #pragma once
 
 #include <string>
@@ -16,6 +17,9 @@ struct FieldTable {
   int nphase = 1;
   std::size_t nbins = 0, nfields = 0, nblocks = 0;
   std::vector<double> value, se;   // [(phase * nbins + bin) * nfields + field]
+  std::vector<double> block_units; // block length of each SE, in accumulator blocks
+  std::vector<double> block_count; // blocks the SE is taken from (independent at a plateau)
+  std::vector<double> plateau;     // 1: SE(L) levelled off; 0: series too short, flagged
   std::vector<double> frames;      // per phase
   std::vector<double> samples;     // particle centres per (phase, bin), summed over frames
   std::vector<double> blocks_used; // blocks with frames, per phase
@@ -24,6 +28,9 @@ struct FieldTable {
   }
   double err(int p, std::size_t k, std::size_t f) const {
     return se[(p * nbins + k) * nfields + f];
+  }
+  std::size_t index(int p, std::size_t k, std::size_t f) const {
+    return (static_cast<std::size_t>(p) * nbins + k) * nfields + f;
   }
   std::size_t field(const std::string &name) const; // throws std::out_of_range
 };

@@ -44,11 +44,11 @@ struct ProfileSettings {
   std::array<double, 3> gravity{0, 0, -1}; // acceleration of gravity, g units
   double base_top = 4.0;                   // z of the depth origin with the base at rest
   BaseMotion motion = BaseMotion::None;
-  double amplitude = 0.0;             // analytic motion: A sin(2 pi phi)
-  double base_rest_z = 0.0;           // atoms motion: mean z of base atoms at rest
-  std::vector<int> flow_types;        // atom types that are flow particles
-  std::int64_t frames_per_block = 10; // unvibrated runs
-  std::size_t max_blocks = 512;       // beyond: adjacent blocks are merged
+  double amplitude = 0.0;            // analytic motion: A sin(2 pi phi)
+  double base_rest_z = 0.0;          // atoms motion: mean z of base atoms at rest
+  std::vector<int> flow_types;       // atom types that are flow particles
+  std::int64_t frames_per_block = 1; // unvibrated runs: frames per blocking unit
+  std::size_t max_blocks = 512;      // beyond: adjacent blocks are merged
 };
 
 // z of the depth origin in this frame: the base top shifted by the base's displacement.

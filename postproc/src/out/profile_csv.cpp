@@ -21,7 +21,7 @@ void write_profiles_csv(const std::string &path, const FieldTable &t, const Dept
   std::ostream &o = file.stream();
   o << "phase_bin,phase,z_lo,z_mid,z_hi,frames,blocks,samples";
   for (const auto &n : t.names) {
-    o << ',' << n << ',' << n << "_se";
+    o << ',' << n << ',' << n << "_se," << n << "_blk," << n << "_nblk," << n << "_plateau";
   }
   o << '\n';
   for (int p = 0; p < t.nphase; ++p) {
@@ -34,7 +34,9 @@ void write_profiles_csv(const std::string &path, const FieldTable &t, const Dept
         << 0.5 * (bins.lo(kk) + bins.hi(kk)) << ',' << bins.hi(kk) << ',' << t.frames[p] << ','
         << t.blocks_used[p] << ',' << t.samples[p * t.nbins + k];
       for (std::size_t f = 0; f < t.nfields; ++f) {
-        o << ',' << t.at(p, k, f) << ',' << t.err(p, k, f);
+        const std::size_t g = t.index(p, k, f);
+        o << ',' << t.value[g] << ',' << t.se[g] << ',' << t.block_units[g] << ','
+          << t.block_count[g] << ',' << t.plateau[g];
       }
       o << '\n';
     }
