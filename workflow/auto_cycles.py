@@ -22,7 +22,7 @@ import shlex
 import subprocess
 import sys
 
-from stage import BadParameter, collect_params, number, parse_args, write_atomic
+from stage import BadParameter, collect_params, load_json, number, parse_args, write_atomic
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
@@ -44,6 +44,15 @@ def scene_times(stage_args, given):
     return out, number(params, "freq")
 
 
+def cycles_done(stage_dir):
+    """Whole cycles a vibrate stage already holds (0 for a new one)."""
+    meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
+    vib, final = meta.get("vibration"), meta.get("final_step")
+    if not vib or final is None:
+        return 0
+    return int(final) // int(vib["period_steps"])
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--dir", required=True)
@@ -59,7 +68,9 @@ def main():
         sys.exit(f"auto_cycles: {exc}")
     to_cycles = lambda time: max(1, math.ceil(time * freq - 1e-9))  # noqa: E731
     chunk, sample, most = to_cycles(t["chunk_time"]), to_cycles(t["sample_time"]), to_cycles(t["max_time"])
-    cycles = chunk
+    # a case run before (an earlier auto run that stopped, or CYCLES=N) continues from
+    # the cycles it holds
+    cycles = max(chunk, cycles_done(a.dir))
     label = f"[auto {os.path.relpath(a.dir)}]"
     while True:
         cmd = [sys.executable, os.path.join(ROOT, "workflow", "stage.py"), "vibrate", "--dir", a.dir,

@@ -77,6 +77,43 @@ def mean_of(values):
 
 
 WITHIN_SE = "within 2 SE"
+# The verdict of a finding missed by less than 2 SE: the data neither show nor exclude it.
+# Its own verdict; never counted as holding.
+UNDECIDED = "undecided (missed by less than 2 SE)"
+
+
+def fundamental(values, phases):
+    """First harmonic of a periodic phase series, v(p) ~ c + R cos(2 pi (p - peak)), by
+    least squares over equally spaced phases (errors of the phases independent):
+    (R, R_se, peak, peak_se), peak in cycles."""
+    n = len(values)
+    cos = [math.cos(2 * math.pi * p) for p in phases]
+    sin = [math.sin(2 * math.pi * p) for p in phases]
+    a = 2 / n * sum(v.v * c for v, c in zip(values, cos))
+    b = 2 / n * sum(v.v * s for v, s in zip(values, sin))
+    a_se = 2 / n * math.sqrt(sum((v.se * c) ** 2 for v, c in zip(values, cos)))
+    b_se = 2 / n * math.sqrt(sum((v.se * s) ** 2 for v, s in zip(values, sin)))
+    r2 = a * a + b * b
+    R = math.sqrt(r2)
+    if r2 == 0:
+        return 0.0, math.hypot(a_se, b_se), float("nan"), float("inf")
+    R_se = math.sqrt((a * a_se) ** 2 + (b * b_se) ** 2) / R
+    peak = (math.atan2(b, a) / (2 * math.pi)) % 1.0
+    peak_se = math.sqrt((a * b_se) ** 2 + (b * a_se) ** 2) / r2 / (2 * math.pi)
+    return R, R_se, peak, peak_se
+
+
+def peak_near(values, phases, target, tol):
+    """Verdict and text: the fundamental's peak lies within tol (cycles) of target. A
+    series without a significant fundamental (R < 3 SE) has no peak to speak of: False."""
+    R, R_se, peak, peak_se = fundamental(values, phases)
+    text = f"fundamental peak at phase {peak:.3g} +/- {peak_se:.2g} (amplitude {R:.3g} +/- {R_se:.2g})"
+    if not R > 3 * R_se:
+        return False, text + "; amplitude not significant"
+    off = phase_distance(peak, target)
+    if off <= tol:
+        return True, text
+    return (WITHIN_SE if off <= tol + 2 * peak_se else False), text
 
 
 def near(value, target, tol):
@@ -128,22 +165,19 @@ class Run:
     def cycle_mean(self, name):
         return mean_of(self.series(name))
 
-    def bulk_bins(self, phase_bin):
-        """Depth bins between the first above the base and the one under the surface."""
+    def bulk_bins(self, phase_bin, derivative=False):
+        """Depth bins between the first above the base and the one under the surface; for
+        a quantity from a centred depth derivative, only bins whose neighbours are bulk
+        bins too (the derivative of bin 1 reaches into the base bin 0, that of the bin under
+        the surface into the surface bin)."""
         top = int(self.bulk[phase_bin]["surface"])
-        return range(1, top)
+        return range(2, top - 1) if derivative else range(1, top)
 
-    def depth_mean(self, table, name, phase_bin):
+    def depth_mean(self, table, name, phase_bin, derivative=False):
         rows = [r for r in table if int(r["phase_bin"]) == phase_bin]
-        sel = [Value(rows[k][name], rows[k][name + "_se"]) for k in self.bulk_bins(phase_bin)
+        sel = [Value(rows[k][name], rows[k][name + "_se"]) for k in self.bulk_bins(phase_bin, derivative)
                if k < len(rows) and math.isfinite(rows[k][name])]
         return mean_of(sel) if sel else None
-
-
-def peak_phase(run, name, lowest=False):
-    values = [v.v for v in run.series(name)]
-    k = values.index(min(values) if lowest else max(values))
-    return run.phases()[k]
 
 
 class Report:
@@ -153,7 +187,7 @@ class Report:
     def add(self, angle, finding, measured, criterion, ok):
         """ok: True, False, None (not measured) or WITHIN_SE."""
         verdict = {None: "not measured", True: "consistent", False: "not consistent",
-                   WITHIN_SE: "consistent within 2 SE"}[ok]
+                   WITHIN_SE: UNDECIDED}[ok]
         self.rows.append((angle, finding, measured, criterion, verdict))
 
     def missing(self, angle, finding, what):
@@ -209,9 +243,12 @@ def speeds_19(rep, u_nv, speeds):
     else:
         rep.missing(a, "vibrated at f <= 1 the bed flows", "cases with f <= 1")
     if len(slow) >= 2:
-        rep.add(a, "faster as f falls", ", ".join(f"f={f:g}: {speeds[f].v:.4g}" for f in slow),
-                "u_surface decreases with f over f <= 1",
-                all(speeds[lo].v > speeds[hi].v for lo, hi in zip(slow, slow[1:])))
+        steps = [(speeds[lo].v - speeds[hi].v, math.hypot(speeds[lo].se, speeds[hi].se))
+                 for lo, hi in zip(slow, slow[1:])]
+        rep.add(a, "faster as f falls", ", ".join(f"f={f:g}: {speeds[f]}" for f in slow),
+                "u_surface falls by more than 2 SE from each f <= 1 to the next higher one",
+                all(d > 2 * se for d, se in steps) or
+                (WITHIN_SE if all(d > 0 for d, _ in steps) else False))
     if 10.0 in speeds and slow:
         fastest = max(speeds[f].v for f in slow)
         rep.add(a, "at f = 10 nearly static", f"u_surface(f=10) = {speeds[10.0]}; fastest f <= 1: {fastest:.4g}",
@@ -221,11 +258,11 @@ def speeds_19(rep, u_nv, speeds):
 def case_19(rep, f, c, nv, gamma):
     """One vibrated case at 19 degrees against its NV control."""
     a = "19"
-    hi, lo = peak_phase(c, "u_surface"), peak_phase(c, "u_surface", lowest=True)
     if f <= 1:
-        rep.add(a, f"f = {f:g}: velocity peaks near T/2, lowest near 0/T",
-                f"max at phase {hi:g}, min at {lo:g}", "within 1/8 of 0.5 and of 0",
-                phase_distance(hi, 0.5) <= 0.125 and phase_distance(lo, 0.0) <= 0.125)
+        ok, text = peak_near(c.series("u_surface"), c.phases(), 0.5, 0.125)
+        rep.add(a, f"f = {f:g}: velocity peaks near T/2, lowest near 0/T", "u_surface: " + text,
+                "significant fundamental (> 3 SE) peaking within 1/8 of 0.5 (its minimum then "
+                "within 1/8 of 0)", ok)
     bvf = c.series("BVF")
     dev = max(abs(v.v - nv.cycle_mean("BVF").v) for v in bvf)
     rep.add(a, f"f = {f:g}: volume fraction stays at the static value",
@@ -245,7 +282,7 @@ def case_19(rep, f, c, nv, gamma):
         dev = max(abs(m.v / mu_nv.v - 1) for m in mus)
         rep.add(a, f"f = {f:g}: stress ratio about the same",
                 f"tau/s_zz NV {mu_nv}; max relative change {dev:.3g}", "< 0.2 at every phase", dev < 0.2)
-    abs_ = [c.depth_mean(c.balance, "A_over_B", k) for k in range(len(c.bulk))]
+    abs_ = [c.depth_mean(c.balance, "A_over_B", k, derivative=True) for k in range(len(c.bulk))]
     if None in abs_:
         rep.missing(a, f"f = {f:g}: A/B close to 1", "bulk bins with A/B")
     else:
@@ -254,15 +291,24 @@ def case_19(rep, f, c, nv, gamma):
                 near(ab, 1.0, 0.1))
 
 
+def rigid_bed_scaling(gamma, theta):
+    """BNS / BNS_NV at T/4 and 3T/4 of a bed moving rigidly with the base (SPEC.md 5):
+    1 -+ Gamma / cos(theta), 0.471 and 1.529 at 19 degrees."""
+    k = gamma / math.cos(math.radians(theta))
+    return 1 - k, 1 + k
+
+
 def stress_scaling(rep, a, f, c, nv, gamma):
-    """BNS at T/4 and 3T/4 against NV: 1 - Gamma and 1 + Gamma for a bed moving with the base."""
+    """BNS at T/4 and 3T/4 against NV and against a bed moving rigidly with the base."""
     bns_nv = nv.cycle_mean("BNS")
     at = dict(zip(c.phases(), c.series("BNS")))
     if 0.25 in at and 0.75 in at:
+        lo, hi = rigid_bed_scaling(gamma, float(a))
         q1, q3 = ratio(at[0.25], bns_nv), ratio(at[0.75], bns_nv)
         rep.add(a, f"f = {f:g}: stresses scale with the phase (0.5x at T/4, 1.5x at 3T/4)",
-                f"BNS/BNS_NV: T/4 {q1}, 3T/4 {q3}", f"within 0.15 of {1 - gamma:g} and {1 + gamma:g}",
-                both(near(q1, 1 - gamma, 0.15), near(q3, 1 + gamma, 0.15)))
+                f"BNS/BNS_NV: T/4 {q1}, 3T/4 {q3}",
+                f"within 0.15 of a rigid bed's {lo:.3f} and {hi:.3f} (1 -+ Gamma / cos theta)",
+                both(near(q1, lo, 0.15), near(q3, hi, 0.15)))
 
 
 def findings_24(rep, nv, cases, gamma):
@@ -292,9 +338,17 @@ def nv_24(rep, nv):
     if nv.flowcurve is not None:
         fc = nv.flowcurve
         source = fc.get("master", {}).get("constants_source", "?")
-        rep.add(a, "NV: data on the inertial branch of the flow curve",
-                f"rms log misfit {math.sqrt(fc['misfit']):.3g} at phi_c {fc['phi_c_used']:g} ({source})",
-                "rms log misfit < 0.4 (a factor 1.5)", math.sqrt(fc["misfit"]) < 0.4)
+        name = "NV: data on the inertial branch of the flow curve"
+        ib = fc.get("inertial_branch")
+        if ib is None:
+            rep.missing(a, name, "flowcurve.json's inertial_branch (rerun chutepost flowcurve)")
+        else:
+            share = ib["points_below_phi_c"] / ib["usable_points"] if ib["usable_points"] else 0.0
+            rep.add(a, name, f"rms log misfit to P* = b^2 g*^2: {ib['rms_log_misfit']:.3g} over "
+                    f"{ib['points_below_phi_c']} of {ib['usable_points']} usable bins (below phi_c "
+                    f"{fc['phi_c_used']:g}, {source})",
+                    "at least 3/4 of the usable bins below phi_c, rms log misfit < 0.4 (a factor 1.5)",
+                    share >= 0.75 and ib["rms_log_misfit"] < 0.4)
 
 
 def steady_nv(rep, a, nv):
@@ -327,16 +381,16 @@ def case_24(rep, f, c, nv):
         rep.add(a, f"f = {f:g}: surface velocity changes little", f"u_surface / NV = {gain}",
                 "within 0.05 of 1", near(gain, 1.0, 0.05))
     bvf = c.series("BVF")
-    top = peak_phase(c, "BVF")
-    swing = max(v.v for v in bvf) - min(v.v for v in bvf)
-    se = max(v.se for v in bvf)
     if f <= 0.2:
-        others = [v for p, v in zip(c.phases(), bvf) if phase_distance(p, top) > 0.125]
+        ok, text = peak_near(bvf, c.phases(), 0.75, 0.125)
+        R, R_se, peak, _ = fundamental(bvf, c.phases())
+        others = [v for p, v in zip(c.phases(), bvf) if phase_distance(p, peak) > 0.125] if math.isfinite(peak) else []
+        lower = all(v.v < bvf_nv.v - 2 * math.hypot(v.se, bvf_nv.se) for v in others)
         rep.add(a, f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4, lower than NV otherwise",
-                f"BVF swing {swing:.3g} (SE {se:.2g}), peak at phase {top:g}, NV {bvf_nv}",
-                "swing > 3 SE; peak within 1/8 of 0.75; BVF < NV away from the peak",
-                (swing > 3 * se and phase_distance(top, 0.75) <= 0.125
-                 and all(v.v < bvf_nv.v for v in others)) if math.isfinite(se) else None)
+                f"BVF {text}; NV {bvf_nv}",
+                "significant fundamental peaking within 1/8 of 0.75; BVF below NV by more than 2 SE "
+                "at the phases more than 1/8 from the peak",
+                both(ok, lower))
     if c.network is not None:
         binary = [Value(r["binary_fraction"], r["binary_fraction_se"]) for r in c.network]
         top = max(range(len(binary)), key=lambda k: binary[k].v)
@@ -344,13 +398,16 @@ def case_24(rep, f, c, nv):
                 f"binary fraction of contacts: cycle mean {mean_of(binary)}, "
                 f"highest {binary[top]} at phase {c.network[top]['phase']:g}",
                 "highest phase > 0.5 (most contacts isolated pairs)", binary[top].v > 0.5)
-    peak = peak_phase(c, "BNS")
+    R, R_se, peak, peak_se = fundamental(c.series("BNS"), c.phases())
+    off = phase_distance(peak, 0.75) if math.isfinite(peak) else float("nan")
     rep.add(a, f"f = {f:g}: stress response out of phase with the base",
-            f"BNS peaks at phase {peak:g} (a bed moving with the base: 0.75)", "more than 1/8 from 0.75",
-            phase_distance(peak, 0.75) > 0.125)
+            f"BNS fundamental: amplitude {R:.3g} +/- {R_se:.2g}, peak at phase {peak:.3g} +/- {peak_se:.2g} "
+            "(a bed moving with the base: 0.75)",
+            "significant fundamental (> 3 SE) whose peak is more than 3 SE from 0.75",
+            R > 3 * R_se and off > 3 * peak_se)
 
 
-VERDICTS = ("consistent", "consistent within 2 SE", "not consistent", "not measured")
+VERDICTS = ("consistent", UNDECIDED, "not consistent", "not measured")
 
 
 def cell(text):
@@ -393,7 +450,7 @@ def write_replicas(reports, path, command):
         for _, rep in reports:
             row = next((r for r in rep.rows if (r[0], r[1]) == key), None)
             cells.append(cell(f"{row[4]}: {row[2]}") if row else "not measured")
-            hits += bool(row and row[4].startswith("consistent"))
+            hits += bool(row and row[4] == "consistent")
         md.append(f"| {key[0]} | {cell(key[1])} | " + " | ".join(cells) + f" | {hits} of {len(reports)} |")
     write_atomic(path, "\n".join(md) + "\n")
 

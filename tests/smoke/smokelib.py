@@ -15,6 +15,9 @@ STAGE = [sys.executable, os.path.join(REPO, "workflow", "stage.py")]
 # Smoke states shared by the tests (built by make_states.py, the CTest fixture).
 RUNS = os.environ.get("VC_SMOKE_RUNS", os.path.join(REPO, "build", "smoke-runs"))
 TEXT_DUMPS = ["--var", "atom_format=text", "--var", "atom_ext=txt"]
+# One rank, not bound to a core: OpenMPI binds a 1-rank job to core 0 by default, so two
+# such runs side by side (ctest -j 2) would share one core.
+SERIAL = "mpirun -np 1 --bind-to none"
 sys.path.insert(0, os.path.join(REPO, "workflow"))
 from thermo import thermo_rows  # noqa: E402,F401  (the tests read logs through smokelib)
 
@@ -52,7 +55,7 @@ def scene_dir(mode="particles", runs=RUNS):
 
 def stage(*args, check=False):
     """Run workflow/stage.py serially; returns the CompletedProcess (text output)."""
-    env = dict(os.environ, MPIRUN="mpirun -np 1")
+    env = dict(os.environ, MPIRUN=SERIAL)
     return subprocess.run(STAGE + list(args) + ["--scene", "smoke"], env=env, text=True,
                           capture_output=True, check=check)
 

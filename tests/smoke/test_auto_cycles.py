@@ -20,10 +20,14 @@ def make(*extra):
 
 class AutoCycles(unittest.TestCase):
     def test_static_bed_is_steady_and_sampled(self):
-        res = make("THETA=19", "FREQ=10", "SAMPLE_TIME=1", "MAX_TIME=6", "BLOCK_TIME=0.2",
-                   "MIN_TIME=1")
+        # A bed far below its angle of repose, barely shaken: at rest but for a residual
+        # kinetic energy of 1e-7 that still relaxes by 5 % in 2 t0 (measured; a significant but
+        # negligible drift, accepted by --rel-tol). At 19 degrees and Gamma 0.5 the smoke
+        # bed creeps and dilates for more than 20 t0 (measured) and is rightly not steady.
+        res = make("THETA=10", "FREQ=10", "GAMMA=0.05", "SAMPLE_TIME=1", "MAX_TIME=6",
+                   "BLOCK_TIME=0.2", "MIN_TIME=1", "STEADY_ARGS=--rel-tol 0.1")
         self.assertEqual(res.returncode, 0, res.stderr[-2000:])
-        d = os.path.join(S.scene_dir(), "theta19", "f10-G0.5-n8", "vibrate")
+        d = os.path.join(S.scene_dir(), "theta10", "f10-G0.05-n8", "vibrate")
         with open(os.path.join(d, "steady.json")) as fh:
             steady = json.load(fh)
         self.assertTrue(steady["steady"])
@@ -37,23 +41,20 @@ class AutoCycles(unittest.TestCase):
             prof = json.load(fh)
         self.assertGreaterEqual(prof["first_step"] * vib["dt"] + 1e-9, steady["from_first_time"])
         self.assertEqual(prof["frames_skipped_before_from"] > 0, steady["from_index"] > 0)
+        # the same series is never steady when the window must be longer than the run
+        ran = S.load_meta(d)["final_step"] * vib["dt"]
+        res = subprocess.run([S.CHUTEPOST, "steady", "--run", d, "-o", os.path.join(d, "short.csv"),
+                              "--block-time", "0.2", "--min-time", str(2 * ran), "--rel-tol", "0.1"],
+                             capture_output=True, text=True)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(d, "short.json")) as fh:
+            self.assertFalse(json.load(fh)["steady"])
 
     def test_gives_up_after_max_cycles_and_says_so(self):
         res = make("THETA=19", "FREQ=1", "SAMPLE_TIME=1000", "MAX_TIME=20")
         self.assertNotEqual(res.returncode, 0)
         self.assertIn("within --max-time 20 t0; stopping", res.stderr)
 
-    def test_a_window_shorter_than_min_time_is_never_steady(self):
-        d = os.path.join(S.scene_dir(), "theta19", "f10-G0.5-n8", "vibrate")
-        if not os.path.exists(os.path.join(d, "meta.json")):
-            self.test_static_bed_is_steady_and_sampled()
-        ran = S.load_meta(d)["final_step"] * S.load_meta(d)["vibration"]["dt"]
-        res = subprocess.run([S.CHUTEPOST, "steady", "--run", d, "-o", os.path.join(d, "short.csv"),
-                              "--block-time", "0.2", "--min-time", str(2 * ran)],
-                             capture_output=True, text=True)
-        self.assertEqual(res.returncode, 0, res.stderr)
-        with open(os.path.join(d, "short.json")) as fh:
-            self.assertFalse(json.load(fh)["steady"])
 
 
 if __name__ == "__main__":

@@ -17,7 +17,7 @@ BED = os.path.join(S.scene_dir(), "bed")
 
 def auto(stage_dir, theta, *extra):
     cmd = [sys.executable, os.path.join(S.REPO, "workflow", "auto_flow.py"), "--chutepost", S.CHUTEPOST,
-           "--dir", stage_dir, "--upstream", BED, "--scene", "smoke", "--mpirun", "mpirun -np 1",
+           "--dir", stage_dir, "--upstream", BED, "--scene", "smoke", "--mpirun", S.SERIAL,
            "--var", f"theta={theta}", *S.TEXT_DUMPS, "--stamp", os.path.join(stage_dir, "done"), *extra]
     return subprocess.run(cmd, capture_output=True, text=True)
 

@@ -3,6 +3,7 @@ copies of the same frames give identical profiles; bad input exits with the bad-
 code and names file and line; usage errors exit with their own code; a truncated last
 frame is skipped with a warning."""
 import gzip
+import json
 import os
 import shutil
 import struct
@@ -81,6 +82,29 @@ class Cli(unittest.TestCase):
         self.assertEqual(res.returncode, 2)
         self.assertIn("give --dt or --meta", res.stderr)
         self.assertEqual(chutepost("profiles", "--meta", self.meta, os.path.join(self.tmp, "none*")).returncode, 2)
+
+    def test_a_block_of_no_frames_is_refused_by_every_subcommand(self):
+        for command in ("profiles", "network", "steady"):
+            for bad in ("0", "-3", "2.5", "ten"):
+                res = chutepost(command, "--run", FLOW, "-o", os.path.join(self.tmp, "x.csv"),
+                                "--frames-per-block", bad)
+                self.assertEqual(res.returncode, 2, f"{command} --frames-per-block {bad}: {res.stderr}")
+                self.assertIn("expected a whole number >= 1", res.stderr)
+
+    def test_network_takes_the_friction_from_meta_json(self):
+        out = os.path.join(self.tmp, "net.csv")
+        res = chutepost("network", "--run", FLOW, "-o", out)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        # a foreign run without it must say so rather than assume 0.5
+        with open(self.meta) as fh:
+            meta = json.load(fh)
+        del meta["derived"]["mu"]
+        bare = os.path.join(self.tmp, "meta.json")
+        with open(bare, "w") as fh:
+            json.dump(meta, fh)
+        res = chutepost("network", "--meta", bare, "--contacts", *self.contacts, "-o", out, *self.atoms)
+        self.assertEqual(res.returncode, 2, res.stderr)
+        self.assertIn("give --mu", res.stderr)
 
     def test_truncated_last_frame_is_skipped_with_a_warning(self):
         cut = os.path.join(self.tmp, "cut")

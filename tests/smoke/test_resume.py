@@ -14,7 +14,7 @@ ARGS = ["--upstream", FLOW, "--scene", "smoke", "--var", "theta=24", "--var", "f
 
 
 def command(stage_dir):
-    return S.STAGE + ["vibrate", "--dir", stage_dir, "--mpirun", "mpirun -np 1", *ARGS]
+    return S.STAGE + ["vibrate", "--dir", stage_dir, "--mpirun", S.SERIAL, *ARGS]
 
 
 class Resume(unittest.TestCase):
@@ -42,6 +42,12 @@ class Resume(unittest.TestCase):
         self.assertEqual(S.dump_steps(cut), S.dump_steps(ref))
         self.assertEqual(S.dump_steps(cut, "contacts"), S.dump_steps(ref, "contacts"))
         vib_ref, vib_cut = S.load_meta(ref)["vibration"], S.load_meta(cut)["vibration"]
+        # the deck checked the first step of the resumed run: the base moved on by exactly
+        # the sine's increment from where the restart left it
+        check = vib_cut.pop("base_check")
+        self.assertGreater(check["step"], 1)
+        self.assertLess(abs(check["error_d"]), 1e-9)
+        vib_ref.pop("base_check")
         self.assertEqual(vib_ref, vib_cut)
         # the base is where the formula says in every frame of the resumed run
         meta = S.load_meta(cut)

@@ -28,7 +28,9 @@ class BaseMotion(unittest.TestCase):
         d = run_case(mode, freq, cycles, nphase, vars_)
         meta = S.load_meta(d)
         vib = meta["vibration"]
-        self.assertAlmostEqual(vib["amplitude"], 0.5 / (2 * math.pi * freq) ** 2, places=15)
+        # as the deck printed it (VC-META, 15 significant digits)
+        want = 0.5 / (2 * math.pi * freq) ** 2
+        self.assertAlmostEqual(vib["amplitude"], want, delta=1e-14 * want)
         # phase-locked: exactly nphase dumps per period, on the phases k / nphase
         steps = S.dump_steps(d)
         self.assertEqual(steps, [k * vib["phase_steps"] for k in range(nphase * cycles + 1)])
@@ -109,6 +111,9 @@ class PhaseOrigin(unittest.TestCase):
         self.assertEqual(len(analytic), len(atoms))
         for a, b in zip(analytic, atoms):
             for key in a:
+                if math.isnan(a[key]):
+                    self.assertTrue(math.isnan(b[key]), f"{key} at phase {a['phase']} z {a['z_mid']}")
+                    continue
                 self.assertAlmostEqual(a[key], b[key], delta=1e-9 * (1 + abs(a[key])),
                                        msg=f"{key} at phase {a['phase']} z {a['z_mid']}")
 

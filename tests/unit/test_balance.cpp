@@ -58,21 +58,71 @@ TEST(Balance, HydrostaticBagnoldProfileGivesRatiosOfOne) {
   EXPECT_EQ(checked, 18);
 }
 
-TEST(Balance, BedAccelerationComesFromThePhaseDerivativeOfUz) {
+TEST(Balance, BedAccelerationIsTheExactPhaseDerivativeOfUz) {
   test::TempDir dir;
-  const int nphase = 8;
   const double U = 0.2, period = 10.0;
-  const ProfileTable t(write_profiles(dir, 19, nphase, U));
-  BalanceSettings s;
-  s.theta_deg = 19;
-  s.period = period;
-  const auto rows = momentum_balance(t, s);
-  for (const auto &r : rows) {
-    // centred difference of U sin(2 pi p / n) over two phase steps of T / n
-    const double h = 2 * std::numbers::pi / nphase;
-    const double expected =
-        U * (std::sin(h * (r.phase + 1)) - std::sin(h * (r.phase - 1))) / (2 * period / nphase);
-    EXPECT_NEAR(r.a_z, expected, 1e-12);
+  for (int nphase : {4, 8, 16}) {
+    const ProfileTable t(write_profiles(dir, 19, nphase, U));
+    BalanceSettings s;
+    s.theta_deg = 19;
+    s.period = period;
+    for (const auto &r : momentum_balance(t, s)) {
+      // d/dt U sin(2 pi t / T) at t = p T / n, exactly (a centred difference gives 0.90 of
+      // it at n = 8)
+      const double expected =
+          U * 2 * std::numbers::pi / period * std::cos(2 * std::numbers::pi * r.phase / nphase);
+      EXPECT_NEAR(r.a_z, expected, 1e-12) << "nphase " << nphase << " phase " << r.phase;
+    }
+  }
+}
+
+namespace {
+
+// A bed moving rigidly with a base that vibrates as A sin(2 pi phase) (Gamma = A omega^2):
+// u_z = A omega cos(2 pi phase), a_z = -Gamma sin(2 pi phase), so its weight per area
+// above z is rho_p phi (cos theta + a_z) (H - z): what a balanced rigid bed carries.
+std::string write_rigid_bed(const test::TempDir &dir, double theta, int nphase, double period,
+                            double gamma) {
+  const double rho_p = 6 / std::numbers::pi, phi = 0.58, H = 20,
+               th = theta * std::numbers::pi / 180, omega = 2 * std::numbers::pi / period;
+  const double A = gamma / (omega * omega);
+  const std::string path = dir.file("rigid.csv");
+  std::ofstream o(path);
+  o.precision(17);
+  o << "phase_bin,phase,z_lo,z_mid,z_hi,phi,phi_se,ux,ux_se,uz,uz_se,s_zz,s_zz_se,s_zx,s_zx_se,"
+       "mop_zz,mop_zz_se,sk_zz,sk_zz_se\n";
+  for (int p = 0; p < nphase; ++p) {
+    const double ph = 2 * std::numbers::pi * p / nphase;
+    const double uz = A * omega * std::cos(ph), az = -gamma * std::sin(ph);
+    for (int k = 0; k < 24; ++k) {
+      const double z = k + 0.5, depth = std::max(H - z, 0.0), f = k < H ? phi : 0.0;
+      o << p << ',' << double(p) / nphase << ',' << k << ',' << z << ',' << k + 1 << ',' << f
+        << ",0.001,0,0.01," << uz << ",0.001," << rho_p * f * (std::cos(th) + az) * depth
+        << ",0.01," << -rho_p * f * std::sin(th) * depth << ",0.01,0,0,0,0\n";
+    }
+  }
+  return path;
+}
+
+} // namespace
+
+TEST(Balance, RigidBedMovingWithTheBaseIsBalancedAtEveryPhase) {
+  test::TempDir dir;
+  for (const double f : {0.1, 1.0, 10.0}) {
+    const ProfileTable t(write_rigid_bed(dir, 19, 8, 1 / f, 0.5));
+    BalanceSettings s;
+    s.theta_deg = 19;
+    s.rho_p = 6 / std::numbers::pi;
+    s.period = 1 / f;
+    int checked = 0;
+    for (const auto &r : momentum_balance(t, s)) {
+      if (r.z_mid > 1 && r.z_mid < 19) {
+        EXPECT_NEAR(r.A_over_B, 1.0, 1e-3) << "f " << f << " phase " << r.phase << " z " << r.z_mid;
+        EXPECT_NEAR(r.C_over_D, 1.0, 1e-3) << "f " << f << " phase " << r.phase << " z " << r.z_mid;
+        ++checked;
+      }
+    }
+    EXPECT_EQ(checked, 8 * 18);
   }
 }
 

@@ -48,7 +48,9 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
 def study_like_19(scene, break_stress=False):
     stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
     for f, speed in ((0.1, 3.0), (0.2, 2.0), (10, 0.05)):
-        bns = (lambda p: 10.0) if break_stress else (lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)))
+        # a bed moving rigidly with the base: 1 - Gamma sin(2 pi p) / cos(theta) (SPEC.md 5)
+        bns = (lambda p: 10.0) if break_stress else (
+            lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p) / math.cos(math.radians(19))))
         stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE, bns,
               lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
 
@@ -81,7 +83,7 @@ class Findings(unittest.TestCase):
 
     def test_a_miss_within_two_standard_errors_is_told_apart(self):
         # A/B = 0.85 misses the 0.1 band; the mean over 8 phases x 11 bins of SE s has SE s / sqrt(88)
-        for se, verdict in ((0.5, "consistent within 2 SE"), (0.05, "not consistent")):
+        for se, verdict in ((0.5, "undecided (missed by less than 2 SE)"), (0.05, "not consistent")):
             with tempfile.TemporaryDirectory() as scene:
                 stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
                 stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
@@ -126,8 +128,60 @@ class Findings(unittest.TestCase):
             self.assertEqual(rows["f = 0.1: surface velocity rises (by up to about 15 %)"]["verdict"], "consistent")
             self.assertEqual(rows["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4, "
                                   "lower than NV otherwise"]["verdict"], "consistent")
-            # BNS flat: a bed that does not follow the base at all is "out of phase" by this test
             self.assertEqual(rows["f = 0.1: binary collisions dominate"]["verdict"], "consistent")
+            # BNS flat: no stress response at all, so none out of phase either
+            self.assertEqual(rows["f = 0.1: stress response out of phase with the base"]["verdict"],
+                             "not consistent")
+
+    def out_of_phase_verdict(self, bns):
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+            stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  bns, lambda p: 0.57, lambda p: 4.4)
+            return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1")}[
+                "f = 0.1: stress response out of phase with the base"]
+
+    def test_stress_response_out_of_phase_needs_a_shifted_fundamental(self):
+        rigid = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * p))  # noqa: E731  peaks at 0.75
+        self.assertEqual(self.out_of_phase_verdict(rigid), "not consistent")
+        late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731  peaks at 0.95
+        self.assertEqual(self.out_of_phase_verdict(late), "consistent")
+        # a second harmonic of 5 SE with scatter of 1 SE, no fundamental: its largest bin
+        # (phase 0) is far from 0.75, yet the stress does not respond to the base at all
+        noise = [0.01, -0.01, 0.005, 0.01, -0.01, 0.005, -0.005, -0.01]
+        flat = lambda p: 10.0 + 0.05 * math.cos(4 * math.pi * p) + noise[round(p * NPHASE)]  # noqa: E731
+        self.assertEqual(self.out_of_phase_verdict(flat), "not consistent")
+
+    def test_faster_as_f_falls_needs_more_than_the_error_bars(self):
+        def verdict(speeds):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+                for f, u in speeds.items():
+                    stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                          lambda p: 10.0, lambda p: 0.59, lambda p, u=u: u)
+                return {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1 0.2")}["faster as f falls"]
+        self.assertEqual(verdict({0.1: 3.0, 0.2: 2.0}), "consistent")
+        # 0.003 apart with SE 0.005 each (bulk.csv's u_surface_se) over 8 phases
+        self.assertEqual(verdict({0.1: 2.003, 0.2: 2.0}), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict({0.1: 2.0, 0.2: 3.0}), "not consistent")
+
+    def test_inertial_branch_is_the_branch_not_the_whole_curve(self):
+        def verdict(branch):
+            with tempfile.TemporaryDirectory() as scene:
+                nv = os.path.join(scene, "theta24", "flow")
+                stage(nv, 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                with open(os.path.join(nv, "flowcurve.json"), "w") as f:
+                    json.dump({"misfit": 0.01, "phi_c_used": 0.59, "master": {"constants_source": "test"},
+                               "inertial_branch": branch}, f)
+                return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1")}[
+                    "NV: data on the inertial branch of the flow curve"]
+        self.assertEqual(verdict({"rms_log_misfit": 0.1, "points_below_phi_c": 40, "usable_points": 43}),
+                         "consistent")
+        # the whole master curve fits (misfit 0.01), but most bins lie above phi_c
+        self.assertEqual(verdict({"rms_log_misfit": 0.1, "points_below_phi_c": 10, "usable_points": 43}),
+                         "not consistent")
+        self.assertEqual(verdict({"rms_log_misfit": 0.9, "points_below_phi_c": 43, "usable_points": 43}),
+                         "not consistent")
 
     def test_nv_steadiness_from_flow_check(self):
         def check(drift, steady):

@@ -15,7 +15,9 @@ CAL_THETAS ?= 22 23 24 25
 # Further options of every chutepost flowcurve, e.g. FLOWCURVE_ARGS="--phi-c 0.58 --b 0.2"
 FLOWCURVE_ARGS ?=
 NP      ?= 2
-MPIRUN  ?= mpirun -np $(NP)
+# One rank is not bound to a core: OpenMPI binds a 1-rank job to core 0 by default, and two
+# such runs side by side (two sweeps, ctest -j 2) then share that core at half speed each.
+MPIRUN  ?= mpirun -np $(NP)$(if $(filter 1,$(NP)), --bind-to none)
 RUNS    ?= runs
 # Further deck parameters for every stage, e.g. VARS="atom_format=text atom_ext=txt"
 VARS    ?=

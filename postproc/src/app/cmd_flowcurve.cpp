@@ -127,6 +127,11 @@ int run_flowcurve(const FlowOptions &o) {
   j["phi_c_used"] = m.phi_c;
   j["b_used"] = m.b;
   j["misfit"] = collapse_misfit(pts, m);
+  const InertialMisfit im = inertial_branch_misfit(pts, m);
+  j["inertial_branch"] = {{"rms_log_misfit", im.rms},
+                          {"points_below_phi_c", im.below},
+                          {"usable_points", im.usable},
+                          {"test", "log(P* / b^2 g*^2) over the usable points below phi_c"}};
   std::size_t usable = 0;
   for (const auto &p : pts) {
     usable += p.flag.empty();

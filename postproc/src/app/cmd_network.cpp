@@ -46,7 +46,14 @@ int run_network(const NetworkOptions &o) {
     s.profile.flow_types = o.flow_types;
   }
   s.profile.frames_per_block = o.frames_per_block;
-  s.mu = o.mu ? *o.mu : 0.5;
+  if (o.mu) {
+    s.mu = *o.mu;
+  } else if (m.mu) {
+    s.mu = *m.mu;
+  } else {
+    throw UsageError("the friction coefficient is unknown (meta.json has no derived.mu): give "
+                     "--mu for the sliding fraction");
+  }
   NetworkAccumulator acc(s, clock);
   const PairingReport report =
       for_each_paired_frame(r, clock, o.from, "network",
@@ -155,7 +162,9 @@ Action add_network_command(CLI::App &app) {
   cmd->add_option("--dz", o->dz, "depth bin thickness, d")->capture_default_str();
   cmd->add_option("--zmin", o->zmin, "depth of the lowest bin's floor, d")->capture_default_str();
   cmd->add_option("--from", o->from, "skip frames before this time (t0)");
-  cmd->add_option("--mu", o->mu, "friction coefficient for the sliding fraction (default 0.5)");
+  cmd->add_option(
+      "--mu", o->mu,
+      "friction coefficient for the sliding fraction (default: meta.json's derived.mu)");
   cmd->add_option("--base-top", o->base_top,
                   "z of depth 0 with the base at rest (default: meta.json)");
   cmd->add_option("--flow-types", o->flow_types,
@@ -163,7 +172,8 @@ Action add_network_command(CLI::App &app) {
       ->delimiter(',');
   cmd->add_option("--frames-per-block", o->frames_per_block,
                   "frames per error block without vibration")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number_at_least_one());
   return [o] { return run_network(*o); };
 }
 

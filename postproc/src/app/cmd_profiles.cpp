@@ -103,9 +103,6 @@ ProfileSettings make_settings(const ProfileOptions &o, const ResolvedInputs &r) 
     throw UsageError("which atom types are flow particles? give --flow-types (or --meta)");
   }
   s.frames_per_block = o.frames_per_block;
-  if (o.frames_per_block < 1) {
-    throw UsageError("--frames-per-block must be >= 1");
-  }
   return s;
 }
 
@@ -256,7 +253,8 @@ Action add_profiles_command(CLI::App &app) {
       ->delimiter(',');
   cmd->add_option("--frames-per-block", o->frames_per_block,
                   "frames per blocking unit without vibration (the blocking analysis groups units)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number_at_least_one());
   return [o] { return run_profiles(*o); };
 }
 

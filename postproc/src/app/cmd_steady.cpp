@@ -175,6 +175,7 @@ int run_steady(const SteadyOptions &o) {
                                   {"scatter", t.scatter},
                                   {"drift_over_scatter", t.drift},
                                   {"relative_drift", t.relative_drift},
+
                                   {"steady", t.steady}};
   }
   AtomicFile jf(fs::path(out).replace_extension(".json").string());
@@ -211,7 +212,7 @@ Action add_steady_command(CLI::App &app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--frames-per-block", o->frames_per_block, "frames per block without vibration")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number_at_least_one());
   cmd->add_option("--block-time", o->block_time,
                   "blocks of this many t0 (whole cycles when vibrated) instead of cycles or "
                   "--frames-per-block frames (0: off)")

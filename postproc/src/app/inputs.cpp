@@ -110,4 +110,22 @@ ResolvedInputs resolve_inputs(const InputOptions &opt) {
   return r;
 }
 
+CLI::Validator whole_number_at_least_one() {
+  return CLI::Validator(
+      [](std::string &text) -> std::string {
+        std::size_t used = 0;
+        long long value = 0;
+        try {
+          value = std::stoll(text, &used);
+        } catch (const std::exception &) {
+          used = 0;
+        }
+        if (used != text.size() || value < 1) {
+          return "expected a whole number >= 1, found '" + text + "'";
+        }
+        return "";
+      },
+      "INT>=1");
+}
+
 } // namespace chutepost

@@ -44,4 +44,7 @@ ProfileSettings run_profile_settings(const RunMeta &m);
 // Throws UsageError when nothing or something inconsistent was given.
 ResolvedInputs resolve_inputs(const InputOptions &opt);
 
+// A whole number >= 1 (frames per block and other counts); the message names the rule.
+CLI::Validator whole_number_at_least_one();
+
 } // namespace chutepost

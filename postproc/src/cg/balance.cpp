@@ -23,6 +23,22 @@ void depth_derivative(const ProfileTable &t, const char *name, int p, std::size_
   se = std::sqrt(sq(t.at(err, p, b)) + sq(t.at(err, p, a))) / span;
 }
 
+// Weights of the exact time derivative of a periodic series sampled at n phases over a
+// period T (its discrete Fourier series, harmonics 1 .. (n-1)/2; the Nyquist term has no
+// derivative and is left out): dx/dt at phase p = sum_q w[(p - q) mod n] x_q, with
+// w[m] = -(4 pi / (n T)) sum_k k sin(2 pi k m / n). A centred difference over +-T/n
+// would scale the fundamental by sin(2 pi/n) / (2 pi/n), 0.90 at n = 8 (SPEC.md 5).
+std::vector<double> spectral_derivative_weights(int n, double period) {
+  std::vector<double> w(static_cast<std::size_t>(n), 0.0);
+  for (int m = 0; m < n; ++m) {
+    for (int k = 1; 2 * k < n; ++k) {
+      w[static_cast<std::size_t>(m)] -=
+          4.0 * std::numbers::pi * k / (n * period) * std::sin(2.0 * std::numbers::pi * k * m / n);
+    }
+  }
+  return w;
+}
+
 double ratio_se(double x, double xse, double y, double yse) {
   return std::fabs(x / y) * std::sqrt(sq(xse / x) + sq(yse / y));
 }
@@ -53,17 +69,22 @@ std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSet
   const double th = s.theta_deg * std::numbers::pi / 180.0;
   const double cos_t = std::cos(th), sin_t = std::sin(th);
   const int np = t.nphase();
-  const double dt_phase = s.period > 0 ? s.period / np : 0.0;
+  const std::vector<double> w =
+      s.period > 0 && np >= 3 ? spectral_derivative_weights(np, s.period) : std::vector<double>{};
   std::vector<BalanceRow> out;
   for (int p = 0; p < np; ++p) {
     for (std::size_t k = 0; k < t.nbins(); ++k) {
       BalanceRow r;
       r.phase = p;
       r.z_mid = 0.5 * (t.at("z_lo", p, k) + t.at("z_hi", p, k));
-      if (dt_phase > 0 && np >= 3) { // phase derivative of u_z, periodic
-        const int a = (p + np - 1) % np, b = (p + 1) % np;
-        r.a_z = (t.at("uz", b, k) - t.at("uz", a, k)) / (2 * dt_phase);
-        r.a_z_se = std::sqrt(sq(t.at("uz_se", b, k)) + sq(t.at("uz_se", a, k))) / (2 * dt_phase);
+      if (!w.empty()) { // exact phase derivative of u_z (phases' errors independent)
+        double var = 0;
+        for (int q = 0; q < np; ++q) {
+          const double wq = w[static_cast<std::size_t>((p - q + np) % np)];
+          r.a_z += wq * t.at("uz", q, k);
+          var += sq(wq * t.at("uz_se", q, k));
+        }
+        r.a_z_se = std::sqrt(var);
       }
       const double phi = t.at("phi", p, k), phi_se = t.at("phi_se", p, k);
       double dzz = 0, dzz_se = 0, dzx = 0, dzx_se = 0;

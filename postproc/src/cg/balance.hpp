@@ -1,7 +1,8 @@
 // Momentum balance of the phase-resolved profiles (SPEC.md 5, study section 4.2):
 // normal  A = -d sigma_zz / dz  against  B = rho_p phi (g cos theta + a_z),
 // tangential  C = d sigma_zx / dz  against  D = rho_p phi g sin theta,
-// with a_z the phase derivative of the bin's mean u_z; and bulk series over the cycle:
+// with a_z the exact (Fourier) phase derivative of the bin's mean u_z; and bulk series
+// over the cycle:
 // the normal stress at the base (BNS) and the bulk volume fraction (BVF).
 #pragma once
 

@@ -78,6 +78,30 @@ double collapse_misfit(const std::vector<FlowPoint> &pts, const MasterCurve &m) 
   return n > 0 ? sum / static_cast<double>(n) : std::numeric_limits<double>::infinity();
 }
 
+InertialMisfit inertial_branch_misfit(const std::vector<FlowPoint> &pts, const MasterCurve &m) {
+  InertialMisfit out;
+  double sum = 0;
+  for (const auto &p : pts) {
+    if (!p.flag.empty()) {
+      continue;
+    }
+    ++out.usable;
+    if (!(p.phi < m.phi_c)) {
+      continue; // above phi_c: on the quasi-static side, not the inertial branch
+    }
+    double Ps = 0, gs = 0;
+    scale(p, m.phi_c, Ps, gs);
+    const double r = std::log(Ps / (m.b * m.b * gs * gs));
+    if (std::isfinite(r)) {
+      sum += r * r;
+      ++out.below;
+    }
+  }
+  out.rms = out.below > 0 ? std::sqrt(sum / static_cast<double>(out.below))
+                          : std::numeric_limits<double>::infinity();
+  return out;
+}
+
 double fit_phi_c(const std::vector<FlowPoint> &pts, MasterCurve m, double lo, double hi) {
   auto f = [&](double x) {
     m.phi_c = x;

@@ -50,6 +50,15 @@ double fit_phi_c(const std::vector<FlowPoint> &pts, MasterCurve m, double lo = 0
 // Inertial number from the scaled coordinates, I = g^ / sqrt(P^) (the same convention).
 double inertial_number(const FlowPoint &p);
 
+// The usable points against the inertial branch alone, P* = b^2 g*^2: rms of
+// log(P* / b^2 g*^2) over the points below phi_c, and how many usable points are below
+// phi_c (a point above it is not on the inertial branch at all).
+struct InertialMisfit {
+  double rms = 0;
+  std::size_t below = 0, usable = 0;
+};
+InertialMisfit inertial_branch_misfit(const std::vector<FlowPoint> &pts, const MasterCurve &m);
+
 // The inertial branch P* = b^2 g*^2 is, unscaled, phi = phi_c - b I. A straight-line fit
 // of phi against I over the usable bins calibrates phi_c and b on a steady inertial flow
 // (the 24 degree NV control), the steady rheology the vibrated bins are compared with.

@@ -67,6 +67,10 @@ RunMeta read_run_meta(const std::string &path) {
       j["derived"]["kn"].is_number()) {
     m.kn = j["derived"]["kn"].get<double>();
   }
+  if (j.contains("derived") && j["derived"].is_object() && j["derived"].contains("mu") &&
+      j["derived"]["mu"].is_number()) {
+    m.mu = j["derived"]["mu"].get<double>();
+  }
   if (j.contains("scene_info") && j["scene_info"].is_object()) {
     m.base_zmean = maybe<double>(j["scene_info"], "base_zmean", path);
   }

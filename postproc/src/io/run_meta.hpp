@@ -26,7 +26,8 @@ struct RunMeta {
   std::optional<double> base_zmean; // mean height of the base spheres at rest
   int flow_type = 2, base_type = 1;
   double density = 1.909859317102744;
-  double kn = 0.0; // 0: not recorded
+  double kn = 0.0;          // 0: not recorded
+  std::optional<double> mu; // friction coefficient the deck used (derived.mu)
   std::vector<std::string> atom_columns, contact_keywords, wall_contact_keywords;
 };
 
