@@ -280,7 +280,7 @@ def cadence(a, ref_flow, ref_prof):
         if len(atoms) // k < 8:
             break
         name = f"profiles_every{k}.csv"
-        extra = [*atoms[::k], "--contacts", *contacts[::k]] if k > 1 else []
+        extra = [*atoms[::k], "--contacts", ",".join(contacts[::k])] if k > 1 else []
         rows = ref_prof if k == 1 else profile(a, ref_flow, extra, name)
         rel, zs = szz_difference(rows, ref_prof)
         us, us_ref = surface_ux(rows), surface_ux(ref_prof)
@@ -321,7 +321,7 @@ def precision(a, ref_flow, ref_prof):
             if not os.path.exists(dst):
                 rewrite_g6(src, dst)
             names[kind].append(dst)
-    rows = profile(a, ref_flow, [*names["atoms"], "--contacts", *names["contacts"]], "profiles_g6.csv")
+    rows = profile(a, ref_flow, [*names["atoms"], "--contacts", ",".join(names["contacts"])], "profiles_g6.csv")
     worst = {}
     for field in ("phi", "ux", "s_zz", "s_zx", "mu_zz"):
         z = [abs(r[field] - q[field]) / q[field + "_se"] for r, q in zip(rows, ref_prof)

@@ -105,11 +105,11 @@ def main():
         print(f"{label}: {nbytes / wall / 1e6:.0f} MB/s, {len(atoms) / wall:.1f} frames/s, {rss:.0f} MB", file=sys.stderr)
 
     half = len(text_atoms) // 2
-    bench("text atoms + contacts", text_atoms, ["--contacts", *contacts], text_atoms + contacts)
-    bench("text atoms + contacts, half the frames", text_atoms[:half], ["--contacts", *contacts[:half]],
+    bench("text atoms + contacts", text_atoms, ["--contacts", ",".join(contacts)], text_atoms + contacts)
+    bench("text atoms + contacts, half the frames", text_atoms[:half], ["--contacts", ",".join(contacts[:half])],
           text_atoms[:half] + contacts[:half])
     bench("text atoms only", text_atoms, ["--no-contacts"], text_atoms)
-    bench("binary atoms + text contacts", bin_atoms, ["--contacts", *contacts], bin_atoms + contacts)
+    bench("binary atoms + text contacts", bin_atoms, ["--contacts", ",".join(contacts)], bin_atoms + contacts)
     large = sorted(glob.glob(os.path.join(dirs["bin-large"], "dumps", "atoms.*")))
     bench("binary atoms only (the frames above)", bin_atoms, [], bin_atoms)
     bench("binary atoms only, long series", large, [], large)

@@ -28,6 +28,8 @@ int main(int argc, char **argv) {
     return app.exit(e);
   } catch (const CLI::ParseError &e) {
     app.exit(e);
+    std::cerr << "(list options take one value per use, comma-separated or repeated: "
+                 "--flow-types 1,2; file lists a quoted glob: --contacts 'dumps/contacts.*.txt')\n";
     return kUsage;
   }
   const std::string name = app.get_subcommands().front()->get_name();

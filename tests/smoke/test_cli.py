@@ -2,7 +2,9 @@
 copies of the same frames give identical profiles; bad input exits with the bad-data
 code and names file and line; usage errors exit with their own code; a truncated last
 frame is skipped with a warning."""
+import csv
 import gzip
+import math
 import json
 import os
 import shutil
@@ -59,10 +61,10 @@ class Cli(unittest.TestCase):
             gz.append(base + ".gz")
             write_binary(path, base.replace(".txt", ".bin"), columns)
             binary.append(base.replace(".txt", ".bin"))
-        plain = self.profiles("plain", self.atoms, "--contacts", *self.contacts)
-        self.assertEqual(self.profiles("gz", gz, "--contacts", *self.contacts), plain)
-        self.assertEqual(self.profiles("bin", binary, "--contacts", *self.contacts), plain)
-        self.assertEqual(self.profiles("shuffled", self.atoms[::-1], "--contacts", *self.contacts), plain)
+        plain = self.profiles("plain", self.atoms, "--contacts", ",".join(self.contacts))
+        self.assertEqual(self.profiles("gz", gz, "--contacts", ",".join(self.contacts)), plain)
+        self.assertEqual(self.profiles("bin", binary, "--contacts", ",".join(self.contacts)), plain)
+        self.assertEqual(self.profiles("shuffled", self.atoms[::-1], "--contacts", ",".join(self.contacts)), plain)
 
     def test_bad_data_names_file_and_line(self):
         bad = os.path.join(self.tmp, "atoms.bad.txt")
@@ -102,7 +104,7 @@ class Cli(unittest.TestCase):
         bare = os.path.join(self.tmp, "meta.json")
         with open(bare, "w") as fh:
             json.dump(meta, fh)
-        res = chutepost("network", "--meta", bare, "--contacts", *self.contacts, "-o", out, *self.atoms)
+        res = chutepost("network", "--meta", bare, "--contacts", ",".join(self.contacts), "-o", out, *self.atoms)
         self.assertEqual(res.returncode, 2, res.stderr)
         self.assertIn("give --mu", res.stderr)
 
@@ -129,6 +131,108 @@ class Cli(unittest.TestCase):
         self.assertIn("columns: id type x y z vx vy vz omegax", res.stdout)
         self.assertIn("local (text)", res.stdout)
         self.assertIn("3 file(s), 3 frame(s)", res.stdout)
+
+
+
+# SI: 4 mm glass beads (2500 kg/m^3) under 9.80665 m/s^2
+D_SI, RHO_SI, G_SI = 0.004, 2500.0, 9.80665
+
+
+def write_si(text_path, out_path, keep_mass=True):
+    """The same frame in SI: lengths x d, velocities x sqrt(g d), forces x m g, masses m."""
+    step, cols = S.read_text_atoms(text_path)
+    mass = RHO_SI * math.pi / 6 * D_SI ** 3
+    scale = {"x": D_SI, "y": D_SI, "z": D_SI, "radius": D_SI, "mass": mass,
+             "vx": math.sqrt(G_SI * D_SI), "vy": math.sqrt(G_SI * D_SI), "vz": math.sqrt(G_SI * D_SI),
+             "omegax": math.sqrt(G_SI / D_SI), "omegay": math.sqrt(G_SI / D_SI), "omegaz": math.sqrt(G_SI / D_SI),
+             "fx": mass * G_SI, "fy": mass * G_SI, "fz": mass * G_SI}
+    names = [n for n in cols if keep_mass or n != "mass"]
+    with open(text_path) as fh:
+        box = fh.read().splitlines()[5:8]
+    lines = ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(cols["id"])),
+             "ITEM: BOX BOUNDS pp pp fm"]
+    lines += [" ".join(repr(float(v) * D_SI) for v in row.split()) for row in box]
+    lines.append("ITEM: ATOMS " + " ".join(names))
+    for i in range(len(cols["id"])):
+        lines.append(" ".join(repr(cols[n][i] * scale.get(n, 1.0)) for n in names))
+    with open(out_path, "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+
+
+class Units(unittest.TestCase):
+    """A dump in SI gives the same profiles in SI units: stresses in Pa."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="vc-units-")
+        self.meta = S.load_meta(FLOW)
+        self.atoms = [S.dump_path(FLOW, s) for s in S.dump_steps(FLOW)]
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def run_profiles(self, name, atoms, *args):
+        out = os.path.join(self.tmp, name + ".csv")
+        res = chutepost("profiles", "-o", out, "--no-contacts", "--theta", str(self.meta["theta"]),
+                        "--flow-types", "2", *args, *atoms)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(out) as fh:
+            rows = list(csv.DictReader(fh))
+        with open(os.path.join(self.tmp, name + ".json")) as fh:
+            return rows, json.load(fh), res.stderr
+
+    def si_atoms(self, keep_mass=True):
+        out = []
+        for path in self.atoms:
+            dst = os.path.join(self.tmp, ("m-" if keep_mass else "n-") + os.path.basename(path))
+            write_si(path, dst, keep_mass)
+            out.append(dst)
+        return out
+
+    def test_si_dump_gives_stresses_in_pascal(self):
+        dt = self.meta["dt"]
+        lj, lj_sum, _ = self.run_profiles("lj", self.atoms, "--dt", repr(dt), "--base-top",
+                                          repr(self.meta["base_top"]))
+        si, si_sum, _ = self.run_profiles("si", self.si_atoms(), "--units", "si", "--dt",
+                                          repr(dt * math.sqrt(D_SI / G_SI)), "--base-top",
+                                          repr(self.meta["base_top"] * D_SI), "--dz", repr(D_SI))
+        self.assertEqual(si_sum["units"]["stress"], "Pa")
+        self.assertEqual(si_sum["units"]["gravity"], G_SI)
+        self.assertEqual(lj_sum["units"]["stress"], "m g / d^2")
+        pascal = RHO_SI * math.pi / 6 * G_SI * D_SI  # one m g / d^2 of these beads, in Pa
+        self.assertEqual(len(lj), len(si))
+        checked = 0
+        for a, b in zip(lj, si):
+            for key, unit in (("mop_zz", pascal), ("sk_zz", pascal), ("sk_xz", pascal), ("phi", 1.0),
+                              ("ux", math.sqrt(G_SI * D_SI))):
+                x, y = float(a[key]), float(b[key])
+                if math.isfinite(x):
+                    self.assertAlmostEqual(y, x * unit, delta=1e-9 * abs(x * unit) + 1e-12, msg=f"{key} z {a['z_mid']}")
+                    checked += 1
+        self.assertGreater(checked, 20)
+
+    def test_masses_from_a_default_density_are_announced(self):
+        rows, summary, err = self.run_profiles("withmass", [self.atoms[0]], "--dt", "1e-4", "--base-top", "4")
+        self.assertNotIn("no mass column", err)  # the dump has masses
+        bare = os.path.join(self.tmp, "bare.txt")
+        write_si(self.atoms[0], bare, keep_mass=False)
+        res = chutepost("profiles", "-o", os.path.join(self.tmp, "si.csv"), "--no-contacts", "--units", "si",
+                        "--flow-types", "2",
+                        "--theta", "24", "--dt", "1e-5", "--base-top", "0.016", "--dz", "0.004", bare)
+        self.assertEqual(res.returncode, 2)
+        self.assertIn("give --density (kg/m^3)", res.stderr)
+        # lj units without a mass column: the default density, said so
+        lj_bare = os.path.join(self.tmp, "lj-bare.txt")
+        with open(self.atoms[0]) as fh:
+            lines = fh.read().splitlines()
+        head = lines[8].split()
+        k = head.index("mass") - 2
+        with open(lj_bare, "w") as fh:
+            fh.write("\n".join(lines[:8] + [" ".join(h for h in head if h != "mass")] +
+                               [" ".join(v for j, v in enumerate(l.split()) if j != k) for l in lines[9:]]) + "\n")
+        rows, summary, err = self.run_profiles("ljbare", [lj_bare], "--dt", "1e-4", "--base-top", "4")
+        self.assertIn("no mass column", err)
+        self.assertTrue(any("no mass column" in w for w in summary["warnings"]))
+        self.assertEqual(summary["units"]["density_source"], "default 6/pi (lj units, m = 1 for d = 1)")
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ CAL_PROFILES = $(foreach t,$(CAL_THETAS),$(call flow_dir,$(t))/profiles.csv)
 $(CAL_DIR)/flowcurve.json: $(CAL_PROFILES) $(CHUTEPOST)
 	@mkdir -p $(@D)
 	$(CHUTEPOST) flowcurve $(firstword $(CAL_PROFILES)) -o $(CAL_DIR)/flowcurve.csv \
-	  --fit-inertial --calibrate $(CAL_PROFILES)
+	  --fit-inertial $(addprefix --calibrate ,$(CAL_PROFILES))
 
 .PHONY: calibrate
 calibrate: $(CAL_DIR)/flowcurve.json

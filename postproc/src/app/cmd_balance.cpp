@@ -15,7 +15,7 @@ namespace {
 
 struct BalanceOptions {
   std::string profiles, meta, output, bulk;
-  std::optional<double> theta, density, freq;
+  std::optional<double> theta, density, freq, gravity;
 };
 
 int run_balance(const BalanceOptions &o) {
@@ -35,6 +35,7 @@ int run_balance(const BalanceOptions &o) {
     throw UsageError("the inclination is unknown: give --theta or --meta");
   }
   s.rho_p = o.density ? *o.density : meta ? meta->density : s.rho_p;
+  s.gravity = o.gravity ? *o.gravity : 1.0;
   const double f = o.freq ? *o.freq : meta && meta->vibration ? meta->vibration->freq : 0.0;
   s.period = f > 0 ? 1.0 / f : 0.0;
   if (f > 0 && table.nphase() < 3) {
@@ -81,6 +82,9 @@ Action add_balance_command(CLI::App &app) {
   cmd->add_option("--theta", o->theta, "inclination, degrees (default: meta.json)");
   cmd->add_option("--density", o->density,
                   "particle density rho_p (default: meta.json, else 6/pi)");
+  cmd->add_option("--gravity", o->gravity,
+                  "magnitude of gravity in the profiles' units (default 1; 9.80665 for SI "
+                  "profiles, chutepost profiles --units si)");
   cmd->add_option("--freq", o->freq, "vibration frequency, 1/t0 (default: meta.json; 0: none)");
   return [o] { return run_balance(*o); };
 }

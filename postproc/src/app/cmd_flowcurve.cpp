@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/inputs.hpp"
 #include "cg/flowcurve.hpp"
 #include "io/errors.hpp"
 #include "io/run_meta.hpp"
@@ -195,7 +196,7 @@ Action add_flowcurve_command(CLI::App &app) {
                                  "calibrate phi_c and b on steady inertial flow: "
                                  "phi = phi_c - b I");
   inertial->excludes(fit);
-  cmd->add_option("--calibrate", o->calibrate,
+  add_list_option(*cmd, "--calibrate", o->calibrate,
                   "profiles CSVs of steady runs (several angles) for --fit-inertial "
                   "(default: the input)")
       ->check(CLI::ExistingFile)

@@ -167,9 +167,8 @@ Action add_network_command(CLI::App &app) {
       "friction coefficient for the sliding fraction (default: meta.json's derived.mu)");
   cmd->add_option("--base-top", o->base_top,
                   "z of depth 0 with the base at rest (default: meta.json)");
-  cmd->add_option("--flow-types", o->flow_types,
-                  "atom types of flow particles (default: meta.json)")
-      ->delimiter(',');
+  add_list_option(*cmd, "--flow-types", o->flow_types,
+                  "atom types of flow particles (default: meta.json)");
   cmd->add_option("--frames-per-block", o->frames_per_block,
                   "frames per error block without vibration")
       ->capture_default_str()

@@ -63,11 +63,12 @@ ProfileSettings make_settings(const ProfileOptions &o, const ResolvedInputs &r) 
     throw UsageError("--dz must be > 0");
   }
   const auto &vib = r.meta ? r.meta->vibration : std::nullopt;
+  const double g = r.units.gravity;
   if (o.theta) {
     const double t = *o.theta * std::numbers::pi / 180.0;
-    s.gravity = {std::sin(t), 0.0, -std::cos(t)};
+    s.gravity = {g * std::sin(t), 0.0, -g * std::cos(t)};
   } else if (r.meta && r.meta->theta) {
-    s.gravity = r.meta->gravity;
+    s.gravity = {g * r.meta->gravity[0], g * r.meta->gravity[1], g * r.meta->gravity[2]};
   } else {
     throw UsageError("the inclination is unknown: give --theta or --meta");
   }
@@ -129,12 +130,15 @@ int run_profiles(const ProfileOptions &o) {
                     sj.at("from_first_time").get<double>()); // the first steady cycle's first frame
   }
   ProfileAccumulator acc(make_settings(o, r), clock);
+  std::vector<std::string> mass_warnings;
+  bool masses_checked = false;
   PairingReport report = for_each_paired_frame(
       r, clock, from, "profiles",
       [&](const AtomFrame &af, const ContactFrame *cf, const ContactFrame *wf) {
         if (!af.has_velocity) {
           throw InputError(af.header.file, "profiles need velocities (vx vy vz)");
         }
+        check_masses(af, r, mass_warnings, masses_checked);
         acc.add(af, cf, wf);
       });
   if (acc.frames() == 0) {
@@ -142,6 +146,7 @@ int run_profiles(const ProfileOptions &o) {
   }
 
   std::vector<std::string> warnings = report.warnings;
+  warnings.insert(warnings.end(), mass_warnings.begin(), mass_warnings.end());
   if (acc.contacts_unmatched() > 0) {
     warnings.push_back(std::to_string(acc.contacts_unmatched()) +
                        " contacts name atoms missing from their atom frame (ignored)");
@@ -201,6 +206,7 @@ int run_profiles(const ProfileOptions &o) {
   j["base_motion"] = o.base_motion;
   j["gravity"] = acc.settings().gravity;
   j["density"] = rho_p;
+  j["units"] = r.units.to_json(rho_p);
   j["inputs"] = {{"atom_files", r.atoms.size()},
                  {"contact_files", r.contacts.size()},
                  {"wall_files", r.walls.size()},
@@ -248,9 +254,8 @@ Action add_profiles_command(CLI::App &app) {
       ->capture_default_str();
   cmd->add_option("--base-rest-z", o->base_rest_z,
                   "mean z of the base atoms at rest (--base-motion atoms)");
-  cmd->add_option("--flow-types", o->flow_types,
-                  "atom types of flow particles (default: meta.json)")
-      ->delimiter(',');
+  add_list_option(*cmd, "--flow-types", o->flow_types,
+                  "atom types of flow particles (default: meta.json)");
   cmd->add_option("--frames-per-block", o->frames_per_block,
                   "frames per blocking unit without vibration (the blocking analysis groups units)")
       ->capture_default_str()

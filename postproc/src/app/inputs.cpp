@@ -1,6 +1,9 @@
 #include "app/inputs.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <iostream>
+#include <limits>
 
 #include "io/dump_series.hpp"
 #include "io/errors.hpp"
@@ -13,20 +16,28 @@ void InputOptions::add_to(CLI::App &cmd) {
   cmd.add_option("dumps", atoms, "atom dump files or globs (text, .gz or .bin), any order");
   cmd.add_option("--run", run_dir, "run stage directory of the pipeline (meta.json, dumps/)");
   cmd.add_option("--meta", meta_file, "the run's meta.json (default: RUN/meta.json)");
-  cmd.add_option("--contacts", contacts, "contact (pair/gran/local) dump files or globs");
-  cmd.add_option("--walls", walls, "wall contact (wall/gran/local) dump files or globs");
+  add_list_option(cmd, "--contacts", contacts,
+                  "contact (pair/gran/local) dump files or quoted globs");
+  add_list_option(cmd, "--walls", walls,
+                  "wall contact (wall/gran/local) dump files or quoted globs");
   cmd.add_flag("--no-contacts", no_contacts, "ignore contact dumps even where present");
-  cmd.add_option("--columns", columns, "column names of binary atom dumps (default: meta.json)")
-      ->delimiter(',');
-  cmd.add_option("--contact-keywords", contact_keywords,
-                 "keywords of the compute pair/gran/local that wrote the contact dumps "
-                 "(default: meta.json, else the decks': pos id force force_normal "
-                 "force_tangential delta contactPoint)")
-      ->delimiter(',');
+  add_list_option(cmd, "--columns", columns,
+                  "column names of binary atom dumps (default: meta.json)");
+  add_list_option(cmd, "--contact-keywords", contact_keywords,
+                  "keywords of the compute pair/gran/local that wrote the contact dumps "
+                  "(default: meta.json, else the decks': pos,id,force,force_normal,"
+                  "force_tangential,delta,contactPoint)");
   cmd.add_option("--radius", radius, "particle radius when the dump has no radius/diameter column");
   cmd.add_option("--density", density,
                  "particle density for masses when the dump has no mass "
-                 "column (default: meta.json, else 6/pi)");
+                 "column (default: meta.json, else 6/pi in lj units; none in si)");
+  cmd.add_option("--units", units,
+                 "unit system of the dumps: lj (d, m, t0; g = 1; stresses in m g / d^2) or si "
+                 "(m, kg, s; g = 9.80665 m/s^2; stresses in Pa)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lj", "si"}));
+  cmd.add_option("--gravity", gravity,
+                 "magnitude of gravity in the dumps' units (default: 1 in lj, 9.80665 in si)");
 }
 
 PhaseClock run_clock(const RunMeta &m) {
@@ -94,9 +105,25 @@ ResolvedInputs resolve_inputs(const InputOptions &opt) {
                                   : r.meta             ? r.meta->atom_columns
                                                        : std::vector<std::string>{};
   r.atom_options.radius = opt.radius;
-  r.atom_options.density = opt.density ? *opt.density
-                           : r.meta    ? r.meta->density
-                                       : r.atom_options.density;
+  const bool si = opt.units == "si";
+  r.units.system = opt.units;
+  r.units.gravity = opt.gravity ? *opt.gravity : si ? 9.80665 : 1.0;
+  if (si) {
+    r.units.stress = "Pa";
+    r.units.length = "m";
+    r.units.time = "s";
+  }
+  if (opt.density) {
+    r.atom_options.density = *opt.density;
+    r.units.density_source = "--density";
+  } else if (r.meta) {
+    r.atom_options.density = r.meta->density;
+    r.units.density_source = "meta.json";
+  } else {
+    // no density in SI: a dump without masses must say what its particles are made of
+    r.atom_options.density = si ? std::numeric_limits<double>::quiet_NaN() : r.atom_options.density;
+    r.units.density_source = si ? "none" : "default 6/pi (lj units, m = 1 for d = 1)";
+  }
   std::vector<std::string> keywords = opt.contact_keywords;
   if (keywords.empty()) {
     keywords = r.meta && !r.meta->contact_keywords.empty() ? r.meta->contact_keywords
@@ -126,6 +153,30 @@ CLI::Validator whole_number_at_least_one() {
         return "";
       },
       "INT>=1");
+}
+
+nlohmann::json Units::to_json(double density) const {
+  return {{"system", system},   {"gravity", gravity},
+          {"density", density}, {"density_source", density_source},
+          {"stress", stress},   {"length", length},
+          {"time", time}};
+}
+
+void check_masses(const AtomFrame &af, const ResolvedInputs &r, std::vector<std::string> &warnings,
+                  bool &checked) {
+  if (checked || af.has_mass) {
+    return;
+  }
+  checked = true;
+  if (std::isnan(r.atom_options.density)) {
+    throw UsageError("the atom dumps have no mass column and --units si has no default density: "
+                     "give --density (kg/m^3)");
+  }
+  if (r.units.density_source.rfind("default", 0) == 0) {
+    warnings.push_back("the atom dumps have no mass column: masses from the " +
+                       r.units.density_source + " density; give --density if that is not it");
+    std::cerr << "chutepost: warning: " << warnings.back() << '\n';
+  }
 }
 
 } // namespace chutepost

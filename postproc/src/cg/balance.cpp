@@ -92,15 +92,15 @@ std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSet
       depth_derivative(t, "s_zx", p, k, dzx, dzx_se);
       r.A = -dzz;
       r.A_se = dzz_se;
-      const double g_n = cos_t + r.a_z;
+      const double g_n = s.gravity * cos_t + r.a_z;
       r.B = s.rho_p * phi * g_n;
       r.B_se = s.rho_p * std::sqrt(sq(phi_se * g_n) + sq(phi * r.a_z_se));
       r.A_over_B = r.A / r.B;
       r.A_over_B_se = ratio_se(r.A, r.A_se, r.B, r.B_se);
       r.C = dzx;
       r.C_se = dzx_se;
-      r.D = s.rho_p * phi * sin_t;
-      r.D_se = s.rho_p * phi_se * sin_t;
+      r.D = s.rho_p * phi * s.gravity * sin_t;
+      r.D_se = s.rho_p * phi_se * s.gravity * sin_t;
       r.C_over_D = r.C / r.D;
       r.C_over_D_se = ratio_se(r.C, r.C_se, r.D, r.D_se);
       out.push_back(r);

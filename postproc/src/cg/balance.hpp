@@ -16,6 +16,7 @@ struct BalanceSettings {
   double theta_deg = 24.0;
   double rho_p = 1.909859317102744; // particle density, m / d^3
   double period = 0.0;              // vibration period, t0 (0: no vibration)
+  double gravity = 1.0;             // magnitude of g in the profiles' units
 };
 
 struct BalanceRow {

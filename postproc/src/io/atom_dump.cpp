@@ -119,6 +119,7 @@ public:
     }
     f.has_velocity = map_.vx >= 0 && map_.vy >= 0 && map_.vz >= 0;
     f.has_force = map_.fx >= 0 && map_.fy >= 0 && map_.fz >= 0;
+    f.has_mass = map_.mass >= 0;
     const std::size_t n = f.header.count;
     resize(f, n);
     std::string_view fields[kMaxColumns];
@@ -260,6 +261,7 @@ private:
     resize(f, n);
     f.has_velocity = map_.vx >= 0 && map_.vy >= 0 && map_.vz >= 0;
     f.has_force = map_.fx >= 0 && map_.fy >= 0 && map_.fz >= 0;
+    f.has_mass = map_.mass >= 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double *row = values_.data() + i * nc;
       for (std::size_t k = 0; k < nc; ++k) {

@@ -32,7 +32,7 @@ struct AtomFrame {
   std::vector<std::int64_t> id;
   std::vector<int> type;
   std::vector<double> x, y, z, vx, vy, vz, fx, fy, fz, radius, mass;
-  bool has_velocity = false, has_force = false;
+  bool has_velocity = false, has_force = false, has_mass = false;
   std::size_t size() const { return id.size(); }
 };
 
