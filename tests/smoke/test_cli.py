@@ -93,6 +93,42 @@ class Cli(unittest.TestCase):
                 self.assertEqual(res.returncode, 2, f"{command} --frames-per-block {bad}: {res.stderr}")
                 self.assertIn("expected a whole number >= 1", res.stderr)
 
+    def edited(self, name, line_no, text):
+        """A copy of the first dump with line line_no (1-based) replaced."""
+        with open(self.atoms[0]) as fh:
+            lines = fh.read().splitlines()
+        lines[line_no - 1] = text(lines[line_no - 1])
+        path = os.path.join(self.tmp, name)
+        with open(path, "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+        return path
+
+    def test_a_count_the_file_cannot_hold_is_refused_with_file_and_line(self):
+        huge = self.edited("huge.txt", 4, lambda l: "1000000000000")
+        with open(huge, "rb") as src, gzip.open(huge + ".gz", "wb") as dst:
+            dst.write(src.read())
+        for path in (huge, huge + ".gz"):
+            res = chutepost("profiles", "--meta", self.meta, "-o", os.path.join(self.tmp, "x.csv"), path)
+            self.assertEqual(res.returncode, 3, res.stderr)
+            self.assertIn(f"{path}:4: expected a count the rest of the file can hold", res.stderr)
+            self.assertNotIn("internal error", res.stderr)
+
+    def test_info_says_what_profiles_would_say(self):
+        bad = self.edited("nan.txt", 12, lambda l: " ".join(l.split()[:2] + ["nan"] + l.split()[3:]))
+        quick = chutepost("info", bad)
+        self.assertEqual(quick.returncode, 0)
+        self.assertIn("headers only: values were not parsed", quick.stdout)
+        checked = chutepost("info", "--check", bad)
+        prof = chutepost("profiles", "--meta", self.meta, "-o", os.path.join(self.tmp, "x.csv"), bad)
+        self.assertEqual((checked.returncode, prof.returncode), (3, 3))
+        self.assertIn(f"{bad}:12: expected x (finite number), found 'nan'", checked.stderr)
+        self.assertIn(f"{bad}:12: expected x (finite number), found 'nan'", prof.stderr)
+        word = self.edited("word.txt", 12, lambda l: " ".join(l.split()[:5] + ["fast"] + l.split()[6:]))
+        self.assertEqual(chutepost("info", "--check", word).returncode, 3)
+        good = chutepost("info", "--check", *self.atoms)
+        self.assertEqual(good.returncode, 0, good.stderr)
+        self.assertIn("read value by value", good.stdout)
+
     def test_network_takes_the_friction_from_meta_json(self):
         out = os.path.join(self.tmp, "net.csv")
         res = chutepost("network", "--run", FLOW, "-o", out)

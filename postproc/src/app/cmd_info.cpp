@@ -1,10 +1,15 @@
 // chutepost info: what a set of dump files holds (frames, steps, atoms or entries,
-// columns, box), from the headers alone: data lines are counted, not parsed.
+// columns, box), from the headers alone: data lines are counted, not parsed. With
+// --check, atom dumps are also read value by value by the reader `profiles` uses, so
+// that info refuses what profiles would refuse (a NaN, a word where a number belongs,
+// steps that do not increase).
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "app/commands.hpp"
+#include "app/inputs.hpp"
 #include "io/atom_dump.hpp"
 #include "io/dump_series.hpp"
 #include "io/errors.hpp"
@@ -112,7 +117,28 @@ FileInfo scan_binary(const std::string &path) {
   return info;
 }
 
-int run_info(const std::vector<std::string> &args) {
+// Every frame of an atom dump through the reader profiles uses; throws what it throws.
+void check_atoms(const std::string &path, const std::optional<std::vector<std::string>> &columns) {
+  AtomReadOptions opt;
+  opt.binary_columns = columns ? *columns : std::vector<std::string>{};
+  if (is_binary_dump(path) && !columns) {
+    throw UsageError(path + ": --check of a binary dump needs its column names (--columns)");
+  }
+  auto reader = open_atom_dump(path, opt);
+  AtomFrame f;
+  std::optional<std::int64_t> last;
+  while (reader->next(f)) {
+    if (last && f.header.step <= *last) {
+      throw InputError(path, f.header.line, false,
+                       "steps that increase (after step " + std::to_string(*last) + ")",
+                       "step " + std::to_string(f.header.step));
+    }
+    last = f.header.step;
+  }
+}
+
+int run_info(const std::vector<std::string> &args, bool check,
+             const std::optional<std::vector<std::string>> &columns) {
   const auto files = expand_inputs(args);
   if (files.empty()) {
     throw UsageError("no files given");
@@ -122,6 +148,9 @@ int run_info(const std::vector<std::string> &args) {
     FileInfo info;
     try {
       info = is_binary_dump(f) ? scan_binary(f) : scan_text(f);
+      if (check && info.kind.rfind("atoms", 0) == 0) {
+        check_atoms(f, columns);
+      }
     } catch (const TruncatedFrame &e) {
       std::cout << f << ": truncated last frame: " << e.what() << '\n';
       continue;
@@ -145,7 +174,10 @@ int run_info(const std::vector<std::string> &args) {
     std::error_code ec;
     std::cout << "\n  " << fs::file_size(f, ec) << " bytes\n";
   }
-  std::cout << files.size() << " file(s), " << frames << " frame(s)\n";
+  std::cout << files.size() << " file(s), " << frames << " frame(s)"
+            << (check ? "; atom dumps read value by value as profiles reads them\n"
+                      : "; headers only: values were not parsed (--check reads every value as "
+                        "profiles does)\n");
   return kOk;
 }
 
@@ -154,9 +186,21 @@ int run_info(const std::vector<std::string> &args) {
 Action add_info_command(CLI::App &app) {
   auto *cmd =
       app.add_subcommand("info", "frames, steps, atoms, columns and box of dump files (quick)");
-  auto files = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("dumps", *files, "dump files or globs")->required();
-  return [files] { return run_info(*files); };
+  struct InfoOptions {
+    std::vector<std::string> files;
+    bool check = false;
+    std::vector<std::string> columns;
+  };
+  auto o = std::make_shared<InfoOptions>();
+  cmd->add_option("dumps", o->files, "dump files or globs")->required();
+  cmd->add_flag("--check", o->check,
+                "also read every value of the atom dumps as profiles does (slower)");
+  add_list_option(*cmd, "--columns", o->columns, "column names of binary atom dumps (--check)");
+  return [o] {
+    return run_info(o->files, o->check,
+                    o->columns.empty() ? std::nullopt
+                                       : std::optional<std::vector<std::string>>(o->columns));
+  };
 }
 
 } // namespace chutepost

@@ -228,6 +228,13 @@ public:
       h.box.periodic[d] = boundary[2 * d] == 0;
     }
     const std::size_t total = static_cast<std::size_t>(natoms) * map_.ncols;
+    if (total * sizeof(double) > src_.most_bytes_left()) {
+      throw InputError(src_.path(), src_.offset(), true,
+                       "a number of atoms the rest of the file can hold (at most " +
+                           std::to_string(src_.most_bytes_left() / (sizeof(double) * map_.ncols)) +
+                           ")",
+                       std::to_string(natoms));
+    }
     values_.resize(total);
     std::size_t filled = 0;
     for (int c = 0; c < nchunk; ++c) {

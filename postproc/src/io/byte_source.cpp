@@ -212,4 +212,12 @@ bool ByteSource::skip(std::uint64_t n) {
   return at >= 0 && static_cast<std::uint64_t>(at) == target && !gzeof(gz_);
 }
 
+std::uint64_t ByteSource::most_bytes_left() const {
+  if (gz_ == nullptr) {
+    return file_bytes_ > offset() ? file_bytes_ - offset() : 0;
+  }
+  // zlib may hold input it has read but not yet inflated: bound by the whole file
+  return (end_ - pos_) + 1032 * file_bytes_;
+}
+
 } // namespace chutepost

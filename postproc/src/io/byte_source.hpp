@@ -39,6 +39,9 @@ public:
   std::uint64_t offset() const { return consumed_ + pos_; }
   bool at_end();
   const std::string &path() const { return path_; }
+  // An upper bound of the (decompressed) bytes still to come: exact for plain files;
+  // for .gz the whole compressed file times deflate's largest ratio (1032).
+  std::uint64_t most_bytes_left() const;
   // Bytes of the file on disk (compressed size for .gz), for progress.
   std::uint64_t file_bytes() const { return file_bytes_; }
 

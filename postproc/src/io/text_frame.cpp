@@ -95,6 +95,7 @@ bool read_text_header(ByteSource &src, std::string_view data_item, std::string_v
   h = FrameHeader{};
   h.file = src.path();
   bool started = false, have_step = false, have_count = false, have_box = false;
+  std::uint64_t count_line = 0;
   std::string_view line;
   std::string pending; // a line read ahead while skipping an unknown item
   std::string current; // owns `line` when it came from `pending`
@@ -135,6 +136,7 @@ bool read_text_header(ByteSource &src, std::string_view data_item, std::string_v
         throw InputError(src.path(), src.line_number(), false, "a count >= 0", std::to_string(n));
       }
       h.count = static_cast<std::uint64_t>(n);
+      count_line = src.line_number();
       have_count = true;
     } else if (item.rfind("BOX BOUNDS", 0) == 0) {
       read_box(src, std::string_view(item).substr(10), h);
@@ -150,6 +152,15 @@ bool read_text_header(ByteSource &src, std::string_view data_item, std::string_v
       if (h.columns.empty()) {
         throw InputError(src.path(), src.line_number(), false,
                          "column names after ITEM: " + std::string(data_item), "none");
+      }
+      // every row needs at least a character and a separator per column: a count the
+      // rest of the file cannot hold is refused here, before anything is allocated
+      const std::uint64_t room = src.most_bytes_left() / (2 * h.columns.size());
+      if (h.count > room) {
+        throw InputError(src.path(), count_line, false,
+                         "a count the rest of the file can hold (at most " + std::to_string(room) +
+                             " rows of " + std::to_string(h.columns.size()) + " columns)",
+                         std::to_string(h.count));
       }
       return true;
     } else if (item.rfind(other, 0) == 0 ||
