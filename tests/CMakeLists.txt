@@ -30,7 +30,7 @@ add_test(NAME smoke.states COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(smoke.states PROPERTIES FIXTURES_SETUP smoke_states ENVIRONMENT "${SMOKE_ENV}"
                      RUN_SERIAL TRUE)
 foreach(name flow_states vibration resume refusals physics steady cli plots hard_cases auto_cycles softening energy
-             calibrate replicas extend_flow pack_state auto_flow)
+             calibrate replicas extend_flow pack_state auto_flow docs)
   add_test(NAME smoke.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/test_${name}.py -v)
   set_tests_properties(smoke.${name} PROPERTIES FIXTURES_REQUIRED smoke_states
@@ -41,7 +41,7 @@ add_test(NAME smoke.master_curve COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_S
 set_tests_properties(smoke.master_curve PROPERTIES ENVIRONMENT "${SMOKE_ENV}")
 # vibration and resume both add cases to the shared tree through make: not at once.
 set_tests_properties(smoke.vibration smoke.resume smoke.plots smoke.auto_cycles smoke.calibrate
-                     smoke.replicas PROPERTIES RESOURCE_LOCK smoke_tree)
+                     smoke.replicas smoke.docs PROPERTIES RESOURCE_LOCK smoke_tree)
 
 # The workflow's pure-Python pieces on fabricated inputs.
 foreach(name findings flow_check flow_history progress master_fit master_defaults pack_window)
