@@ -31,14 +31,15 @@ class Resume(unittest.TestCase):
         cut = os.path.join(self.tmp, "cut")
         late = os.path.join(cut, "restart", "state.30000.restart")
         self.assertTrue(S.kill_when(command(cut), late), "the run ended before it could be interrupted")
-        # six restarts written by then (every 5000 steps); the run keeps the newest three
-        self.assertLessEqual(len(os.listdir(os.path.join(cut, "restart"))), 3)
         self.assertFalse(os.path.exists(os.path.join(cut, "final.restart")))
         self.assertLess(len(S.dump_steps(cut)), len(S.dump_steps(ref)))
 
         resumed = subprocess.run(command(cut), capture_output=True, text=True)
         self.assertEqual(resumed.returncode, 0, resumed.stderr)
         self.assertIn("resuming from", resumed.stderr)
+        # the promise of the pruning: a finished stage keeps its two newest intermediate
+        # restarts (while running, three; a snapshot at the kill races the pruning)
+        self.assertLessEqual(len(os.listdir(os.path.join(cut, "restart"))), 2)
         self.assertEqual(S.dump_steps(cut), S.dump_steps(ref))
         self.assertEqual(S.dump_steps(cut, "contacts"), S.dump_steps(ref, "contacts"))
         vib_ref, vib_cut = S.load_meta(ref)["vibration"], S.load_meta(cut)["vibration"]

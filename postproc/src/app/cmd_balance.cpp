@@ -71,8 +71,8 @@ int run_balance(const BalanceOptions &o) {
 } // namespace
 
 Action add_balance_command(CLI::App &app) {
-  auto *cmd =
-      app.add_subcommand("balance", "momentum balance A/B, C/D and bulk series (SPEC.md 5)");
+  auto *cmd = app.add_subcommand("balance",
+                                 "momentum balance A/B, C/D and bulk series (docs/definitions.md)");
   auto o = std::make_shared<BalanceOptions>();
   cmd->add_option("profiles", o->profiles, "profiles CSV of chutepost profiles")->required();
   cmd->add_option("--meta", o->meta, "the run's meta.json (default: beside the CSV)");

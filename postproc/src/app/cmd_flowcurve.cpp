@@ -178,8 +178,8 @@ int run_flowcurve(const FlowOptions &o) {
 } // namespace
 
 Action add_flowcurve_command(CLI::App &app) {
-  auto *cmd =
-      app.add_subcommand("flowcurve", "flow-curve data, master curves, phi_c fit (SPEC.md 7)");
+  auto *cmd = app.add_subcommand("flowcurve",
+                                 "flow-curve data, master curves, phi_c fit (docs/definitions.md)");
   auto o = std::make_shared<FlowOptions>();
   cmd->add_option("profiles", o->profiles, "profiles CSV of chutepost profiles")->required();
   cmd->add_option("--meta", o->meta, "the run's meta.json (default: beside the CSV)");

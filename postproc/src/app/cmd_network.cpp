@@ -153,8 +153,8 @@ int run_network(const NetworkOptions &o) {
 } // namespace
 
 Action add_network_command(CLI::App &app) {
-  auto *cmd =
-      app.add_subcommand("network", "force-network statistics per phase and depth (SPEC.md 6)");
+  auto *cmd = app.add_subcommand(
+      "network", "force-network statistics per phase and depth (docs/definitions.md)");
   auto o = std::make_shared<NetworkOptions>();
   o->in.add_to(*cmd);
   cmd->add_option("-o,--output", o->output,

@@ -225,7 +225,8 @@ int run_profiles(const ProfileOptions &o) {
 } // namespace
 
 Action add_profiles_command(CLI::App &app) {
-  auto *cmd = app.add_subcommand("profiles", "phase-averaged depth profiles (SPEC.md 3-4) to CSV");
+  auto *cmd =
+      app.add_subcommand("profiles", "phase-averaged depth profiles (docs/definitions.md) to CSV");
   auto o = std::make_shared<ProfileOptions>();
   o->in.add_to(*cmd);
   cmd->add_option("-o,--output", o->output,
