@@ -3,6 +3,7 @@
 #
 #   make demo                     small vibrated chute, profiles and plots
 #   make test                     the test suite (CTest)
+#   make test-fast                unit and workflow tests only (no LIGGGHTS; about a minute)
 #   make plots THETA=.. FREQ=..   figures of a case (after make run)
 #   make run THETA=24 FREQ=0.1 GAMMA=0.5 MODE=particles SCENE=paper CYCLES=20 NP=2
 #   make sweep THETAS="19 24" FREQS="0.1 0.2 1 10"

@@ -31,7 +31,16 @@ class Replicas(unittest.TestCase):
             text = f.read()
         self.assertIn("smoke-particles-seed" + SEEDS[1], text)
         self.assertIn("NV: Bagnold profile", text)
-        self.assertRegex(text, r"\| [012] of 2 \|")
+        # every row's count is the number of its replicas whose verdict is "consistent"
+        # (an "undecided" or "not consistent" one does not count)
+        rows = [l for l in text.splitlines() if l.startswith("| 24 |")]
+        self.assertGreater(len(rows), 3)
+        for row in rows:
+            cells = [c.strip() for c in row.strip().strip("|").split(" | ")]
+            replicas, count = cells[2:-1], cells[-1]
+            self.assertEqual(len(replicas), 2, row)
+            held = sum(c.startswith("consistent:") for c in replicas)
+            self.assertEqual(count, f"{held} of 2", row)
 
 
 if __name__ == "__main__":
