@@ -23,6 +23,7 @@ add_library(chutepost_core STATIC
   src/app/paired_frames.cpp
   src/app/cmd_info.cpp
   src/app/cmd_profiles.cpp
+  src/app/frame_options.cpp
   src/app/cmd_balance.cpp
   src/app/cmd_network.cpp
   src/app/cmd_vtk.cpp

@@ -3,7 +3,7 @@
 # otherwise runs apt-get update and apt-get install (as root, or through sudo).
 set -eu
 PACKAGES="liggghts openmpi-bin libopenmpi-dev libvtk9-dev libeigen3-dev libcli11-dev \
-libgtest-dev nlohmann-json3-dev zlib1g-dev cmake make g++ python3 gnuplot-nox clang-format coreutils python3-numpy time lammps"
+libgtest-dev nlohmann-json3-dev zlib1g-dev cmake make g++ python3 gnuplot-nox clang-format coreutils python3-numpy time lammps liggghts-doc"
 
 missing=""
 for p in $PACKAGES; do

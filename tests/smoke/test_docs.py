@@ -21,6 +21,7 @@ DOCS = [os.path.join(S.REPO, "README.md")] + sorted(glob.glob(os.path.join(S.REP
 CASE = os.path.join("runs", "small-particles", "theta19", "f0.2-G0.5-n8", "vibrate")
 FLOW = os.path.join(S.scene_dir(), "theta24", "flow")
 COMMAND = re.compile(r"^(build/postproc/)?chutepost\s")
+FOREIGN = "# the packing tutorial"
 ASSIGNMENT = re.compile(r"^[A-Z_]+=\S+(\s+#.*)?$")
 
 
@@ -31,6 +32,8 @@ def chutepost_blocks():
         with open(path) as fh:
             text = fh.read()
         for block in re.findall(r"```(?:sh|bash)?\n(.*?)```", text, re.S):
+            if block.startswith(FOREIGN):
+                continue  # runs in the LIGGGHTS tutorial's folder: tests/smoke/test_foreign.py
             lines = [l for l in block.replace("\\\n", " ").splitlines() if l.strip()]
             commands = [l for l in lines if COMMAND.match(l.strip())]
             if commands and all(COMMAND.match(l.strip()) or ASSIGNMENT.match(l.strip()) for l in lines):

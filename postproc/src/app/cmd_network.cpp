@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "app/commands.hpp"
+#include "app/frame_options.hpp"
 #include "app/inputs.hpp"
 #include "app/paired_frames.hpp"
 #include "cg/network.hpp"
@@ -18,11 +19,9 @@ namespace {
 
 struct NetworkOptions {
   InputOptions in;
+  FrameOptions frame{10};
   std::string output;
-  double dz = 1.0, zmin = 0.0, from = -std::numeric_limits<double>::infinity();
-  std::optional<double> mu, base_top;
-  std::vector<int> flow_types;
-  std::int64_t frames_per_block = 10;
+  std::optional<double> mu;
 };
 
 int run_network(const NetworkOptions &o) {
@@ -31,32 +30,20 @@ int run_network(const NetworkOptions &o) {
     throw UsageError(
         "network statistics need contact dumps (--contacts, or --run with dumps/contacts.*)");
   }
-  if (!r.meta) {
-    throw UsageError("network needs the run's meta.json (--run or --meta)");
-  }
-  const RunMeta &m = *r.meta;
-  const PhaseClock clock = run_clock(m);
+  const PhaseClock clock = o.frame.clock(r);
   NetworkSettings s;
-  s.profile = run_profile_settings(m);
-  s.profile.bins = DepthBins{o.zmin, o.dz};
-  if (o.base_top) {
-    s.profile.base_top = *o.base_top;
-  }
-  if (!o.flow_types.empty()) {
-    s.profile.flow_types = o.flow_types;
-  }
-  s.profile.frames_per_block = o.frames_per_block;
+  s.profile = o.frame.settings(r);
   if (o.mu) {
     s.mu = *o.mu;
-  } else if (m.mu) {
-    s.mu = *m.mu;
+  } else if (r.meta && r.meta->mu) {
+    s.mu = *r.meta->mu;
   } else {
-    throw UsageError("the friction coefficient is unknown (meta.json has no derived.mu): give "
+    throw UsageError("the friction coefficient is unknown (no meta.json with derived.mu): give "
                      "--mu for the sliding fraction");
   }
   NetworkAccumulator acc(s, clock);
   const PairingReport report =
-      for_each_paired_frame(r, clock, o.from, "network",
+      for_each_paired_frame(r, clock, o.frame.from, "network",
                             [&](const AtomFrame &af, const ContactFrame *cf,
                                 const ContactFrame *wf) { acc.add(af, cf, wf); });
   for (const auto &w : report.warnings) {
@@ -159,20 +146,10 @@ Action add_network_command(CLI::App &app) {
   o->in.add_to(*cmd);
   cmd->add_option("-o,--output", o->output,
                   "network CSV (default: RUN/network.csv); also *_depth.csv, *_hist.csv");
-  cmd->add_option("--dz", o->dz, "depth bin thickness, d")->capture_default_str();
-  cmd->add_option("--zmin", o->zmin, "depth of the lowest bin's floor, d")->capture_default_str();
-  cmd->add_option("--from", o->from, "skip frames before this time (t0)");
+  o->frame.add_to(*cmd);
   cmd->add_option(
       "--mu", o->mu,
       "friction coefficient for the sliding fraction (default: meta.json's derived.mu)");
-  cmd->add_option("--base-top", o->base_top,
-                  "z of depth 0 with the base at rest (default: meta.json)");
-  add_list_option(*cmd, "--flow-types", o->flow_types,
-                  "atom types of flow particles (default: meta.json)");
-  cmd->add_option("--frames-per-block", o->frames_per_block,
-                  "frames per error block without vibration")
-      ->capture_default_str()
-      ->check(whole_number_at_least_one());
   return [o] { return run_network(*o); };
 }
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/frame_options.hpp"
 #include "app/inputs.hpp"
 #include "app/paired_frames.hpp"
 #include "cg/profile_fields.hpp"
@@ -24,93 +25,16 @@ namespace {
 
 struct ProfileOptions {
   InputOptions in;
+  FrameOptions frame{1}; // NV blocking units of one frame
   std::string output, summary;
-  int nphase = 0; // 0: from meta.json (1 without vibration)
-  double dz = 1.0, zmin = 0.0, zmax = std::numeric_limits<double>::infinity();
-  double from = -std::numeric_limits<double>::infinity();
-  std::optional<double> freq, dt, amplitude, theta, base_top, base_rest_z;
-  std::int64_t start_step = 0;
-  std::string base_motion = "auto";
+  double zmax = std::numeric_limits<double>::infinity();
   std::string from_steady; // steady.json of chutepost steady: --from its from_time
-  std::vector<int> flow_types;
-  std::int64_t frames_per_block = 1;
 };
-
-PhaseClock make_clock(const ProfileOptions &o, const ResolvedInputs &r) {
-  const auto &vib = r.meta ? r.meta->vibration : std::nullopt;
-  const double dt = o.dt ? *o.dt : r.meta && r.meta->dt > 0 ? r.meta->dt : 0.0;
-  if (!(dt > 0)) {
-    throw UsageError("the time step is unknown: give --dt or --meta");
-  }
-  const double freq = o.freq ? *o.freq : vib ? vib->freq : 0.0;
-  if (freq <= 0) {
-    return PhaseClock::none(dt, o.start_step);
-  }
-  const int nphase = o.nphase > 0 ? o.nphase : vib ? vib->nphase : 8;
-  const std::int64_t start = vib && !o.freq ? vib->start_step : o.start_step;
-  // exact integer phases when the period is a whole number of steps
-  const double steps = 1.0 / (freq * dt);
-  const auto period_steps = std::llround(steps);
-  const bool whole = std::fabs(steps - static_cast<double>(period_steps)) < 1e-9 * steps;
-  return PhaseClock(dt, freq, nphase, start, whole ? period_steps : 0);
-}
-
-ProfileSettings make_settings(const ProfileOptions &o, const ResolvedInputs &r) {
-  ProfileSettings s;
-  s.bins.dz = o.dz;
-  s.bins.zmin = o.zmin;
-  if (!(o.dz > 0)) {
-    throw UsageError("--dz must be > 0");
-  }
-  const auto &vib = r.meta ? r.meta->vibration : std::nullopt;
-  const double g = r.units.gravity;
-  if (o.theta) {
-    const double t = *o.theta * std::numbers::pi / 180.0;
-    s.gravity = {g * std::sin(t), 0.0, -g * std::cos(t)};
-  } else if (r.meta && r.meta->theta) {
-    s.gravity = {g * r.meta->gravity[0], g * r.meta->gravity[1], g * r.meta->gravity[2]};
-  } else {
-    throw UsageError("the inclination is unknown: give --theta or --meta");
-  }
-  s.base_top = o.base_top ? *o.base_top : r.meta ? r.meta->base_top : 0.0;
-  if (!o.base_top && !r.meta) {
-    throw UsageError("the base height is unknown: give --base-top (z of depth 0) or --meta");
-  }
-  s.amplitude = o.amplitude ? *o.amplitude : vib ? vib->amplitude : 0.0;
-  std::string motion = o.base_motion;
-  if (motion == "auto") {
-    motion = s.amplitude > 0 ? "analytic" : "none";
-  }
-  if (motion == "analytic") {
-    s.motion = BaseMotion::Analytic;
-  } else if (motion == "atoms") {
-    s.motion = BaseMotion::Atoms;
-    const auto rest = o.base_rest_z ? o.base_rest_z : r.meta ? r.meta->base_zmean : std::nullopt;
-    if (!rest) {
-      throw UsageError(
-          "--base-motion atoms needs the base atoms' mean height at rest: --base-rest-z");
-    }
-    s.base_rest_z = *rest;
-  } else if (motion == "none") {
-    s.motion = BaseMotion::None;
-  } else {
-    throw UsageError("--base-motion must be auto, analytic, atoms or none, not '" + motion + "'");
-  }
-  if (!o.flow_types.empty()) {
-    s.flow_types = o.flow_types;
-  } else if (r.meta) {
-    s.flow_types = {r.meta->flow_type};
-  } else {
-    throw UsageError("which atom types are flow particles? give --flow-types (or --meta)");
-  }
-  s.frames_per_block = o.frames_per_block;
-  return s;
-}
 
 int run_profiles(const ProfileOptions &o) {
   const ResolvedInputs r = resolve_inputs(o.in);
-  const PhaseClock clock = make_clock(o, r);
-  double from = o.from;
+  const PhaseClock clock = o.frame.clock(r);
+  double from = o.frame.from;
   if (!o.from_steady.empty()) {
     std::ifstream in(o.from_steady);
     if (!in) {
@@ -129,7 +53,7 @@ int run_profiles(const ProfileOptions &o) {
     from = std::max(from,
                     sj.at("from_first_time").get<double>()); // the first steady cycle's first frame
   }
-  ProfileAccumulator acc(make_settings(o, r), clock);
+  ProfileAccumulator acc(o.frame.settings(r), clock);
   std::vector<std::string> mass_warnings;
   bool masses_checked = false;
   PairingReport report = for_each_paired_frame(
@@ -178,7 +102,8 @@ int run_profiles(const ProfileOptions &o) {
   j["nphase"] = clock.nphase();
   j["blocks"] = table.nblocks;
   j["block_length"] = acc.block_length();
-  j["block_unit"] = clock.vibrated() ? "cycles" : "frames x " + std::to_string(o.frames_per_block);
+  j["block_unit"] =
+      clock.vibrated() ? "cycles" : "frames x " + std::to_string(o.frame.frames_per_block);
   j["frames_per_phase"] = table.frames;
   // blocking analysis: *_blk in the CSV counts blocks of block_length block_units
   std::size_t values = 0, flagged = 0;
@@ -201,9 +126,9 @@ int run_profiles(const ProfileOptions &o) {
                        "series is short for its correlation time): *_plateau = 0");
     std::cerr << "chutepost profiles: warning: " << warnings.back() << '\n';
   }
-  j["bins"] = {{"dz", o.dz}, {"zmin", o.zmin}, {"count", table.nbins}};
+  j["bins"] = {{"dz", o.frame.dz}, {"zmin", o.frame.zmin}, {"count", table.nbins}};
   j["base_top"] = acc.settings().base_top;
-  j["base_motion"] = o.base_motion;
+  j["base_motion"] = o.frame.base_motion;
   j["gravity"] = acc.settings().gravity;
   j["density"] = rho_p;
   j["units"] = r.units.to_json(rho_p);
@@ -232,35 +157,10 @@ Action add_profiles_command(CLI::App &app) {
   cmd->add_option("-o,--output", o->output,
                   "profiles CSV (default: RUN/profiles.csv or ./profiles.csv)");
   cmd->add_option("--summary", o->summary, "summary JSON (default: the CSV's name with .json)");
-  cmd->add_option("--nphase", o->nphase, "phase bins (default: the run's; 1 without vibration)");
-  cmd->add_option("--dz", o->dz, "depth bin thickness, d")->capture_default_str();
-  cmd->add_option("--zmin", o->zmin, "depth of the lowest bin's floor, d")->capture_default_str();
   cmd->add_option("--zmax", o->zmax, "leave out bins starting at or above this depth, d");
-  cmd->add_option("--from", o->from,
-                  "skip frames before this time (t0, since the vibration start)");
   cmd->add_option("--from-steady", o->from_steady,
                   "steady.json of chutepost steady: skip the frames before the steady start");
-  cmd->add_option("--freq", o->freq,
-                  "vibration frequency, 1/t0 (foreign dumps; default: meta.json)");
-  cmd->add_option("--dt", o->dt, "time step, t0 (default: meta.json)");
-  cmd->add_option("--start-step", o->start_step, "step of the vibration start t_v (with --freq)");
-  cmd->add_option("--amplitude", o->amplitude,
-                  "base displacement amplitude A, d (default: meta.json)");
-  cmd->add_option("--theta", o->theta, "inclination, degrees (default: meta.json)");
-  cmd->add_option("--base-top", o->base_top,
-                  "z of depth 0 with the base at rest (default: meta.json)");
-  cmd->add_option("--base-motion", o->base_motion,
-                  "auto (analytic when vibrated), analytic (A sin 2 pi phi), atoms (mean z of "
-                  "base atoms), none")
-      ->capture_default_str();
-  cmd->add_option("--base-rest-z", o->base_rest_z,
-                  "mean z of the base atoms at rest (--base-motion atoms)");
-  add_list_option(*cmd, "--flow-types", o->flow_types,
-                  "atom types of flow particles (default: meta.json)");
-  cmd->add_option("--frames-per-block", o->frames_per_block,
-                  "frames per blocking unit without vibration (the blocking analysis groups units)")
-      ->capture_default_str()
-      ->check(whole_number_at_least_one());
+  o->frame.add_to(*cmd);
   return [o] { return run_profiles(*o); };
 }
 
