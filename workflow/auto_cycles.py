@@ -98,8 +98,8 @@ def main():
                   f"{t['max_time']:g} t0; stopping (the run so far is kept; raise MAX_TIME to go on)",
                   file=sys.stderr)
             return 5
-        missing = to_cycles(t["sample_time"] - after) if steady["steady"] else chunk
-        cycles = min(most, cycles + max(chunk if not steady["steady"] else 1, missing))
+        # steady: the cycles still to sample; not yet: another chunk
+        cycles = min(most, cycles + (to_cycles(t["sample_time"] - after) if steady["steady"] else chunk))
     if a.stamp:
         write_atomic(a.stamp, f"{cycles}\n")
     return 0

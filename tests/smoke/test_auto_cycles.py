@@ -21,7 +21,7 @@ def make(*extra):
 class AutoCycles(unittest.TestCase):
     def test_static_bed_is_steady_and_sampled(self):
         # A bed far below its angle of repose, barely shaken: at rest but for a residual
-        # kinetic energy of 1e-7 that still relaxes by 5 % in 2 t0 (measured; a significant but
+        # kinetic energy of 1e-7 that still relaxes by 5.6 % over a 3 t0 window (measured; a significant but
         # negligible drift, accepted by --rel-tol). At 19 degrees and Gamma 0.5 the smoke
         # bed creeps and dilates for more than 20 t0 (measured) and is rightly not steady.
         res = make("THETA=10", "FREQ=10", "GAMMA=0.05", "SAMPLE_TIME=1", "MAX_TIME=6",
@@ -31,8 +31,8 @@ class AutoCycles(unittest.TestCase):
         with open(os.path.join(d, "steady.json")) as fh:
             steady = json.load(fh)
         self.assertTrue(steady["steady"])
-        # a window of at least MIN_TIME: 5 blocks of 0.2 t0 (2 cycles each)
-        self.assertGreaterEqual(steady["criteria"]["min_window"], 5)
+        # a window of at least MIN_TIME (1 t0 = 5 blocks of 0.2 t0) and of the default 10 blocks
+        self.assertEqual(steady["criteria"]["min_window"], 10)
         self.assertGreaterEqual(steady["units_total"] - steady["from_index"], 5)
         vib = S.load_meta(d)["vibration"]
         self.assertGreaterEqual(S.load_meta(d)["final_step"] * vib["dt"] - steady["from_first_time"],
@@ -48,7 +48,10 @@ class AutoCycles(unittest.TestCase):
                              capture_output=True, text=True)
         self.assertEqual(res.returncode, 0, res.stderr)
         with open(os.path.join(d, "short.json")) as fh:
-            self.assertFalse(json.load(fh)["steady"])
+            short = json.load(fh)
+        self.assertFalse(short["steady"])
+        # a minimum time longer than 10 blocks sets the window: 2 ran / 0.2 t0 blocks
+        self.assertLessEqual(abs(short["criteria"]["min_window"] - 2 * ran / 0.2), 1)
 
     def test_gives_up_after_max_cycles_and_says_so(self):
         res = make("THETA=19", "FREQ=1", "SAMPLE_TIME=1000", "MAX_TIME=20")

@@ -40,11 +40,10 @@ class BaseMotion(unittest.TestCase):
                                 abs(phase - (k % nphase) / nphase - 1)), 1e-9)
         # base position: z0 + A sin(2 pi f t), to dump precision
         z0 = S.base_z(d, 0, meta)
-        lag = 0.0
         for s in steps:
             z, precision = S.base_z_and_precision(d, s, meta)
             error = abs(z - z0 - S.expected_displacement(meta, s))
-            self.assertLess(error, precision + lag, f"{mode} f={freq} step {s}: base off A sin by {error}")
+            self.assertLess(error, precision, f"{mode} f={freq} step {s}: base off A sin by {error}")
         return d, meta, steps
 
     def test_particles_low_frequency(self):

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <numbers>
 
 #include "cg/balance.hpp"
@@ -12,10 +13,12 @@ using namespace chutepost;
 
 namespace {
 
-// A Bagnold profile with hydrostatic stress in a bed of depth H and uniform phi:
-// s_zz = rho_p phi cos(theta) (H - z), s_zx = -rho_p phi sin(theta) (H - z); for each
-// phase the bed also moves rigidly with u_z = U sin(2 pi phase) on top of it.
-std::string write_profiles(const test::TempDir &dir, double theta, int nphase, double U) {
+// A Bagnold profile in a bed of depth H and uniform phi, moving along z with u_z(phase)
+// and carrying the weight of what lies above under the acceleration a_z(phase):
+// s_zz = rho_p phi (cos(theta) + a_z) (H - z), s_zx = -rho_p phi sin(theta) (H - z).
+std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
+                           const std::function<double(double)> &uz,
+                           const std::function<double(double)> &az) {
   const double rho_p = 6 / std::numbers::pi, phi = 0.58, H = 20,
                th = theta * std::numbers::pi / 180;
   const std::string path = dir.file("profiles.csv");
@@ -24,24 +27,28 @@ std::string write_profiles(const test::TempDir &dir, double theta, int nphase, d
   o << "phase_bin,phase,z_lo,z_mid,z_hi,phi,phi_se,ux,ux_se,uz,uz_se,s_zz,s_zz_se,s_zx,s_zx_se,"
        "mop_zz,mop_zz_se,sk_zz,sk_zz_se\n";
   for (int p = 0; p < nphase; ++p) {
+    const double phase = double(p) / nphase, weight = std::cos(th) + az(phase);
     for (int k = 0; k < 24; ++k) {
       const double z = k + 0.5, depth = std::max(H - z, 0.0);
       const double ph = k < H ? phi : 0.0;
-      const double uz = U * std::sin(2 * std::numbers::pi * p / nphase);
-      o << p << ',' << double(p) / nphase << ',' << k << ',' << z << ',' << k + 1 << ',' << ph
-        << ",0.001," << std::pow(H, 1.5) - std::pow(depth, 1.5) << ",0.01," << uz << ",0.001,"
-        << rho_p * ph * std::cos(th) * depth << ",0.01," << -rho_p * ph * std::sin(th) * depth
-        << ",0.01," << rho_p * ph * std::cos(th) * depth << ",0.01,0,0\n";
+      o << p << ',' << phase << ',' << k << ',' << z << ',' << k + 1 << ',' << ph << ",0.001,"
+        << std::pow(H, 1.5) - std::pow(depth, 1.5) << ",0.01," << uz(phase) << ",0.001,"
+        << rho_p * ph * weight * depth << ",0.01," << -rho_p * ph * std::sin(th) * depth << ",0.01,"
+        << rho_p * ph * weight * depth << ",0.01,0,0\n";
     }
   }
   return path;
+}
+
+double none(double) {
+  return 0.0;
 }
 
 } // namespace
 
 TEST(Balance, HydrostaticBagnoldProfileGivesRatiosOfOne) {
   test::TempDir dir;
-  const ProfileTable t(write_profiles(dir, 24, 1, 0.0));
+  const ProfileTable t(write_profiles(dir, 24, 1, none, none));
   BalanceSettings s;
   s.theta_deg = 24;
   s.rho_p = 6 / std::numbers::pi;
@@ -62,7 +69,8 @@ TEST(Balance, BedAccelerationIsTheExactPhaseDerivativeOfUz) {
   test::TempDir dir;
   const double U = 0.2, period = 10.0;
   for (int nphase : {4, 8, 16}) {
-    const ProfileTable t(write_profiles(dir, 19, nphase, U));
+    const ProfileTable t(write_profiles(
+        dir, 19, nphase, [&](double ph) { return U * std::sin(2 * std::numbers::pi * ph); }, none));
     BalanceSettings s;
     s.theta_deg = 19;
     s.period = period;
@@ -76,40 +84,15 @@ TEST(Balance, BedAccelerationIsTheExactPhaseDerivativeOfUz) {
   }
 }
 
-namespace {
-
-// A bed moving rigidly with a base that vibrates as A sin(2 pi phase) (Gamma = A omega^2):
-// u_z = A omega cos(2 pi phase), a_z = -Gamma sin(2 pi phase), so its weight per area
-// above z is rho_p phi (cos theta + a_z) (H - z): what a balanced rigid bed carries.
-std::string write_rigid_bed(const test::TempDir &dir, double theta, int nphase, double period,
-                            double gamma) {
-  const double rho_p = 6 / std::numbers::pi, phi = 0.58, H = 20,
-               th = theta * std::numbers::pi / 180, omega = 2 * std::numbers::pi / period;
-  const double A = gamma / (omega * omega);
-  const std::string path = dir.file("rigid.csv");
-  std::ofstream o(path);
-  o.precision(17);
-  o << "phase_bin,phase,z_lo,z_mid,z_hi,phi,phi_se,ux,ux_se,uz,uz_se,s_zz,s_zz_se,s_zx,s_zx_se,"
-       "mop_zz,mop_zz_se,sk_zz,sk_zz_se\n";
-  for (int p = 0; p < nphase; ++p) {
-    const double ph = 2 * std::numbers::pi * p / nphase;
-    const double uz = A * omega * std::cos(ph), az = -gamma * std::sin(ph);
-    for (int k = 0; k < 24; ++k) {
-      const double z = k + 0.5, depth = std::max(H - z, 0.0), f = k < H ? phi : 0.0;
-      o << p << ',' << double(p) / nphase << ',' << k << ',' << z << ',' << k + 1 << ',' << f
-        << ",0.001,0,0.01," << uz << ",0.001," << rho_p * f * (std::cos(th) + az) * depth
-        << ",0.01," << -rho_p * f * std::sin(th) * depth << ",0.01,0,0,0,0\n";
-    }
-  }
-  return path;
-}
-
-} // namespace
-
 TEST(Balance, RigidBedMovingWithTheBaseIsBalancedAtEveryPhase) {
   test::TempDir dir;
   for (const double f : {0.1, 1.0, 10.0}) {
-    const ProfileTable t(write_rigid_bed(dir, 19, 8, 1 / f, 0.5));
+    // a bed moving rigidly with a base vibrating as A sin(2 pi phase), Gamma = A omega^2 =
+    // 0.5: u_z = A omega cos(2 pi phase), a_z = -Gamma sin(2 pi phase)
+    const double omega = 2 * std::numbers::pi * f, A = 0.5 / (omega * omega);
+    const ProfileTable t(write_profiles(
+        dir, 19, 8, [&](double ph) { return A * omega * std::cos(2 * std::numbers::pi * ph); },
+        [](double ph) { return -0.5 * std::sin(2 * std::numbers::pi * ph); }));
     BalanceSettings s;
     s.theta_deg = 19;
     s.rho_p = 6 / std::numbers::pi;
@@ -128,7 +111,7 @@ TEST(Balance, RigidBedMovingWithTheBaseIsBalancedAtEveryPhase) {
 
 TEST(Balance, BulkSeriesFindsTheSurfaceAndTheBulkVolumeFraction) {
   test::TempDir dir;
-  const ProfileTable t(write_profiles(dir, 24, 2, 0.0));
+  const ProfileTable t(write_profiles(dir, 24, 2, none, none));
   const auto bulk = bulk_series(t);
   ASSERT_EQ(bulk.size(), 2u);
   EXPECT_NEAR(bulk[0].bvf, 0.58, 1e-12);

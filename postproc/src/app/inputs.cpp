@@ -175,7 +175,6 @@ void check_masses(const AtomFrame &af, const ResolvedInputs &r, std::vector<std:
   if (r.units.density_source.rfind("default", 0) == 0) {
     warnings.push_back("the atom dumps have no mass column: masses from the " +
                        r.units.density_source + " density; give --density if that is not it");
-    std::cerr << "chutepost: warning: " << warnings.back() << '\n';
   }
 }
 

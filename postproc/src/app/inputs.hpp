@@ -55,7 +55,7 @@ PhaseClock run_clock(const RunMeta &m);
 ProfileSettings run_profile_settings(const RunMeta &m);
 
 // Once per run, at the first frame without a mass column: a UsageError when no density is
-// known (si), a warning (into warnings and on stderr) when a default density is used.
+// known (si), a warning (into warnings; the caller prints them) when a default density is used.
 void check_masses(const AtomFrame &af, const ResolvedInputs &r, std::vector<std::string> &warnings,
                   bool &checked);
 
