@@ -25,7 +25,9 @@ if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(SMOKE_RUNS ${CMAKE_BINARY_DIR}/smoke-runs)
-set(SMOKE_ENV "VC_SMOKE_RUNS=${SMOKE_RUNS};VC_CHUTEPOST=$<TARGET_FILE:chutepost>;PYTHONDONTWRITEBYTECODE=1")
+# PYTHONPATH: the tests import the workflow's scripts and its package (workflow/vibrochute)
+set(PY_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/workflow;PYTHONDONTWRITEBYTECODE=1")
+set(SMOKE_ENV "VC_SMOKE_RUNS=${SMOKE_RUNS};VC_CHUTEPOST=$<TARGET_FILE:chutepost>;${PY_ENV}")
 add_test(NAME smoke.states COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/make_states.py)
 set_tests_properties(smoke.states PROPERTIES FIXTURES_SETUP smoke_states ENVIRONMENT "${SMOKE_ENV}"
                      RUN_SERIAL TRUE)
@@ -44,10 +46,10 @@ set_tests_properties(smoke.vibration smoke.resume smoke.plots smoke.auto_cycles 
                      smoke.replicas smoke.docs PROPERTIES RESOURCE_LOCK smoke_tree)
 
 # The workflow's pure-Python pieces on fabricated inputs.
-foreach(name findings flow_check flow_history progress master_fit master_defaults pack_window)
+foreach(name findings flow_check flow_history progress master_fit master_defaults pack_window stats)
   add_test(NAME workflow.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_${name}.py -v)
-  set_tests_properties(workflow.${name} PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  set_tests_properties(workflow.${name} PROPERTIES ENVIRONMENT "${PY_ENV}")
 endforeach()
 
 # Formatting: the C++ sources follow .clang-format.

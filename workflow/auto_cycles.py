@@ -15,16 +15,16 @@ which `chutepost profiles --from-steady` reads so that only the steady part is a
     auto_cycles.py --dir DIR --chutepost BIN [stage.py vibrate options ...]
 """
 import argparse
-import json
 import math
 import os
 import shlex
 import subprocess
 import sys
 
-from stage import BadParameter, collect_params, load_json, number, parse_args, write_atomic
+from vibrochute.files import load_json, write_atomic
+from vibrochute.params import ROOT, BadParameter, number
+from vibrochute.stage import collect_params, parse_args
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
          "max_time": "vib_max_time", "block_time": "steady_block_time",
          "min_time": "steady_min_time"}
@@ -67,7 +67,7 @@ def main():
     except BadParameter as exc:
         sys.exit(f"auto_cycles: {exc}")
     to_cycles = lambda time: max(1, math.ceil(time * freq - 1e-9))  # noqa: E731
-    chunk, sample, most = to_cycles(t["chunk_time"]), to_cycles(t["sample_time"]), to_cycles(t["max_time"])
+    chunk, most = to_cycles(t["chunk_time"]), to_cycles(t["max_time"])
     # a case run before (an earlier auto run that stopped, or CYCLES=N) continues from
     # the cycles it holds
     cycles = max(chunk, cycles_done(a.dir))
@@ -84,8 +84,9 @@ def main():
         if res.returncode != 0:
             sys.stderr.write(res.stderr)
             return res.returncode
-        with open(os.path.join(a.dir, "steady.json")) as fh:
-            steady = json.load(fh)
+        steady = load_json(os.path.join(a.dir, "steady.json"))
+        if steady is None:
+            sys.exit(f"auto_cycles: {a.dir}/steady.json: not written by chutepost steady")
         ran = cycles / freq
         after = ran - steady["from_first_time"] if steady["steady"] else 0.0
         print(f"{label} {ran:g} t0 ({cycles} cycles): "

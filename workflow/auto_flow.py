@@ -18,9 +18,8 @@ import shutil
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "workflow"))
-from stage import load_json, write_atomic  # noqa: E402
+from vibrochute.files import load_json, write_atomic
+from vibrochute.params import ROOT
 
 
 def stage(a, stage_args, flow_time=None, extend=False):

@@ -30,15 +30,15 @@ import json
 import math
 import os
 import platform
-import shutil
 import subprocess
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "workflow"))
-import energy_budget  # noqa: E402
-import stage as stage_py  # noqa: E402  (contact time, scene files, atomic writes)
+from vibrochute import params
+from vibrochute.energy import stage_dt, summarise, windows
+from vibrochute.files import atomic_path, write_atomic
+from vibrochute.params import ROOT
+from vibrochute.stats import blocking
 
 THETA = 24
 SCALARS = ("u_surface", "u_mean", "bvf")
@@ -47,7 +47,7 @@ SCALARS = ("u_surface", "u_mean", "bvf")
 # ----------------------------------------------------------------------------- cases
 def cases(scene, knobs):
     """(name, knob, label, vars, own_scene) for every run; vars go to flow and vibrate."""
-    t_c = stage_py.contact_time({})  # the study's contacts
+    t_c = params.contact_time({})  # the study's contacts
     out = [("reference", "reference", "study: kn 2e5, dt 1e-4", {}, False)]
     if "soften" in knobs:
         for s in (3, 10, 30):
@@ -59,7 +59,7 @@ def cases(scene, knobs):
                 v["dt_override"] = 1
             out.append((f"dt{n}", "dt", f"dt = t_c/{n}", v, False))
     if "domain" in knobs:
-        base = stage_py.read_vars(stage_py.SCENES, "scene", scene)
+        base = params.read_vars(params.SCENES, "scene", scene)
         lx, ly, n = float(base["Lx"]), float(base["Ly"]), float(base["n_flow"])
         for big_lx, big_ly in ((12, 8), (20, 10)):
             if big_lx * big_ly <= lx * ly:
@@ -124,12 +124,12 @@ class Runner:
 def knob_params(scene, knob_vars):
     """The parameters a case's stages run with (stage.py's own rules)."""
     overrides = {k: v for k, v in knob_vars.items() if k != "accuracy"}
-    return stage_py.resolve_params(scene, str(knob_vars.get("accuracy", "reference")), overrides)
+    return params.resolve_params(scene, str(knob_vars.get("accuracy", "reference")), overrides)
 
 
 def effective_dt(scene, knob_vars):
     """dt of the flow stage after the preset and softening rules of stage.py."""
-    return stage_py.number(knob_params(scene, knob_vars), "dt_max")
+    return params.number(knob_params(scene, knob_vars), "dt_max")
 
 
 # ------------------------------------------------------------------------ analysis
@@ -146,22 +146,6 @@ def read_csv(path):
         return [dict(zip(head, map(float, line.split(",")))) for line in fh if line.strip()]
 
 
-def blocked_se(xs):
-    """Standard error of the mean of a correlated series: the largest over block
-    lengths 1, 2, 4, ... that leave at least 8 blocks (Flyvbjerg and Petersen)."""
-    best, m = 0.0, 1
-    while len(xs) // m >= 8:
-        blocks = [sum(xs[i * m:(i + 1) * m]) / m for i in range(len(xs) // m)]
-        mean = sum(blocks) / len(blocks)
-        var = sum((b - mean) ** 2 for b in blocks) / (len(blocks) - 1)
-        best = max(best, math.sqrt(var / len(blocks)))
-        m *= 2
-    if best == 0.0 and len(xs) > 1:
-        mean = sum(xs) / len(xs)
-        best = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1) / len(xs))
-    return best
-
-
 def series_stats(a, run):
     """Mean and SE of each bulk series over its steady part (all of it if not steady)."""
     out = os.path.join(run, "steady.csv")
@@ -173,7 +157,7 @@ def series_stats(a, run):
     rows = read_csv(out)
     start = verdict["from_index"] if verdict["steady"] else 0
     rows = rows[start:]
-    stats = {k: (sum(r[k] for r in rows) / len(rows), blocked_se([r[k] for r in rows])) for k in SCALARS}
+    stats = {k: (sum(r[k] for r in rows) / len(rows), blocking([r[k] for r in rows]).se) for k in SCALARS}
     stats["steady"] = verdict["steady"]
     stats["units"] = len(rows)
     stats["from_time"] = verdict.get("from_time")
@@ -213,8 +197,8 @@ def energy(run, from_time):
     integrated it)."""
     if not os.path.exists(os.path.join(run, "energy.txt")):
         return None
-    rows = energy_budget.windows(run, energy_budget.stage_dt(run))
-    return energy_budget.summarise(rows, from_time)
+    rows = windows(run, stage_dt(run))
+    return summarise(rows, from_time)
 
 
 def fmt_energy(e):
@@ -229,11 +213,11 @@ def collision(scene, knob_vars):
     """Normal restitution of a head-on collision (decks/in.collision) with the contact
     parameters and time step a case runs with, and the continuous model's value: an
     error free of sampling noise."""
-    params = knob_params(scene, knob_vars)
-    params.pop("soften", None)  # already applied to kn, gamma and dt_max
+    deck = knob_params(scene, knob_vars)
+    deck.pop("soften", None)  # already applied to kn, gamma and dt_max
     cmd = ["liggghts", "-in", os.path.join(ROOT, "decks", "in.collision"), "-log", "none", "-echo", "none",
            "-var", "deckdir", os.path.join(ROOT, "decks")]
-    for k, v in params.items():
+    for k, v in deck.items():
         cmd += ["-var", k, str(v)]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     got = {ln.split()[1]: float(ln.split()[2]) for ln in out.splitlines() if ln.startswith("VC-RESULT")}
@@ -259,11 +243,11 @@ def averaging_length(run, unit, first=8):
     while n <= len(rows):
         xs = [r["u_surface"] for r in rows[:n]]
         mean = sum(xs) / n
-        out.append((n * unit, blocked_se(xs) / full, (mean - full) / full))
+        out.append((n * unit, blocking(xs).se / full, (mean - full) / full))
         n *= 2
     if out and out[-1][0] != len(rows) * unit:
         xs = [r["u_surface"] for r in rows]
-        out.append((len(rows) * unit, blocked_se(xs) / full, 0.0))
+        out.append((len(rows) * unit, blocking(xs).se / full, 0.0))
     return out
 
 
@@ -297,7 +281,7 @@ def surface_ux(rows):
 
 def rewrite_g6(src, dst):
     """A text dump as LIGGGHTS writes it without dump_modify format: numbers at %g."""
-    with open(src) as fh, open(dst + ".tmp", "w") as out:
+    with atomic_path(dst) as tmp, open(src) as fh, open(tmp, "w") as out:
         in_items = False
         for line in fh:
             if line.startswith("ITEM:"):
@@ -307,7 +291,6 @@ def rewrite_g6(src, dst):
                 out.write(" ".join(v if v.lstrip("-").isdigit() else "%g" % float(v) for v in line.split()) + "\n")
             else:
                 out.write(line)
-    os.replace(dst + ".tmp", dst)
 
 
 def precision(a, ref_flow, ref_prof):
@@ -451,7 +434,7 @@ def report(a, results, ref):
                      f"{r['loop']:.0f} | {speed:.2f} |")
         csv.append(",".join(str(v) for v in (r["name"], r["knob"], r["dt"], speed_as, *errs["u_surface"],
                                                *errs["u_mean"], *errs["bvf"], szz, szz_z, h, hs)))
-    stage_py.write_atomic(os.path.join(figdir, "cases.csv"), "\n".join(csv) + "\n")
+    write_atomic(os.path.join(figdir, "cases.csv"), "\n".join(csv) + "\n")
 
     lines += domain_table(results)
     e_ref = ref["restitution"][0]
@@ -468,14 +451,14 @@ def report(a, results, ref):
     lines += ["", f"## Averaging length, vibrated (reference, f = {a.freq:g}: its steady cycles cut to the first n)", "",
               "| cycles | SE of the cycle-mean u_surface % | first-n mean - all-cycles mean % |", "|---|---|---|"]
     lines += [f"| {n:g} | {100 * se:.2f} | {100 * dv:+.2f} |" for n, se, dv in cyc]
-    stage_py.write_atomic(os.path.join(figdir, "averaging.csv"),
+    write_atomic(os.path.join(figdir, "averaging.csv"),
                  "T,se_rel,dev_rel\n" + "".join(f"{t},{se},{dv}\n" for t, se, dv in avg))
 
     cad = cadence(a, ref_flow, ref["prof"])
     lines += ["", "## Dump cadence (reference NV run: profiles from every k-th frame against every frame)", "",
               "| dump interval (t0) | frames | surface u_x change % | its SE % | sigma_zz rms % |", "|---|---|---|---|---|"]
     lines += [f"| {t:g} | {n} | {100 * du:+.2f} | {100 * se:.2f} | {100 * rz:.2f} |" for t, n, du, se, rz in cad]
-    stage_py.write_atomic(os.path.join(figdir, "cadence.csv"),
+    write_atomic(os.path.join(figdir, "cadence.csv"),
                  "interval,frames,du_rel,se_rel,szz_rms\n" + "".join(",".join(map(str, c)) + "\n" for c in cad))
 
     prec = precision(a, ref_flow, ref["prof"])
@@ -484,13 +467,13 @@ def report(a, results, ref):
               "| field | largest relative change | largest change in SE |", "|---|---|---|"]
     lines += [f"| {f} | {rel:.2e} | {z:.3f} |" for f, (rel, z) in prec.items()]
 
-    stage_py.write_atomic(os.path.join(figdir, "profiles.csv"), profiles_table(results))
+    write_atomic(os.path.join(figdir, "profiles.csv"), profiles_table(results))
     plot(figdir, results, len(avg))
     lines += ["", "Figures (from the CSV files beside them, `workflow/plots/accuracy.gp`):", "",
               f"![error against speed-up]({os.path.basename(figdir)}/error_speed.png)",
               f"![standard error against averaging length]({os.path.basename(figdir)}/averaging.png)",
               f"![sigma_zz and u_x profiles]({os.path.basename(figdir)}/profiles.png)", ""]
-    stage_py.write_atomic(a.out, "\n".join(lines) + "\n")
+    write_atomic(a.out, "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 

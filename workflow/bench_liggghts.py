@@ -17,7 +17,8 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from vibrochute.files import write_atomic
+from vibrochute.params import ROOT
 
 
 def main():
@@ -69,8 +70,6 @@ def main():
     for np_, rate, loop, wall in rows:
         lines.append(f"| {np_} | {rate / 1e6:.2f} | {rate / base:.2f} | {loop:.1f} | {wall:.1f} |")
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
-    sys.path.insert(0, os.path.join(ROOT, "workflow"))
-    from stage import write_atomic
     write_atomic(a.out, "\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -18,7 +18,8 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from vibrochute.files import write_atomic
+from vibrochute.params import ROOT
 
 # (label, deck variables); the first is the decks' defaults
 OPTIONS = [
@@ -87,8 +88,6 @@ def main():
              "LIGGGHTS loop time; ratio = time / time with the defaults (same run of this script).", "",
              "| option | loop time (s) | ratio |", "|---|---|---|"]
     lines += [f"| {label} | {t:.2f} | {t / times[0]:.3f} |" for (label, _), t in zip(OPTIONS, times)]
-    sys.path.insert(0, os.path.join(ROOT, "workflow"))
-    from stage import write_atomic
     write_atomic(a.out, "\n".join(lines) + "\n")
     print("\n".join(lines))
 

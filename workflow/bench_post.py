@@ -16,14 +16,15 @@ import argparse
 import glob
 import os
 import platform
-import resource
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from vibrochute.files import write_atomic
+from vibrochute.params import ROOT
+
 STAGE = os.path.join(ROOT, "workflow", "stage.py")
 
 
@@ -148,9 +149,7 @@ def main():
     lines += ["", f"Reference on the same text files: `wc -l` {wc_bytes / wc / 1e6:.0f} MB/s."]
     if numpy_rate:
         lines.append(f"numpy `loadtxt` on 20 text atom frames: {numpy_rate / 1e6:.0f} MB/s.")
-    with open(a.out + ".tmp", "w") as fh:
-        fh.write("\n".join(lines) + "\n")
-    os.replace(a.out + ".tmp", a.out)
+    write_atomic(a.out, "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 

@@ -23,9 +23,7 @@ import math
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "workflow"))
-from stage import write_atomic  # noqa: E402
+from vibrochute.files import write_atomic
 
 
 def read_rows(path):

@@ -3,10 +3,14 @@
 docs/pipeline.md "Default flow duration", applied to the last nv_sample_time t0:
 
 1. thermo: the straight-line trend of the mean x velocity and of the kinetic energy per
-   particle (window means of --every t0, windows taken as independent) is within
-   --t-max standard errors of zero, or changes the quantity by less than --u-tol (u_x)
-   or --ke-tol (KE) of its mean over the sample window (a bed at rest, u_x below 1e-3
-   and KE below 1e-5 in every window, is steady as "static");
+   particle (every thermo row of the window; the slope's standard error from a blocking
+   analysis of the residuals, since the flow remembers its state far longer than a
+   thermo interval) is within --t-max standard errors of zero, or changes the quantity
+   by less than --u-tol (u_x) or --ke-tol (KE) of its mean over the sample window (a bed
+   at rest, u_x below 1e-3 and KE below 1e-5 throughout, is steady as "static"); the
+   window must hold at least 4 windows of --every t0. A window shorter than the flow's
+   memory has no plateau in its blocking analysis: its SE is a lower bound, the report
+   says so, and only the drift tolerance can then be trusted;
 2. dumps: `chutepost steady --frames-per-block N --rel-tol R` calls the NV frames steady
    (N: about 20 blocks over the window unless given: 10 for the paper scene's 200 frames).
 
@@ -23,10 +27,10 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "workflow"))
-from flow_history import thermo, trend  # noqa: E402
-from stage import load_json, write_atomic  # noqa: E402
+from vibrochute.files import load_json, write_atomic
+from vibrochute.params import ROOT
+from vibrochute.stats import trend
+from vibrochute.thermo import stage_thermo
 
 
 # A bed at rest (19 degrees) has no flow to drift: below these it is steady as "static"
@@ -34,16 +38,18 @@ from stage import load_json, write_atomic  # noqa: E402
 STATIC_U, STATIC_KE = 1e-3, 1e-5
 
 
-def trend_verdict(points, width, t_max, tol, static):
-    """Trend test of (t, value) window means over a stretch of `width` t0."""
-    slope, se, mean = trend(points)
-    drift = slope * width / mean if mean else float("inf")
-    significance = slope / se if se > 0 else (0.0 if slope == 0 else float("inf"))
+def trend_verdict(points, windows, width, t_max, tol, static):
+    """Trend test of the (t, value) thermo rows of a stretch of `width` t0 (correlated:
+    the slope's SE from the blocked residuals)."""
+    fit = trend(points, correlated=True)
+    drift = fit.slope * width / fit.mean if fit.mean else float("inf")
+    significance = fit.significance
     at_rest = max(abs(v) for _, v in points) < static
     steady = at_rest or abs(significance) <= t_max or abs(drift) < tol
-    return {"windows": len(points), "slope": slope, "slope_se": se, "slope_over_se": significance,
-            "mean": mean, "relative_drift": drift, "tolerance": tol, "static": at_rest,
-            "steady": steady}
+    return {"windows": windows, "samples": len(points), "slope": fit.slope,
+            "slope_se": fit.slope_se, "se_inflation": fit.inflation, "se_plateau": fit.plateau,
+            "slope_over_se": significance, "mean": fit.mean, "relative_drift": drift,
+            "tolerance": tol, "static": at_rest, "steady": steady}
 
 
 def window_means(rows, t_from, t_to, every):
@@ -67,10 +73,11 @@ def thermo_criterion(rows, t_from, t_to, every, t_max, u_tol, ke_tol):
         return None, (f"{len(sel)} windows of {every:g} t0 in the sample window {t_from:g}-{t_to:g} "
                       "t0; need at least 4 (a smaller --every)")
     width = t_to - t_from
-    ux = [(t, v[0]) for t, v in sorted(sel.items())]
-    ke = [(t, v[1]) for t, v in sorted(sel.items())]
-    return {"u_x": trend_verdict(ux, width, t_max, u_tol, STATIC_U),
-            "ke": trend_verdict(ke, width, t_max, ke_tol, STATIC_KE)}, None
+    inside = [(t, ke, vx) for t, ke, vx in rows if t_from + 1e-9 < t <= t_to + 1e-9]
+    ux = [(t, vx) for t, _, vx in inside]
+    ke = [(t, k) for t, k, _ in inside]
+    return {"u_x": trend_verdict(ux, len(sel), width, t_max, u_tol, STATIC_U),
+            "ke": trend_verdict(ke, len(sel), width, t_max, ke_tol, STATIC_KE)}, None
 
 
 def dump_criterion(stage_dir, chutepost, frames_per_block, rel_tol):
@@ -92,10 +99,12 @@ def report(stage_dir, result):
     lines = [f"# Flow check: {stage_dir}", "",
              f"Command: `{result['command']}`.",
              f"NV sample window {result['window'][0]:g}-{result['window'][1]:g} t0.", "",
-             "| series | windows | slope per t0 | slope / SE | drift over window / mean | tolerance | steady |",
-             "|---|---|---|---|---|---|---|"]
+             "| series | thermo rows | slope per t0 | SE inflation (blocking) | slope / SE "
+             "| drift over window / mean | tolerance | steady |",
+             "|---|---|---|---|---|---|---|---|"]
     for name, v in result["thermo"].items():
-        lines.append(f"| {name} | {v['windows']} | {v['slope']:.3g} | {v['slope_over_se']:+.2f} | "
+        lines.append(f"| {name} | {v['samples']} | {v['slope']:.3g} | {v['se_inflation']:.2f} | "
+                     f"{v['slope_over_se']:+.2f}{'' if v['se_plateau'] else ' (no plateau)'} | "
                      f"{v['relative_drift']:+.2%} | {v['tolerance']:.2%} | "
                      f"{'static' if v['static'] else 'yes' if v['steady'] else 'no'} |")
     d = result["dumps"]
@@ -127,7 +136,7 @@ def main(argv=None):
     t_to = meta["final_step"] * float(meta["dt"])
     t_from = t_to - float(params["nv_sample_time"])
     every = a.every or float(params["nv_sample_time"]) / 20
-    verdicts, error = thermo_criterion(thermo(a.stage_dir), t_from, t_to, every, a.t_max, a.u_tol, a.ke_tol)
+    verdicts, error = thermo_criterion(stage_thermo(a.stage_dir), t_from, t_to, every, a.t_max, a.u_tol, a.ke_tol)
     if error is None:
         frames = len(glob.glob(os.path.join(a.stage_dir, "dumps", "atoms.*")))
         per_block = a.frames_per_block or max(1, frames // 20)

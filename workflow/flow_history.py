@@ -22,29 +22,15 @@ duration, e.g. while it is being continued to a longer one (the NV sample window
 then the nv_sample_time before T).
 """
 import argparse
-import glob
-import json
 import math
 import os
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "workflow"))
-from stage import write_atomic  # noqa: E402
-from thermo import thermo_rows  # noqa: E402
-
-
-def thermo(stage_dir, until=None):
-    """(time, ke_pp, vx_mean) rows of every log of the stage, later attempts win; up to
-    `until` t0 when given."""
-    logs = sorted(glob.glob(os.path.join(stage_dir, "log.lammps.*")),
-                  key=lambda p: int(p.rsplit(".", 1)[1])) + [os.path.join(stage_dir, "log.lammps")]
-    rows = {}
-    for log in logs:
-        if os.path.exists(log):
-            rows.update({int(f[0]): (f[1], f[2], f[3]) for f in thermo_rows(log) if len(f) >= 4})
-    return [rows[k] for k in sorted(rows) if until is None or rows[k][0] <= until]
+from vibrochute.files import atomic_path, load_json, write_atomic
+from vibrochute.params import ROOT
+from vibrochute.stats import fit_approach, trend
+from vibrochute.thermo import stage_thermo
 
 
 def windowed(rows, every):
@@ -63,7 +49,7 @@ def compared(path, every):
     """Window means of a second flow stage directory, or of a flow-history CSV this
     script wrote before (t,ux_mean,ke_pp: a run whose files are gone)."""
     if os.path.isdir(path):
-        return windowed(thermo(path), every)
+        return windowed(stage_thermo(path), every)
     with open(path) as f:
         head = f.readline().strip()
         if head != "t,ux_mean,ke_pp":
@@ -76,35 +62,6 @@ def compared(path, every):
                 sys.exit(f"flow_history: {path}:{lineno}: expected three numbers, found {line.strip()!r}")
             out[t] = (vx, ke)
     return out
-
-
-def trend(points):
-    """Least-squares slope of (t, u) points and its standard error (points independent)."""
-    n = len(points)
-    mt = sum(t for t, _ in points) / n
-    mu = sum(u for _, u in points) / n
-    stt = sum((t - mt) ** 2 for t, _ in points)
-    slope = sum((t - mt) * (u - mu) for t, u in points) / stt
-    rss = sum((u - mu - slope * (t - mt)) ** 2 for t, u in points)
-    return slope, (rss / (n - 2) / stt) ** 0.5, mu
-
-
-def fit_approach(points):
-    """u = u_inf - D exp(-t / tau): tau on a log grid, u_inf and D by least squares."""
-    best = None
-    for k in range(241):
-        tau = 10.0 * 10 ** (k / 80)  # 10 .. 10^4 t0
-        xs = [math.exp(-t / tau) for t, _ in points]
-        n = len(points)
-        mx, mu = sum(xs) / n, sum(u for _, u in points) / n
-        sxx = sum((x - mx) ** 2 for x in xs)
-        if sxx <= 0:
-            continue
-        c = sum((x - mx) * (u - mu) for x, (_, u) in zip(xs, points)) / sxx
-        rss = sum((u - mu - c * (x - mx)) ** 2 for x, (_, u) in zip(xs, points))
-        if best is None or rss < best[0]:
-            best = (rss, tau, mu - c * mx, -c)
-    return best[1], best[2], best[3]  # tau, u_inf, D
 
 
 def steadiness(table, stage_dir, fit_from, until=None):
@@ -123,7 +80,8 @@ def steadiness(table, stage_dir, fit_from, until=None):
         for width in (100, 200, 400):
             sel = [p for p in series if p[0] > t_end - width]
             if len(sel) >= 4 and width < t_end:
-                slope, se, mu = trend(sel)
+                fit = trend(sel)
+                slope, se, mu = fit.slope, fit.slope_se, fit.mean
                 # a noiseless series (a bed at rest) has no SE: its slope is exact
                 ratio = f"{slope / se:+.2f}" if se > 0 else "exact"
                 drift = f"{slope * width / mu:+.2%}" if mu != 0 else "n/a"
@@ -136,9 +94,8 @@ def steadiness(table, stage_dir, fit_from, until=None):
         tau, u_inf, d = constants = fit_approach(fit)
         lines += ["", f"Fit u(t) = u_inf - D exp(-t / tau) to the windows from {fit_from:g} t0 on: "
                   f"u_inf = {u_inf:.4g} (g d)^1/2, D = {d:.3g}, tau = {tau:.3g} t0."]
-        if os.path.exists(meta_path):
-            with open(meta_path) as f:
-                meta = json.load(f)
+        meta = load_json(meta_path)
+        if meta:
             p = meta.get("params", meta)
             try:
                 end = until if until is not None else float(p["flow_time"])
@@ -157,14 +114,13 @@ def figure(table, name, constants, fit_from):
     write_atomic(base + ".csv", "t,ux_mean,ke_pp\n" +
                  "".join(f"{t:g},{vx:.6g},{ke:.6g}\n" for t, (vx, ke) in sorted(table.items())))
     tau, u_inf, d = constants if constants else (1.0, float("nan"), 0.0)
-    tmp = base + ".png.tmp"
-    res = subprocess.run(["gnuplot", "-e", f"csv='{base}.csv'; out='{tmp}'; title='flow stage {name}'; "
-                          f"uinf={u_inf!r}; dd={d!r}; tau={tau!r}; tfit={fit_from!r}",
-                          os.path.join(ROOT, "workflow", "plots", "flow_history.gp")],
-                         capture_output=True, text=True)
-    if res.returncode != 0:
-        sys.exit(f"flow_history: gnuplot failed:\n{res.stderr}")
-    os.replace(tmp, base + ".png")
+    with atomic_path(base + ".png") as tmp:
+        res = subprocess.run(["gnuplot", "-e", f"csv='{base}.csv'; out='{tmp}'; title='flow stage {name}'; "
+                              f"uinf={u_inf!r}; dd={d!r}; tau={tau!r}; tfit={fit_from!r}",
+                              os.path.join(ROOT, "workflow", "plots", "flow_history.gp")],
+                             capture_output=True, text=True)
+        if res.returncode != 0:
+            sys.exit(f"flow_history: gnuplot failed:\n{res.stderr}")
 
 
 def main():
@@ -178,7 +134,7 @@ def main():
                    help="start of the exponential-approach fit, t0")
     p.add_argument("--until", type=float, help="read the thermo up to this time only, t0")
     a = p.parse_args()
-    rows = thermo(a.stage_dir, a.until)
+    rows = stage_thermo(a.stage_dir, a.until)
     if not rows:
         sys.exit(f"flow_history: no thermo rows in {a.stage_dir}"
                  + (f" up to {a.until:g} t0" if a.until is not None else ""))

@@ -27,8 +27,9 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stage import DECKS, Progress, write_atomic  # noqa: E402
+from vibrochute import liggghts
+from vibrochute.files import atomic_path, write_atomic
+from vibrochute.params import DECKS
 
 # Study's particles (SPEC.md 1): d = 1, rho_p = 6/pi, so sqrt(rho_p d^3 / kn) scales rates.
 RHO_P = 6 / math.pi
@@ -202,6 +203,13 @@ def analyse_profile(path, shear_start, dt, rate, transient):
             "homogeneous": density_cv <= MAX_DENSITY_CV}
 
 
+def shear_total(meta):
+    """Steps of a shear point (compression, then shear), once the deck printed both."""
+    if "compress_steps" in meta and "shear_steps" in meta:
+        return int(meta["compress_steps"]) + int(meta["shear_steps"])
+    return None
+
+
 def run_point(a, phi, rate, progress_label):
     d = point_dir(a.out, phi, rate)
     identity = {"phi": phi, "rate": rate, "strain": a.strain, "transient": a.transient,
@@ -220,33 +228,15 @@ def run_point(a, phi, rate, progress_label):
     run_vars.update(dict(v.split("=", 1) for v in a.var))
     for k, v in run_vars.items():
         cmd += ["-var", k, str(v)]
-    progress = Progress(progress_label)
-    meta, error, tail = {}, None, []
     try:
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
+        res = liggghts.run(cmd, progress_label, thermo=liggghts.SHEAR_THERMO, total_of=shear_total)
     except FileNotFoundError as e:
         raise SystemExit(f"master_curve: cannot start {e.filename}: expected Debian's LAMMPS "
                          "(package lammps, installed by workflow/install-deps.sh; --lmp names another)")
-    for line in proc.stdout:
-        tail = (tail + [line])[-20:]
-        fields = line.split()
-        if line.startswith("VC-META") and len(fields) >= 3:
-            meta[fields[1]] = fields[2]
-            if fields[1] == "shear_steps":
-                progress.total = int(meta["compress_steps"]) + int(fields[2])
-        elif line.startswith("VC-ERROR"):
-            error = error or line.strip()
-        elif len(fields) == 5 and fields[0].isdigit():
-            try:
-                progress.update(int(fields[0]), float(fields[1]), f"P={float(fields[3]):.4g}")
-            except ValueError:
-                pass
-    proc.wait()
-    progress.done()
-    if proc.returncode != 0 or error:  # LAMMPS' `quit` after a VC-ERROR exits 0
-        error = error or next((l.strip() for l in tail if "ERROR" in l), "".join(tail[-5:]).strip())
-        raise SystemExit(f"master_curve: LAMMPS failed (exit {proc.returncode}) for phi={phi} "
-                         f"rate={rate}: {error}\n  full log: {os.path.join(d, 'log.lammps')}")
+    if res.failed:
+        raise SystemExit(f"master_curve: LAMMPS failed (exit {res.returncode}) for phi={phi} "
+                         f"rate={rate}: {res.error}\n  full log: {os.path.join(d, 'log.lammps')}")
+    meta = res.meta
     stats = analyse(os.path.join(d, "stress.txt"), a.transient, a.blocks)
     stats.update(analyse_profile(os.path.join(d, "profile.txt"), int(meta["compress_steps"]),
                                  float(meta["dt"]), rate, a.transient))
@@ -344,19 +334,21 @@ def plot(out, results, best):
                            np.array([r["g_hat"] for r in results]), best["phi_c"])
     data = os.path.join(out, "master-curve.dat")
     g = np.logspace(-4, 3, 200)
-    with open(data + ".tmp", "w") as fh:
-        for sel in (~above, above):
-            for x, y in zip(gs[sel], Ps[sel]):
-                fh.write(f"{x:.6g} {y:.6g}\n")
-            fh.write("\n\n")
-        for flag in (False, True):
-            for x, y in zip(g, master(g, np.full(g.shape, flag), best["a_qs"], best["a_int"], best["b"])):
-                fh.write(f"{x:.6g} {y:.6g}\n")
-            fh.write("\n\n")
-    os.replace(data + ".tmp", data)
+    text = ""
+    for sel in (~above, above):
+        text += "".join(f"{x:.6g} {y:.6g}\n" for x, y in zip(gs[sel], Ps[sel])) + "\n\n"
+    for flag in (False, True):
+        curve = master(g, np.full(g.shape, flag), best["a_qs"], best["a_int"], best["b"])
+        text += "".join(f"{x:.6g} {y:.6g}\n" for x, y in zip(g, curve)) + "\n\n"
+    write_atomic(data, text)
     png = os.path.join(out, "master-curve.png")
+    with atomic_path(png) as tmp:
+        plot_master_curve(data, tmp, best)
+
+
+def plot_master_curve(data, png, best):
     script = f"""set terminal pngcairo size 900,650
-set output '{png}.tmp'
+set output '{png}'
 set logscale xy
 set format x '10^{{%L}}'; set format y '10^{{%L}}'
 set xlabel 'g* = gammadot (rho_p d^3/k_n)^{{1/2}} / |phi - phi_c|^{{4/3}}'
@@ -371,7 +363,6 @@ plot '{data}' index 0 with points pt 7 lc rgb '#1f77b4' title 'phi < phi_c', \\
     res = subprocess.run(["gnuplot"], input=script, text=True, capture_output=True)
     if res.returncode != 0:
         raise SystemExit(f"master_curve: gnuplot failed: {res.stderr.strip()}")
-    os.replace(png + ".tmp", png)
 
 
 def numbers(text, name):

@@ -25,8 +25,8 @@ import sys
 import tarfile
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stage import dump_frames, load_json, own_restarts, window_start  # noqa: E402
+from vibrochute.files import atomic_path, load_json
+from vibrochute.stagedir import dump_frames, own_restarts, window_start
 
 
 SETTLE_SECONDS = 10
@@ -117,11 +117,9 @@ def main(argv=None):
     outside = [f for f in files if not f.startswith(runs + os.sep)]
     if outside:
         raise SystemExit(f"pack_state: {outside[0]} is not under --runs {runs}")
-    tmp = a.output + ".tmp"
-    with tarfile.open(tmp, "w:xz") as tar:
+    with atomic_path(a.output) as tmp, tarfile.open(tmp, "w:xz") as tar:
         for f in files:
             tar.add(f, arcname=os.path.relpath(f, runs))
-    os.replace(tmp, a.output)
     size = os.path.getsize(a.output)
     print(f"pack_state: {len(files)} files, {size / 1e6:.1f} MB -> {a.output} "
           f"(restore: tar -xJf {a.output} -C RUNS)", file=sys.stderr)

@@ -18,8 +18,7 @@ TEXT_DUMPS = ["--var", "atom_format=text", "--var", "atom_ext=txt"]
 # One rank, not bound to a core: OpenMPI binds a 1-rank job to core 0 by default, so two
 # such runs side by side (ctest -j 2) would share one core.
 SERIAL = "mpirun -np 1 --bind-to none"
-sys.path.insert(0, os.path.join(REPO, "workflow"))
-from thermo import thermo_rows  # noqa: E402,F401  (the tests read logs through smokelib)
+from vibrochute.thermo import thermo_rows  # noqa: F401  (the tests read logs through smokelib)
 
 
 def make(*targets, runs=RUNS, mode="particles", extra=()):

@@ -5,14 +5,12 @@ the checker flags a budget that does not close."""
 import json
 import os
 import shutil
-import sys
 import tempfile
 import unittest
 
 import smokelib as S
 
-sys.path.insert(0, os.path.join(S.REPO, "workflow"))
-import energy_budget  # noqa: E402
+from vibrochute import energy as energy_budget
 
 FLOW24 = os.path.join(S.scene_dir(), "theta24", "flow")
 FLOW19 = os.path.join(S.scene_dir(), "theta19", "flow")

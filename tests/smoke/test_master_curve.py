@@ -37,7 +37,6 @@ def shear(out, phi, rate):
                     "-var", "outdir", out, "-var", "phi", str(phi), "-var", "rate", str(rate),
                     "-var", "strain", "3", "-var", "n_side", "6", "-log", os.path.join(out, "log.lammps"),
                     "-echo", "none", "-screen", "none"], check=True)
-    sys.path.insert(0, os.path.join(S.REPO, "workflow"))
     import master_curve
     return master_curve.analyse(os.path.join(out, "stress.txt"), transient=1.0, blocks=5)
 

@@ -6,13 +6,12 @@ of t_c/50 steps (measured: 0.8863 and 0.8812)."""
 import math
 import os
 import subprocess
-import sys
 import unittest
 
 import smokelib as S
 
-sys.path.insert(0, os.path.join(S.REPO, "workflow"))
-import stage  # noqa: E402  (the project's own parameter rules)
+from vibrochute import params
+from vibrochute import stage  # the project's own parameter rules
 
 
 def restitution(params):
@@ -28,12 +27,12 @@ def restitution(params):
 class Softening(unittest.TestCase):
     def test_scaling_rule(self):
         p = {"soften": "30", "kn": "2e5", "gamman": "50", "gammat": "25", "dt_max": "1e-4"}
-        stage.soften(p)
+        params.soften(p)
         self.assertAlmostEqual(float(p["kn"]), 2e5 / 30)
         self.assertAlmostEqual(float(p["gamman"]), 50 / math.sqrt(30))
         self.assertAlmostEqual(float(p["dt_max"]), 1e-4 * math.sqrt(30))
         # the contact time grows by sqrt(30): dt / t_c is unchanged
-        ratio = stage.contact_time(p) / stage.contact_time({"kn": "2e5", "gamman": "50"})
+        ratio = params.contact_time(p) / params.contact_time({"kn": "2e5", "gamman": "50"})
         self.assertAlmostEqual(ratio, math.sqrt(30), places=9)
 
     def test_accuracy_presets(self):
@@ -41,7 +40,7 @@ class Softening(unittest.TestCase):
         p = stage.collect_params(args)
         self.assertAlmostEqual(float(p["kn"]), 2e5 / 10)
         self.assertAlmostEqual(float(p["dt_max"]), 2.4e-4 * math.sqrt(10))
-        stage.validate("flow", p)  # dt below t_c/20 after the scaling
+        params.validate("flow", p)  # dt below t_c/20 after the scaling
         # --var still wins over the preset
         args = stage.parse_args(["flow", "--dir", "x", "--scene", "smoke", "--accuracy", "balanced",
                                  "--var", "soften=3"])
@@ -60,10 +59,10 @@ class Softening(unittest.TestCase):
     def test_restitution_is_kept(self):
         e_ref, expected = restitution({})
         soft = {"soften": "30", "kn": "2e5", "gamman": "50", "gammat": "25", "dt_max": "1e-4"}
-        stage.soften(soft)
+        params.soften(soft)
         del soft["soften"]
         e_soft, expected_soft = restitution(soft)
-        self.assertAlmostEqual(expected, math.exp(-0.5 * 50 * stage.contact_time({})), places=12)
+        self.assertAlmostEqual(expected, math.exp(-0.5 * 50 * params.contact_time({})), places=12)
         self.assertAlmostEqual(expected_soft, expected, places=12)
         for e in (e_ref, e_soft):
             self.assertLess(abs(e - expected), 0.005 * expected)

@@ -1,14 +1,11 @@
 """The steady-flow criterion of workflow/flow_check.py on fabricated thermo histories
 with known answers: noise about a constant passes, a drift of a few percent fails, a
 significant but tiny drift passes through the tolerance, too short a window is refused."""
-import os
+import math
 import random
-import sys
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                                "workflow"))
-import flow_check as FC  # noqa: E402
+import flow_check as FC
 
 T_FROM, T_TO, EVERY = 1800.0, 2000.0, 10.0
 
@@ -20,6 +17,21 @@ def history(u_of_t, noise, seed=7):
     for k in range(20001):
         t = 0.1 * k
         u = u_of_t(t) + rng.gauss(0, noise)
+        rows.append((t, 0.5 * u * u, u))
+    return rows
+
+
+def wandering(u_of_t, sigma, memory, seed=7):
+    """Thermo rows whose u_x wanders: AR(1) noise of standard deviation sigma with a
+    correlation time of `memory` t0 (the paper flow wanders by 0.5-1 % over ~100 t0)."""
+    rng = random.Random(seed)
+    rho = math.exp(-0.1 / memory)
+    e = rng.gauss(0, sigma)
+    rows = []
+    for k in range(20001):
+        t = 0.1 * k
+        e = rho * e + rng.gauss(0, sigma * math.sqrt(1 - rho * rho))
+        u = u_of_t(t) + e
         rows.append((t, 0.5 * u * u, u))
     return rows
 
@@ -63,6 +75,33 @@ class Criterion(unittest.TestCase):
         # and without the tolerance it fails
         strict, _ = criterion(rows, u_tol=0.0, ke_tol=0.0)
         self.assertFalse(strict["u_x"]["steady"])
+
+    def test_wandering_without_a_trend_is_steady(self):
+        # memory 2 t0 (20 thermo rows): rows taken as independent make this wander a
+        # trend (|slope / SE| ~ 6); blocked, the SE grows by the exact AR(1) factor
+        # sqrt((1 + rho) / (1 - rho)) = 6.3 (measured rms 6.2 over 40 seeds) and most
+        # seeds pass (measured 35 of 40; Student-t tails of an SE from few blocks)
+        verdicts = [criterion(wandering(lambda t: 11.5, 0.05, 2.0, seed), u_tol=0.0, ke_tol=0.0)[0]["u_x"]
+                    for seed in range(20)]
+        rho = math.exp(-0.1 / 2.0)
+        rms = math.sqrt(sum(v["se_inflation"] ** 2 for v in verdicts) / len(verdicts))
+        self.assertAlmostEqual(rms / math.sqrt((1 + rho) / (1 - rho)), 1.0, delta=0.15)
+        self.assertGreaterEqual(sum(v["steady"] for v in verdicts), 15)
+        self.assertGreaterEqual(sum(v["se_plateau"] for v in verdicts), 14)
+
+    def test_a_window_shorter_than_the_memory_is_flagged(self):
+        # memory 20 t0: 10 correlation times in the window, too few for a plateau
+        # (measured: plateau in 2 of 40 seeds)
+        verdicts = [criterion(wandering(lambda t: 11.5, 0.05, 20.0, seed), u_tol=0.0, ke_tol=0.0)[0]["u_x"]
+                    for seed in range(20)]
+        self.assertLessEqual(sum(v["se_plateau"] for v in verdicts), 5)
+
+    def test_a_drift_through_wandering_noise_is_not_steady(self):
+        # +2 % over the window through the same wander: found
+        verdicts, _ = criterion(wandering(lambda t: 11.5 * (1 + 1e-4 * (t - T_FROM)), 0.05, 20.0),
+                                u_tol=0.005)
+        self.assertFalse(verdicts["u_x"]["steady"])
+        self.assertGreater(verdicts["u_x"]["slope_over_se"], 2)
 
     def test_a_bed_at_rest_is_static(self):
         # creep of 1e-5 sqrt(g d) per t0 from zero: an infinite relative drift, but at rest

@@ -4,13 +4,11 @@ and the extrapolation is taken at the NV window before that time, not before flo
 a series without noise has no SE and is reported, not divided by zero."""
 import json
 import os
-import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                                "workflow"))
-import flow_history as FH  # noqa: E402
+import flow_history as FH
+from vibrochute.thermo import stage_thermo
 
 HEADER = "Step time ke_pp vx_mean ovmax atoms\n"
 
@@ -33,11 +31,11 @@ class Thermo(unittest.TestCase):
         write_log(os.path.join(self.dir, "log.lammps"), range(400, 1201, 10), lambda s: 2.0)
 
     def test_later_attempt_wins_and_until_cuts(self):
-        rows = FH.thermo(self.dir)
+        rows = stage_thermo(self.dir)
         self.assertEqual(rows[-1][0], 120.0)
         self.assertEqual([r[2] for r in rows if r[0] == 39.0], [1.0])
         self.assertEqual([r[2] for r in rows if r[0] == 45.0], [2.0])
-        cut = FH.thermo(self.dir, until=100)
+        cut = stage_thermo(self.dir, until=100)
         self.assertEqual(cut[-1][0], 100.0)
         self.assertEqual(len(cut), 101)
 

@@ -5,15 +5,13 @@ one, and bad input names file and line."""
 import math
 import os
 import shutil
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "workflow"))
-import master_curve as M  # noqa: E402
+import master_curve as M
 
 TRUE = {"phi_c": 0.59, "a_qs": 0.1, "a_int": 0.3, "b": 0.12}
 

@@ -5,14 +5,12 @@ they travel with it. Fabricated stage directories (empty restart and dump files)
 import json
 import os
 import shutil
-import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "workflow"))
-import pack_state  # noqa: E402
-import stage  # noqa: E402
+import pack_state
+from vibrochute import stagedir as stage
 
 
 class StageDir:

@@ -1,13 +1,9 @@
 """The progress line of workflow/stage.py: the rate and the time left follow the last
 few minutes, not the average since the start (a run slowed by a shared machine)."""
 import io
-import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                                "workflow"))
-from stage import Progress  # noqa: E402
+from vibrochute.liggghts import Progress
 
 
 class Clock:

@@ -24,7 +24,7 @@ FLOW_RUNNER = $(if $(FLOW_AUTO),$(PYTHON) workflow/auto_flow.py --chutepost $(CH
 FLOW_TIME_ARG = $(if $(FLOW_AUTO),,$(if $(FLOW_TIME),--var flow_time=$(FLOW_TIME)))
 # FLOW_INIT: how an NV flow starts: rest (default), bagnold (u_x = u_s (1 - (1 - z/H)^1.5),
 # u_s = FLOW_US or estimated from the scene's measured rheology) or the profiles.csv of an
-# earlier run at the same angle (workflow/warm_start.py). Part of the flow's identity.
+# earlier run at the same angle (workflow/vibrochute/warm_start.py). Part of the flow's identity.
 FLOW_INIT ?=
 FLOW_US   ?=
 FLOW_INIT_ARG = $(if $(FLOW_INIT),--var flow_init=$(FLOW_INIT)) $(if $(FLOW_US),--var flow_init_us=$(FLOW_US))

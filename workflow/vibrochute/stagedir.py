@@ -1,0 +1,148 @@
+"""A stage folder: its restarts (restart/state.STEP.restart, final.restart), its dumps
+(dumps/KIND.STEP.EXT), its kept logs, what it holds (identity) and how a finished flow
+stage is continued to a longer flow_time."""
+import glob
+import math
+import os
+import re
+
+from .files import load_json
+from .params import IDENTITY, BadParameter, number, phase_locking
+
+def own_restarts(stage_dir):
+    """(step, path) of this stage's restarts, newest last."""
+    found = []
+    rdir = os.path.join(stage_dir, "restart")
+    if os.path.isdir(rdir):
+        for name in os.listdir(rdir):
+            m = re.fullmatch(r"state\.(\d+)\.restart", name)
+            if m and os.path.getsize(os.path.join(rdir, name)) > 0:
+                found.append((int(m.group(1)), os.path.join(rdir, name)))
+    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    final = os.path.join(stage_dir, "final.restart")
+    if meta and "final_step" in meta and os.path.exists(final):
+        found.append((int(meta["final_step"]), final))
+    return sorted(found)
+
+
+def check_identity(stage, stage_dir, params, extend=False):
+    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    if not meta:
+        return
+    old = meta.get("params", {})
+    for name in IDENTITY[stage]:
+        a, b = old.get(name), params.get(name)
+        if a is not None and b is not None and a != b:
+            raise BadParameter(f"{stage_dir} was run with {name}={a}, now asked for {name}={b}; "
+                               "use another RUNS directory or remove that one")
+    if (stage == "flow" and old.get("flow_time") is not None and "flow_time" in params
+            and number(old, "flow_time") != number(params, "flow_time")):
+        return check_flow_extension(stage_dir, meta, params, extend)
+    if stage == "vibrate" and meta.get("final_step") is not None:
+        _, _, period_steps = phase_locking(params)
+        wanted = number(params, "cycles", int) * period_steps
+        if wanted < int(meta["final_step"]):
+            done = int(meta["final_step"]) // period_steps
+            raise BadParameter(f"{stage_dir} already holds {done} cycles; asked for cycles="
+                               f"{params.get('cycles')}: ask for at least {done} (more continue it)")
+    return False
+
+
+def flow_steps(params):
+    """(sample_from, flow_steps) as decks/in.flow computes them: whole dump intervals."""
+    dt, every = number(params, "dt_max"), number(params, "nv_dump_every", int)
+    sample = math.ceil(number(params, "nv_sample_time") / dt / every) * every
+    total = math.ceil(number(params, "flow_time") / dt / every) * every
+    return total - sample, total
+
+
+def check_flow_extension(stage_dir, meta, params, extend):
+    """A finished flow stage asked for a longer flow_time continues (with --extend) from
+    its final state; True when it will. Refused: an unfinished stage, a shorter time,
+    no --extend, or vibrated cases that started from the present final state."""
+    old_time = meta["params"]["flow_time"]
+    asked = params.get("flow_time")
+    final = meta.get("final_step")
+    if meta.get("status") != "done" or final is None:
+        raise BadParameter(f"{stage_dir} was run with flow_time={old_time} and did not finish; "
+                           f"finish it with flow_time={old_time} first (now asked for {asked})")
+    if flow_steps(params)[1] < int(final):
+        raise BadParameter(f"{stage_dir} already holds flow_time={old_time} (step {final}); asked "
+                           f"for flow_time={asked}: ask for at least {old_time} (more continue it)")
+    if not extend:
+        raise BadParameter(f"{stage_dir} was run with flow_time={old_time}, now asked for "
+                           f"flow_time={asked}; to continue it to {asked}, pass --extend "
+                           f"(make extend-flow FLOW_TIME={asked}), or use another RUNS directory")
+    cases = sorted(os.path.dirname(os.path.dirname(m)) for m in
+                   glob.glob(os.path.join(os.path.dirname(stage_dir), "*", "vibrate", "meta.json")))
+    if cases:
+        raise BadParameter(f"extending {stage_dir} would change the starting state of the vibrated "
+                           f"cases {', '.join(cases)}; remove them first or use another RUNS directory")
+    return True
+
+
+def prepare_flow_extension(stage_dir, params, stamp):
+    """Before a flow stage continues: its stamp goes (make must not see a finished stage
+    while it runs), and the NV dumps before the new sample window move to
+    dumps.before<step>/ (kept: nothing a user ran is lost)."""
+    if stamp and os.path.exists(stamp):
+        os.remove(stamp)
+    sample_from, _ = flow_steps(params)
+    dumps = os.path.join(stage_dir, "dumps")
+    aside = os.path.join(stage_dir, f"dumps.before{sample_from}")
+    for name in sorted(os.listdir(dumps)) if os.path.isdir(dumps) else []:
+        m = re.match(r"[a-z]+\.(\d+)\.", name)
+        if m and int(m.group(1)) < sample_from:
+            os.makedirs(aside, exist_ok=True)
+            os.replace(os.path.join(dumps, name), os.path.join(aside, name))
+
+
+def keep_attempt(path):
+    """Move path aside as path.1, path.2, ... (the first free number)."""
+    if not os.path.exists(path):
+        return
+    k = 1
+    while os.path.exists(f"{path}.{k}"):
+        k += 1
+    os.replace(path, f"{path}.{k}")
+
+
+RUNNING_RESTARTS = 3
+
+
+def dump_frames(stage_dir):
+    """{step: [paths]} of the frames in the stage's dumps/ (atoms.<step>.<ext>,
+    contacts.<step>.txt, ...)."""
+    frames = {}
+    ddir = os.path.join(stage_dir, "dumps")
+    for name in sorted(os.listdir(ddir)) if os.path.isdir(ddir) else []:
+        m = re.fullmatch(r"[A-Za-z_]+\.(\d+)\..+", name)
+        if m:
+            frames.setdefault(int(m.group(1)), []).append(os.path.join(ddir, name))
+    return frames
+
+
+def window_start(steps, first_frame):
+    """The newest of the restart steps from which a resume rewrites every frame (a
+    resumed run rewrites the frames from its restart on, and only those): the newest
+    at or before the first frame, None if there is none."""
+    return max((s for s in steps if s <= first_frame), default=None)
+
+
+def prune_restarts(stage_dir, keep=2, running=False):
+    """Keep the newest intermediate restarts (final.restart stays). While running, keep
+    also the one a resume must start from if the frames dumped so far are lost with the
+    machine (the start of the NV sample window of a flow; workflow/pack_state.py packs
+    it)."""
+    rdir = os.path.join(stage_dir, "restart")
+    if not os.path.isdir(rdir):
+        return
+    found = sorted((int(m.group(1)), n) for n in os.listdir(rdir)
+                   if (m := re.fullmatch(r"state\.(\d+)\.restart", n)))
+    protect = None
+    if running and found[:-keep]:  # list the dumps only when something is to be pruned
+        frames = dump_frames(stage_dir)
+        protect = window_start([s for s, _ in found], min(frames)) if frames else None
+    for step, name in found[:-keep]:
+        if step != protect:
+            os.remove(os.path.join(rdir, name))
