@@ -12,6 +12,7 @@ add_executable(unit_tests
   unit/test_vtk.cpp
   unit/test_flowcurve.cpp
   unit/test_steady.cpp
+  unit/test_block_stats.cpp
 )
 target_link_libraries(unit_tests PRIVATE chutepost_core GTest::gtest_main)
 gtest_discover_tests(unit_tests)
@@ -46,10 +47,11 @@ set_tests_properties(smoke.vibration smoke.resume smoke.plots smoke.auto_cycles 
                      smoke.replicas smoke.docs PROPERTIES RESOURCE_LOCK smoke_tree)
 
 # The workflow's pure-Python pieces on fabricated inputs.
-foreach(name findings flow_check flow_history progress master_fit master_defaults pack_window stats)
+foreach(name findings flow_check flow_history progress master_fit master_defaults pack_window stats
+             compare_profiles)
   add_test(NAME workflow.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_${name}.py -v)
-  set_tests_properties(workflow.${name} PROPERTIES ENVIRONMENT "${PY_ENV}")
+  set_tests_properties(workflow.${name} PROPERTIES ENVIRONMENT "VC_CHUTEPOST=$<TARGET_FILE:chutepost>;${PY_ENV}")
 endforeach()
 
 # Formatting: the C++ sources follow .clang-format.

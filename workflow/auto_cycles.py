@@ -22,7 +22,8 @@ import subprocess
 import sys
 
 from vibrochute.files import load_json, write_atomic
-from vibrochute.params import ROOT, BadParameter, number
+from vibrochute.layout import ROOT
+from vibrochute.params import BadParameter, number
 from vibrochute.stage import collect_params, parse_args
 
 TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",

@@ -19,7 +19,7 @@ import subprocess
 import sys
 
 from vibrochute.files import load_json, write_atomic
-from vibrochute.params import ROOT
+from vibrochute.layout import ROOT
 
 
 def stage(a, stage_args, flow_time=None, extend=False):

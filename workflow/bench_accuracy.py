@@ -37,7 +37,8 @@ import time
 from vibrochute import params
 from vibrochute.energy import stage_dt, summarise, windows
 from vibrochute.files import atomic_path, write_atomic
-from vibrochute.params import ROOT
+from vibrochute.layout import ROOT, SCENES
+from vibrochute.profiles import bulk_series, profile_difference, read_csv
 from vibrochute.stats import blocking
 
 THETA = 24
@@ -59,7 +60,7 @@ def cases(scene, knobs):
                 v["dt_override"] = 1
             out.append((f"dt{n}", "dt", f"dt = t_c/{n}", v, False))
     if "domain" in knobs:
-        base = params.read_vars(params.SCENES, "scene", scene)
+        base = params.read_vars(SCENES, "scene", scene)
         lx, ly, n = float(base["Lx"]), float(base["Ly"]), float(base["n_flow"])
         for big_lx, big_ly in ((12, 8), (20, 10)):
             if big_lx * big_ly <= lx * ly:
@@ -140,12 +141,6 @@ def chutepost(a, *args):
     return res
 
 
-def read_csv(path):
-    with open(path) as fh:
-        head = fh.readline().strip().split(",")
-        return [dict(zip(head, map(float, line.split(",")))) for line in fh if line.strip()]
-
-
 def series_stats(a, run):
     """Mean and SE of each bulk series over its steady part (all of it if not steady)."""
     out = os.path.join(run, "steady.csv")
@@ -169,19 +164,6 @@ def profile(a, run, extra=(), name="profiles.csv"):
     if not os.path.exists(out):
         chutepost(a, "profiles", *extra, "--run", run, "--frames-per-block", str(a.frames_per_block), "-o", out)
     return read_csv(out)
-
-
-def szz_difference(rows, ref):
-    """sigma_zz profile against the reference over the bins inside the bed (phi > 0.3
-    in both): rms relative difference and rms of the difference in standard errors."""
-    rel, z = [], []
-    for r, q in zip(rows, ref):
-        if r["phi"] > 0.3 and q["phi"] > 0.3 and abs(q["s_zz"]) > 0:
-            rel.append((r["s_zz"] - q["s_zz"]) / abs(q["s_zz"]))
-            z.append((r["s_zz"] - q["s_zz"]) / max(1e-300, math.hypot(r["s_zz_se"], q["s_zz_se"])))
-    if not rel:
-        return float("nan"), float("nan")
-    return (math.sqrt(sum(x * x for x in rel) / len(rel)), math.sqrt(sum(x * x for x in z) / len(z)))
 
 
 def cost(run):
@@ -266,17 +248,11 @@ def cadence(a, ref_flow, ref_prof):
         name = f"profiles_every{k}.csv"
         extra = [*atoms[::k], "--contacts", ",".join(contacts[::k])] if k > 1 else []
         rows = ref_prof if k == 1 else profile(a, ref_flow, extra, name)
-        rel, zs = szz_difference(rows, ref_prof)
-        us, us_ref = surface_ux(rows), surface_ux(ref_prof)
+        rel = profile_difference(rows, ref_prof, "s_zz")["rms_rel"]
+        us = bulk_series(a.chutepost, os.path.join(ref_flow, name if k > 1 else "profiles.csv"), THETA)["u_surface"]
+        us_ref = bulk_series(a.chutepost, os.path.join(ref_flow, "profiles.csv"), THETA)["u_surface"]
         out.append((k * a.dump_interval, len(atoms[::k]), (us[0] - us_ref[0]) / us_ref[0], us[1] / us_ref[0], rel))
     return out
-
-
-def surface_ux(rows):
-    """u_x (and SE) of the highest bin with phi above half the bed's maximum."""
-    top = max(r["phi"] for r in rows)
-    row = [r for r in rows if r["phi"] > 0.5 * top][-1]
-    return row["ux"], row["ux_se"]
 
 
 def rewrite_g6(src, dst):
@@ -422,7 +398,8 @@ def report(a, results, ref):
         for k in SCALARS:
             (x, s), (x0, s0) = r["nv"][k], base["nv"][k]
             errs[k] = ((x - x0) / x0, math.hypot(s, s0) / x0)
-        szz, szz_z = szz_difference(r["prof"], base["prof"])
+        d = profile_difference(r["prof"], base["prof"], "s_zz")
+        szz, szz_z = d["rms_rel"], d["rms_z"]
         h, hs = headline(r["vib"], r["nv"])
         speed = ref["loop"] / r["loop"]
         speed_as = ref["atom_steps"] / r["atom_steps"]

@@ -18,7 +18,7 @@ import tempfile
 import time
 
 from vibrochute.files import write_atomic
-from vibrochute.params import ROOT
+from vibrochute.layout import ROOT
 
 
 def main():

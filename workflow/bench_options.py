@@ -19,7 +19,7 @@ import tempfile
 import time
 
 from vibrochute.files import write_atomic
-from vibrochute.params import ROOT
+from vibrochute.layout import ROOT
 
 # (label, deck variables); the first is the decks' defaults
 OPTIONS = [

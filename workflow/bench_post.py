@@ -23,7 +23,7 @@ import tempfile
 import time
 
 from vibrochute.files import write_atomic
-from vibrochute.params import ROOT
+from vibrochute.layout import ROOT
 
 STAGE = os.path.join(ROOT, "workflow", "stage.py")
 

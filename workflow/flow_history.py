@@ -28,7 +28,7 @@ import subprocess
 import sys
 
 from vibrochute.files import atomic_path, load_json, write_atomic
-from vibrochute.params import ROOT
+from vibrochute.layout import ROOT
 from vibrochute.stats import fit_approach, trend
 from vibrochute.thermo import stage_thermo
 

@@ -29,7 +29,7 @@ import numpy as np
 
 from vibrochute import liggghts
 from vibrochute.files import atomic_path, write_atomic
-from vibrochute.params import DECKS
+from vibrochute.layout import DECKS
 
 # Study's particles (SPEC.md 1): d = 1, rho_p = 6/pi, so sqrt(rho_p d^3 / kn) scales rates.
 RHO_P = 6 / math.pi

@@ -28,6 +28,20 @@ class FlowStates(unittest.TestCase):
             rows = S.thermo_rows(os.path.join(flow_dir(theta), "log.lammps"))
             self.assertEqual({r[5] for r in rows}, {float(len(frames[0]["id"]))})
 
+    def test_dump_columns_are_what_the_deck_printed(self):
+        """meta.json's columns and keywords come from the decks' VC-META lines: the text
+        dump's own header and the deck's compute line say the same."""
+        d = flow_dir(24)
+        meta = S.load_meta(d)
+        with open(S.dump_path(d, S.dump_steps(d)[0])) as fh:
+            header = next(line for line in fh if line.startswith("ITEM: ATOMS"))
+        self.assertEqual(header.split()[2:], meta["atom_columns"])
+        with open(os.path.join(S.REPO, "decks", "lib", "monitor.lig")) as fh:
+            line = next(l for l in fh if l.startswith("variable") and "contact_keywords" in l)
+        self.assertEqual(line.split('"')[1].split(), meta["contact_keywords"])
+        self.assertEqual(len(meta["contact_keywords"]), 7)
+        self.assertNotIn("atom_columns", meta["derived"])
+
     def test_19_degrees_stays_static(self):
         meta, frames = self.frames(19)
         for cols in frames:

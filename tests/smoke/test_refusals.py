@@ -33,7 +33,7 @@ class Refusals(unittest.TestCase):
             self.refused("flow", BED, f"theta={bad}", expect="must lie in 0 < theta < 90")
 
     def test_time_step_above_safe_fraction_of_contact_time(self):
-        err = self.refused("flow", BED, "dt_max=5e-4", expect="parameter dt_max=0.0005 is above t_c/20")
+        err = self.refused("flow", BED, "dt_max=5e-4", expect="parameter dt_max=5e-4 is above t_c/20")
         self.assertIn("dt_override=1", err)
 
     def test_unknown_mode(self):
@@ -52,6 +52,27 @@ class Refusals(unittest.TestCase):
 
     def test_not_a_number(self):
         self.refused("vibrate", FLOW, "cycles=many", expect="parameter cycles='many' is not a number")
+
+    def test_nphase_must_be_whole(self):
+        self.refused("vibrate", FLOW, "nphase=2.5", expect="parameter nphase=2.5 must be an integer >= 1")
+
+    def test_derived_and_unknown_names(self):
+        self.refused("flow", BED, "dt=0.01", expect="parameter dt is computed by the decks")
+        self.refused("flow", BED, "dt=0.01", expect="set dt_max")
+        self.refused("flow", BED, "thetta=24", expect="unknown parameter thetta")
+
+    def test_a_case_is_checked_whole_before_its_first_stage(self):
+        """make refuses a bad vibrate or flow parameter before the base is built."""
+        runs = os.path.join(S.RUNS, "refused-case")
+        for args, expect in ((["FREQ=0"], "parameter freq=0 must be > 0"),
+                             (["THETA=95"], "parameter theta=95 must lie in 0 < theta < 90"),
+                             (["VARS=dt=0.01"], "parameter dt is computed by the decks"),
+                             (["VARS=nosuch=1"], "unknown parameter nosuch")):
+            res = subprocess.run(["make", "-s", "simulate", "SCENE=smoke", "THETA=19", "FREQ=0.2", "NP=1",
+                                  f"RUNS={runs}", *args], cwd=S.REPO, capture_output=True, text=True)
+            self.assertNotEqual(res.returncode, 0, args)
+            self.assertIn(expect, res.stderr, args)
+            self.assertFalse(os.path.exists(os.path.join(runs, "smoke-particles", "base", "log.lammps")), args)
 
     def test_deck_refuses_on_its_own(self):
         """The decks check too, for users who call LIGGGHTS directly."""

@@ -1,34 +1,31 @@
-"""chutepost's default master-curve constants (postproc/src/cg/flowcurve.hpp) are the ones
-`make master-curve` measured (docs/measured/master-curve.json): each within a quarter of
-its standard error, so that a new measurement cannot silently part from the defaults."""
+"""chutepost's default master-curve constants are the ones `make master-curve` measured
+(docs/measured/master-curve.json, read by the build): the built program's flowcurve.json
+reports exactly those numbers, and names that file as their source."""
 import json
 import os
-import re
+import subprocess
+import tempfile
 import unittest
 
 REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
-HEADER = os.path.join(REPO, "postproc", "src", "cg", "flowcurve.hpp")
 MEASURED = os.path.join(REPO, "docs", "measured", "master-curve.json")
-
-
-def cpp_defaults():
-    with open(HEADER) as fh:
-        text = fh.read()
-    m = re.search(r"double phi_c = ([\d.eE+-]+), a_qs = ([\d.eE+-]+), a_int = ([\d.eE+-]+), "
-                  r"b = ([\d.eE+-]+);", text)
-    if not m:
-        raise AssertionError(f"{HEADER}: expected 'double phi_c = .., a_qs = .., a_int = .., b = ..;'")
-    return dict(zip(("phi_c", "a_qs", "a_int", "b"), map(float, m.groups())))
+PROFILES = os.path.join(REPO, "docs", "measured", "paper-24-nv-3000", "profiles.csv")
+CHUTEPOST = os.environ.get("VC_CHUTEPOST", os.path.join(REPO, "build", "postproc", "chutepost"))
 
 
 class MasterDefaults(unittest.TestCase):
     def test_defaults_are_the_measured_constants(self):
         with open(MEASURED) as fh:
-            measured = json.load(fh)
-        defaults = cpp_defaults()
-        for k, value in defaults.items():
-            best, se = measured["constants"][k], measured["standard_errors"][k]
-            self.assertLessEqual(abs(value - best), 0.25 * se, f"{k}: default {value}, measured {best} +/- {se}")
+            measured = json.load(fh)["constants"]
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "flowcurve.csv")
+            subprocess.run([CHUTEPOST, "flowcurve", PROFILES, "-o", out],
+                           check=True, capture_output=True)
+            with open(os.path.join(tmp, "flowcurve.json")) as fh:
+                master = json.load(fh)["master"]
+        for ours, theirs in (("phi_c", "phi_c"), ("a_qs", "a_QS"), ("a_int", "a_int"), ("b", "b")):
+            self.assertEqual(master[theirs], measured[ours], ours)
+        self.assertIn("docs/measured/master-curve.json", master["constants_source"])
 
 
 if __name__ == "__main__":

@@ -33,3 +33,12 @@ $(addprefix replica-,$(SEEDS)): replica-%:
 replicas: $(addprefix replica-,$(SEEDS))
 	$(PYTHON) workflow/findings.py $(REPLICA_DIRS) --thetas "$(THETAS)" --freqs "$(FREQS)" \
 	  --gamma $(GAMMA) --nphase $(NPHASE) --replicas $(REPLICA_REPORT)
+
+# make reproduction: the campaign's report (docs/reproduction.md and docs/reproduction/ for
+# the paper scene; SCENE_DIR/reproduction.md otherwise), from the runs' own outputs
+# (workflow/reproduction.py); runs what is missing first, like campaign.
+REPRO_OUT ?= $(if $(filter paper,$(SCENE)),docs/reproduction.md,$(SCENE_DIR)/reproduction.md)
+.PHONY: reproduction
+reproduction: findings $(CAMPAIGN_PLOTS)
+	$(PYTHON) workflow/reproduction.py $(SCENE_DIR) --thetas "$(THETAS)" --freqs "$(FREQS)" \
+	  --gamma $(GAMMA) --nphase $(NPHASE) --out $(REPRO_OUT)

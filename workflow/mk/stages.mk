@@ -6,10 +6,29 @@ STAGE_ARGS = --scene $(SCENE) --accuracy $(ACCURACY) --mpirun "$(MPIRUN)" --var 
 # mode mesh has no base stage: the bed stage makes the box and the plane.
 BED_UPSTREAM = $(if $(filter mesh,$(MODE)),,$(SCENE_DIR)/base/done)
 
-$(SCENE_DIR)/base/done: | deps
+# A case is checked whole before its first stage runs (workflow/check_case.py): every
+# stage not yet done, with the parameters it will run with, through the decks' own
+# checks, so that a bad FREQ, THETA or VARS is refused before hours of base, bed and flow.
+# The angles and frequencies the goals ask for: THETA and FREQ, and THETAS and FREQS for
+# the sweep-wide goals; vibrate stages only for goals that vibrate.
+SWEEP_GOALS  = sweep campaign findings reproduction replicas flow flow-check
+VIB_GOALS    = simulate run plots sweep campaign findings reproduction replicas
+CHECK_THETAS = $(sort $(THETA) $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(THETAS)))
+CHECK_FREQS  = $(if $(filter $(VIB_GOALS),$(MAKECMDGOALS)),$(sort $(FREQ) \
+                 $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(FREQS))))
+CHECK_ARGS = $(if $(wildcard $(SCENE_DIR)/base/done)$(filter mesh,$(MODE)),,--stage base) \
+  $(if $(wildcard $(SCENE_DIR)/bed/done),,--stage bed) \
+  $(foreach t,$(CHECK_THETAS),$(if $(wildcard $(call flow_dir,$(t))/done),,--flow $(t))) \
+  $(foreach f,$(CHECK_FREQS),$(if $(wildcard $(call vib_stamp,$(THETA),$(f))),,--vibrate $(f)))
+.PHONY: case-check
+case-check: | deps
+	@$(PYTHON) workflow/check_case.py $(STAGE_ARGS) $(CHECK_ARGS) --theta $(THETA) --gamma $(GAMMA) \
+	  --nphase $(NPHASE) $(if $(filter auto,$(CYCLES)),,--cycles $(CYCLES))
+
+$(SCENE_DIR)/base/done: | deps case-check
 	$(STAGE) base --dir $(@D) $(STAGE_ARGS) --stamp $@
 
-$(SCENE_DIR)/bed/done: $(BED_UPSTREAM) | deps
+$(SCENE_DIR)/bed/done: $(BED_UPSTREAM) | deps case-check
 	$(STAGE) bed --dir $(@D) $(if $(BED_UPSTREAM),--upstream $(SCENE_DIR)/base) $(STAGE_ARGS) --stamp $@
 
 # FLOW_TIME: NV flow duration in t0 (default: the scene's flow_time); FLOW_TIME=auto runs
@@ -30,7 +49,7 @@ FLOW_US   ?=
 FLOW_INIT_ARG = $(if $(FLOW_INIT),--var flow_init=$(FLOW_INIT)) $(if $(FLOW_US),--var flow_init_us=$(FLOW_US))
 
 define flow_rule
-$(call flow_dir,$(1))/done: $(SCENE_DIR)/bed/done $(if $(FLOW_AUTO),$$(CHUTEPOST)) | deps
+$(call flow_dir,$(1))/done: $(SCENE_DIR)/bed/done $(if $(FLOW_AUTO),$$(CHUTEPOST)) | deps case-check
 	$$(FLOW_RUNNER) --dir $$(@D) --upstream $(SCENE_DIR)/bed $$(STAGE_ARGS) $$(FLOW_TIME_ARG) $$(FLOW_INIT_ARG) \
 	  --var theta=$(1) --stamp $$@
 endef
@@ -69,7 +88,7 @@ VIB_RUNNER = $(if $(filter auto,$(CYCLES)),$(PYTHON) workflow/auto_cycles.py --c
 VIB_CYCLES = $(if $(filter auto,$(CYCLES)),,--var cycles=$(CYCLES))
 
 define vibrate_rule
-$(call vib_stamp,$(1),$(2)): $(call flow_dir,$(1))/done $(if $(filter auto,$(CYCLES)),$$(CHUTEPOST)) | deps
+$(call vib_stamp,$(1),$(2)): $(call flow_dir,$(1))/done $(if $(filter auto,$(CYCLES)),$$(CHUTEPOST)) | deps case-check
 	$$(VIB_RUNNER) --dir $$(@D) --upstream $(call flow_dir,$(1)) $$(STAGE_ARGS) \
 	  --var theta=$(1) --var freq=$(2) --var Gamma=$(GAMMA) --var nphase=$(NPHASE) \
 	  $$(VIB_CYCLES) --stamp $$@

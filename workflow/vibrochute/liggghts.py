@@ -153,7 +153,7 @@ def run(cmd, label, thermo=LIGGGHTS_THERMO, total_key=None, total_of=None, on_th
             elif line.startswith("VC-META "):
                 parts = line.split()
                 if len(parts) >= 3:
-                    result.meta[parts[1]] = parts[2]
+                    result.meta[parts[1]] = " ".join(parts[2:])
                     if parts[1] == total_key:
                         progress.total = int(float(parts[2]))
                     elif total_of and progress.total is None:

@@ -1,24 +1,19 @@
-"""Parameters of a stage: the scene and accuracy-preset files, the study's defaults,
-the checks every stage's parameters pass before a step runs, and what is derived from
-them (contact time, phase locking, softening)."""
+"""Parameters of a stage: the scene and accuracy-preset files, the defaults and checks
+of the decks (vibrochute.decks), the few checks only the workflow can make, and what is
+derived from the parameters (contact time, phase locking, softening)."""
 import math
 import os
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-DECKS = os.path.join(ROOT, "decks")
-SCENES = os.path.join(ROOT, "workflow", "scenes")
-PRESETS = os.path.join(ROOT, "workflow", "presets")
-STAGES = ("base", "bed", "flow", "vibrate")
-MODES = ("particles", "mesh")
+from . import decks
+from .layout import MODES, PRESETS, SCENES, BadParameter
 
-# Study defaults (SPEC.md 2), used here only for the checks; the decks hold the same
-# defaults at their top and remain the authority when run by hand.
-DEFAULTS = {
-    "diameter": 1.0, "density": 6 / math.pi, "kn": 2e5, "gamman": 50.0, "dt_max": 1e-4,
-    "dt_override": 0, "theta": 24.0, "freq": 0.1, "Gamma": 0.5, "nphase": 8,
-    "cycles": 20, "mode": "particles", "zlo": -3.0, "base_top": 4.0,
-    "Lx": 20.0, "Ly": 10.0, "seed": 15485863,
-}
+# The decks' defaults (the study's values): the decks are the one place they are set.
+DEFAULTS = decks.all_defaults()
+
+# Settings of the workflow's own steps, not deck variables (warm starts, softening,
+# CYCLES=auto durations): --var accepts them too.
+WORKFLOW_KNOBS = ("soften", "flow_init", "flow_init_us", "flow_init_I", "flow_init_phi",
+                  "vib_chunk_time", "vib_max_time", "steady_block_time", "steady_min_time")
 
 # Parameters that define what a stage directory holds: a second run of the same
 # directory with other values would mix two cases, so it is refused.
@@ -32,21 +27,9 @@ IDENTITY = {
                 "contact_dumps", "kn", "dt_max", "vib_sample_time", "frame_budget"],
 }
 
-# Columns of the dumps the decks write (lib/dumps.lig); chutepost reads these.
-ATOM_COLUMNS = ["id", "type", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay",
-                "omegaz", "fx", "fy", "fz", "radius", "mass"]
-CONTACT_KEYWORDS = ["pos", "id", "force", "force_normal", "force_tangential", "delta",
-                    "contactPoint"]
-WALL_CONTACT_KEYWORDS = ["pos", "vel", "id", "force"]
-
-
 # Seeds of the particle templates and distributions in decks/in.base and in.bed: LIGGGHTS
 # refuses an insertion seed equal to one of them.
 TEMPLATE_SEEDS = (15485867, 32452843, 49979687, 86028121)
-
-
-class BadParameter(Exception):
-    pass
 
 
 def read_vars(folder, kind, name):
@@ -107,8 +90,9 @@ def is_prime(n):
     return all(n % k for k in range(3, math.isqrt(n) + 1, 2))
 
 
-def validate(stage, params):
-    """Refuse bad parameters with the parameter's name and its allowed range."""
+def validate(stage, params, liggghts=None):
+    """Refuse bad parameters with the parameter's name and its allowed range: the checks
+    only the workflow makes here, then the deck's own (decks.check)."""
     mode = params.get("mode", DEFAULTS["mode"])
     if mode not in MODES:
         raise BadParameter(f"parameter mode={mode!r} is not a vibration mode; allowed: "
@@ -122,33 +106,51 @@ def validate(stage, params):
                                "(LIGGGHTS insert/pack) other than the particle-template seeds "
                                f"{', '.join(map(str, TEMPLATE_SEEDS))}; e.g. 15485863, 67867967, "
                                "104395301")
-    for name in ("diameter", "density", "kn", "dt_max"):
-        if number(params, name) <= 0:
-            raise BadParameter(f"parameter {name}={params.get(name)} must be > 0")
-    t_c = contact_time(params)
-    dt_max = number(params, "dt_max")
-    if dt_max > t_c / 20 and number(params, "dt_override", int) == 0:
-        raise BadParameter(f"parameter dt_max={dt_max:g} is above t_c/20 = {t_c / 20:.4g} "
-                           f"(contact time t_c = {t_c:.4g}); allowed 0 < dt_max <= t_c/20, "
-                           "or set dt_override=1 on purpose")
-    if stage in ("flow", "vibrate"):
-        theta = number(params, "theta")
-        if not 0 < theta < 90:
-            raise BadParameter(f"parameter theta={theta:g} must lie in 0 < theta < 90 degrees")
-    if stage == "vibrate":
-        if number(params, "freq") <= 0:
-            raise BadParameter(f"parameter freq={params.get('freq')} must be > 0 (1/t0)")
-        if number(params, "Gamma") < 0:
-            raise BadParameter(f"parameter Gamma={params.get('Gamma')} must be >= 0 (units of g)")
-        for name in ("nphase", "cycles"):
-            if number(params, name, int) < 1:
-                raise BadParameter(f"parameter {name}={params.get(name)} must be a whole number >= 1")
-        amplitude = number(params, "Gamma") / (2 * math.pi * number(params, "freq")) ** 2
-        room = -number(params, "zlo") - 0.1
-        if mode == "particles" and amplitude > room:
-            raise BadParameter(f"amplitude A={amplitude:.4g} d (freq={params.get('freq')}, "
-                               f"Gamma={params.get('Gamma')}) exceeds the room below the base "
-                               f"({room:.3g} d); rebuild the base with zlo < {-(amplitude + 0.1):.3g}")
+    for name, value in params.items():
+        if is_number(DEFAULTS.get(name)) and name not in FORMULAS and not is_number(value):
+            raise BadParameter(f"parameter {name}={value!r} is not a number")
+    decks.check(stage, deck_vars(params), liggghts or os.environ.get("LIGGGHTS", "liggghts"))
+
+
+# Deck variables whose default is a number but whose value may be a formula
+FORMULAS = ("warm_ux",)
+
+
+def is_number(text):
+    try:
+        return text is not None and math.isfinite(float(text))
+    except (TypeError, ValueError):
+        return False
+
+
+def deck_vars(params):
+    """The parameters the decks take (the workflow's own knobs left out)."""
+    return {k: v for k, v in params.items() if k not in WORKFLOW_KNOBS}
+
+
+# What sets the derived values a user most often tries to set.
+DERIVED_FROM = {
+    "dt": "dt_max (the flow stages run at dt_max; the vibrate stage at the largest step "
+          "<= dt_max that locks nphase dumps per period)",
+    "amplitude": "Gamma and freq (A = Gamma g / (2 pi f)^2)",
+    "t_c": "kn, gamman and density (the contact time)",
+    "pmass": "density and diameter (m = rho_p pi d^3 / 6)",
+    "kt": "kt_ratio (kt = kt_ratio kn)",
+}
+
+
+def check_names(overrides):
+    """Refuse a --var name that no deck takes: a derived one says what sets it."""
+    for name in overrides:
+        if name in DEFAULTS or name in WORKFLOW_KNOBS:
+            continue
+        derived = decks.derived_names()
+        if name in derived:
+            source = DERIVED_FROM.get(name, "what it is computed from")
+            raise BadParameter(f"parameter {name} is computed by the decks ({derived[name]}), not "
+                               f"set: set {source}")
+        raise BadParameter(f"unknown parameter {name}: no deck takes it (the decks' parameters "
+                           f"are their `variable NAME index` lines; docs/pipeline.md)")
 
 
 def as_number(text):
@@ -201,7 +203,9 @@ def overrides_of(items):
 def stage_params(stage, scene, accuracy, var_items):
     """The parameters a stage runs with: scene, preset, --var overrides (and the vibrate
     stage's default cycles)."""
-    params = resolve_params(scene, accuracy, overrides_of(var_items))
+    overrides = overrides_of(var_items)
+    check_names(overrides)
+    params = resolve_params(scene, accuracy, overrides)
     if stage == "vibrate":
         params.setdefault("cycles", str(DEFAULTS["cycles"]))
     return params

@@ -4,8 +4,12 @@ import math
 import os
 
 from .files import load_json
-from .params import (ATOM_COLUMNS, CONTACT_KEYWORDS, WALL_CONTACT_KEYWORDS, BadParameter,
-                     as_number, contact_time, number, phase_locking)
+from .params import BadParameter, as_number, contact_time, number, phase_locking
+
+# Lists the decks print (VC-META NAME word word ...): the dumps' columns and keywords,
+# defined once in decks/lib (dumps.lig, monitor.lig, boundary_mesh.lig).
+PRINTED_LISTS = ("atom_columns", "contact_keywords", "wall_contact_keywords")
+NOT_DERIVED = ("loop_time_s", "atom_steps_per_s") + PRINTED_LISTS
 
 def vibration_record(params, printed):
     """meta.json's vibration block from what the deck printed (VC-META): dt, steps per
@@ -67,8 +71,7 @@ def done_record(run, params, printed, upstream, warm_record, extended_from):
         "stage": stage, "status": "done", "scene": run["scene"], "accuracy": run["accuracy"],
         "mode": mode, "params": params, "upstream": os.path.abspath(upstream) if upstream else None,
         "launcher": run["launcher"],
-        "derived": {k: as_number(v) for k, v in printed.items()
-                    if k not in ("loop_time_s", "atom_steps_per_s")},
+        "derived": {k: as_number(v) for k, v in printed.items() if k not in NOT_DERIVED},
         "throughput": {k: printed[k] for k in ("loop_time_s", "atom_steps_per_s") if k in printed},
         "contact_time": contact_time(params),
         "particle_mass": number(params, "density") * math.pi / 6 * number(params, "diameter") ** 3,
@@ -76,10 +79,10 @@ def done_record(run, params, printed, upstream, warm_record, extended_from):
         "base_top": number(params, "base_top"),
         "flow_type": 1 if mode == "mesh" else 2,
         "base_type": 2 if mode == "mesh" else 1,
-        "atom_columns": ATOM_COLUMNS,
-        "contact_keywords": CONTACT_KEYWORDS,
-        "wall_contact_keywords": WALL_CONTACT_KEYWORDS if mode == "mesh" else None,
     }
+    meta.update({k: printed[k].split() for k in PRINTED_LISTS if k in printed})
+    if mode != "mesh":
+        meta["wall_contact_keywords"] = None
     if stage == "vibrate":
         meta["vibration"] = vibration_record(params, printed)
     meta["scene_info"] = scene_info(upstream, printed)

@@ -20,7 +20,8 @@ import time
 
 from . import liggghts
 from .files import load_json, write_atomic, write_json, write_plane_stl
-from .params import DECKS, DEFAULTS, STAGES, BadParameter, number, stage_params, validate
+from .layout import DECKS, STAGES, BadParameter
+from .params import DEFAULTS, number, stage_params, validate
 from .record import done_record, extension_history, running_record
 from .stagedir import (RUNNING_RESTARTS, check_identity, keep_attempt, own_restarts,
                        prepare_flow_extension, prune_restarts)

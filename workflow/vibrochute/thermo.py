@@ -3,7 +3,7 @@ vx_mean, ovmax, atoms), shared by the scripts and the smoke tests."""
 import glob
 import os
 
-from .liggghts import LIGGGHTS_THERMO
+from .liggghts import LIGGGHTS_THERMO, LOOP_LINE
 
 
 def thermo_rows(log_path):
@@ -37,3 +37,18 @@ def stage_thermo(stage_dir, until=None):
     for log in stage_logs(stage_dir):
         rows.update({int(f[0]): (f[1], f[2], f[3]) for f in thermo_rows(log) if len(f) >= 4})
     return [rows[k] for k in sorted(rows) if until is None or rows[k][0] <= until]
+
+
+def loop_totals(stage_dir):
+    """(wall seconds, atom-steps) of every run of every log of the stage: LIGGGHTS' loop
+    lines `Loop time of T on P procs for N steps with M atoms`, summed (a resumed stage's
+    meta.json holds its last attempt only)."""
+    wall = atom_steps = 0.0
+    for log in stage_logs(stage_dir):
+        with open(log, errors="replace") as fh:
+            for line in fh:
+                m = LOOP_LINE.match(line)
+                if m:
+                    wall += float(m.group(1))
+                    atom_steps += float(m.group(3)) * float(m.group(4))
+    return wall, atom_steps

@@ -92,9 +92,10 @@ int run_flowcurve(const FlowOptions &o) {
                  {"b", m.b},
                  {"constants_source", o.constants_given
                                           ? "user options"
-                                          : "defaults: measured for the study's contacts in "
-                                            "simple shear (make master-curve, "
-                                            "docs/measured/master-curve.md)"}};
+                                          : std::string("defaults: measured for the study's "
+                                                        "contacts in simple shear (make "
+                                                        "master-curve, ") +
+                                                measured::kMasterCurveSource + ")"}};
   if (o.fit_inertial) {
     const InertialFit fi = calibrate_inertial(o, pts);
     j["inertial_fit"] = {

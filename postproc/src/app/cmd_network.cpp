@@ -11,6 +11,7 @@
 #include "cg/network.hpp"
 #include "io/errors.hpp"
 #include "out/atomic_file.hpp"
+#include "out/network_segments.hpp"
 
 namespace fs = std::filesystem;
 
@@ -63,7 +64,7 @@ int run_network(const NetworkOptions &o) {
     auto &os = f.stream();
     os << "phase_bin,phase,frames,blocks";
     for (const char *n : FrameNetwork::names()) {
-      os << ',' << n << ',' << n << "_se";
+      os << ',' << n << ',' << n << "_se," << n << "_blk," << n << "_nblk," << n << "_plateau";
     }
     os << '\n';
     const auto summary = acc.summary();
@@ -71,7 +72,8 @@ int run_network(const NetworkOptions &o) {
       const auto &ph = summary[static_cast<std::size_t>(p)];
       os << p << ',' << static_cast<double>(p) / np << ',' << ph.frames << ',' << ph.blocks;
       for (std::size_t k = 0; k < FrameNetwork::kCount; ++k) {
-        os << ',' << ph.mean[k] << ',' << ph.se[k];
+        os << ',' << ph.mean[k] << ',' << ph.se[k] << ',' << ph.block_len[k] << ','
+           << ph.block_count[k] << ',' << ph.plateau[k];
       }
       os << '\n';
     }
@@ -125,7 +127,8 @@ int run_network(const NetworkOptions &o) {
     auto &os = f.stream();
     os << "phase_bin,phase,x1,z1,x2,z2,fn\n";
     for (int p = 0; p < np; ++p) {
-      for (const auto &g : acc.segments()[static_cast<std::size_t>(p)]) {
+      const auto &last = acc.last_frames()[static_cast<std::size_t>(p)];
+      for (const auto &g : network_segments(last.contacts, last.z0, last.box)) {
         os << p << ',' << static_cast<double>(p) / np << ',' << g[0] << ',' << g[1] << ',' << g[2]
            << ',' << g[3] << ',' << g[4] << '\n';
       }

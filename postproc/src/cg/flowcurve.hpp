@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "cg/master_curve_constants.hpp"
 #include "io/profile_table.hpp"
 
 namespace chutepost {
 
 // Master-curve constants. The defaults are those `make master-curve` measured for the
-// study's contacts in constant-volume simple shear (docs/master-curve.md, numbers and
-// standard errors in docs/measured/master-curve.md); tests/workflow/test_master_defaults.py
-// keeps them within a quarter of a standard error of that measurement.
+// study's contacts in constant-volume simple shear (docs/master-curve.md), generated at
+// build time from docs/measured/master-curve.json (cg/master_curve_constants.hpp).
 struct MasterCurve {
-  double phi_c = 0.590, a_qs = 0.172, a_int = 0.064, b = 0.172;
+  double phi_c = measured::kPhiC, a_qs = measured::kAQs, a_int = measured::kAInt, b = measured::kB;
   // P* below phi_c: [1/(b^2 g*^2) + 1/(a_int g*^(1/2))]^-1 (inertial b^2 g*^2 at small g*)
   double below(double g_star) const;
   // P* above phi_c: a_QS + a_int g*^(1/2)

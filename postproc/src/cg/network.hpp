@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cg/network_contacts.hpp"
 #include "cg/profile_sums.hpp"
 
 namespace chutepost {
@@ -36,9 +37,12 @@ public:
   FrameNetwork analyse(const AtomFrame &atoms, const ContactFrame *contacts,
                        const ContactFrame *walls, std::vector<double> *hist = nullptr);
 
+  // Per phase: frame-weighted means; SEs by the blocking analysis of the time series of
+  // block means (cg/block_stats.hpp), with the block length (in accumulator blocks), the
+  // blocks the SE came from and whether the plateau was reached.
   struct PhaseSummary {
     double frames = 0, blocks = 0;
-    std::array<double, FrameNetwork::kCount> mean{}, se{};
+    std::array<double, FrameNetwork::kCount> mean{}, se{}, block_len{}, block_count{}, plateau{};
   };
   std::vector<PhaseSummary> summary() const;
   // Per (phase, depth bin): contacts per frame, mean f_n, strong fraction, coordination.
@@ -48,11 +52,14 @@ public:
   const std::vector<std::vector<DepthRow>> &depth() const { return depth_; }
   const std::vector<std::vector<double>> &histogram() const { return hist_; }
   double phase_frames(int p) const { return phase_frames_[static_cast<std::size_t>(p)]; }
-  // The contacts of the last frame of each phase as x-z segments (x1, z1, x2, z2, f_n),
-  // depth coordinates, two half-branches per particle pair so that every piece starts
-  // at a particle centre inside the periodic box: the picture of the study's figure 5.
-  using Segment = std::array<double, 5>;
-  const std::vector<std::vector<Segment>> &segments() const { return segments_; }
+  // The contacts of the last frame of each phase, with its depth origin and box: what
+  // the picture of the study's figures 5 and 10 is drawn from (out/network_segments).
+  struct LastFrame {
+    std::vector<NetworkContact> contacts;
+    double z0 = 0;
+    Box box;
+  };
+  const std::vector<LastFrame> &last_frames() const { return last_; }
   const NetworkSettings &settings() const { return s_; }
   int nphase() const { return clock_.nphase(); }
 
@@ -66,9 +73,15 @@ private:
   std::vector<std::vector<DepthRow>> depth_; // [phase][bin]
   std::vector<std::vector<double>> hist_;    // [phase][bin] counts
   std::vector<double> phase_frames_;
-  std::vector<std::vector<Segment>> segments_;
+  std::vector<LastFrame> last_;
   double z0_ = 0; // depth origin of the frame being analysed
   int phase_ = 0;
+
+  FrameNetwork frame_statistics(const std::vector<NetworkContact> &cs, const FlowSet &flow,
+                                std::vector<double> *hist, std::vector<int> &count,
+                                std::vector<bool> &is_strong) const;
+  void add_depth_rows(const std::vector<NetworkContact> &cs, const FlowSet &flow,
+                      const std::vector<int> &count, const std::vector<bool> &is_strong);
 };
 
 } // namespace chutepost

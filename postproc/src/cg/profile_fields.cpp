@@ -1,5 +1,7 @@
 #include "cg/profile_fields.hpp"
 
+#include "cg/block_stats.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,7 +11,6 @@ namespace chutepost {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr std::size_t kMinBlocks = 4; // fewest blocks an SE is taken from
 const char *const kAxes[3] = {"x", "y", "z"};
 
 std::vector<std::string> field_names() {
@@ -119,18 +120,6 @@ void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double 
   }
 }
 
-// Running count, mean and sum of squares (Welford) of one value over blocks.
-struct Running {
-  double n = 0, mean = 0, m2 = 0;
-  void add(double x) {
-    n += 1.0;
-    const double delta = x - mean;
-    mean += delta / n;
-    m2 += delta * (x - mean);
-  }
-  double se() const { return n >= 2 ? std::sqrt(m2 / (n - 1.0) / n) : kNaN; }
-};
-
 // The whole units of phase p: blocks holding as many frames of that phase as the
 // fullest one (a run's first or last cycle may be cut), in time order.
 std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p) {
@@ -173,7 +162,7 @@ void blocking_errors(const ProfileAccumulator &acc,
     std::vector<bool> chosen(per_phase, false);
     for (std::size_t len = 1; n / len >= kMinBlocks; len *= 2) {
       const std::size_t blocks = n / len, skip = n - blocks * len;
-      std::vector<Running> stats(per_phase);
+      std::vector<RunningStats> stats(per_phase);
       for (std::size_t j = 0; j < blocks; ++j) {
         std::vector<BinSums> sums(nb);
         double frames = 0, cframes = 0;
@@ -205,9 +194,7 @@ void blocking_errors(const ProfileAccumulator &acc,
         t.se[g] = se;
         t.block_units[g] = static_cast<double>(len);
         t.block_count[g] = stats[i].n;
-        const double ratio = se1[i] > 0 ? se / se1[i] : 0.0; // SE(1) = 0: exact
-        const double l = static_cast<double>(len);
-        if (l * l * l > 2.0 * n1[i] * ratio * ratio * ratio * ratio) {
+        if (blocking_plateau(static_cast<double>(len), n1[i], se, se1[i])) {
           chosen[i] = true;
           t.plateau[g] = 1.0;
         }

@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Compare the NV profiles of a run with a reference run's (phase bin 0): surface
+velocity, mean velocity, bulk volume fraction, and the u_x, phi and sigma_zz profiles,
+each difference in units of the combined standard error. Used to check that a
+warm-started flow reaches the same state as one from rest, or a preset the reference.
+
+    compare_profiles.py PROFILES.csv REFERENCE.csv --theta T [--label NAME] [--ref-label NAME] [-o OUT.md]
+
+Exit 0; 2 on unreadable input. The verdict is stated, not enforced: |z| below 2 for the
+scalars and an rms z near 1 for the profiles is "the same within the errors".
+"""
+import argparse
+import sys
+
+import os
+
+from vibrochute.files import write_atomic
+from vibrochute.layout import ROOT
+from vibrochute.profiles import (bulk_series, mean_ux, phase_rows, profile_difference, read_csv,
+                                 scalar_difference)
+
+
+def compare(a, rows, ref):
+    ours = bulk_series(a.chutepost, a.profiles, a.theta)
+    theirs = bulk_series(a.chutepost, a.reference, a.theta)
+    scalars = {"u_surface": (ours["u_surface"], theirs["u_surface"]),
+               "u_mean (mass-weighted)": (mean_ux(rows), mean_ux(ref)),
+               "BVF": (ours["BVF"], theirs["BVF"]),
+               "BNS": (ours["BNS"], theirs["BNS"])}
+    profiles = {name: profile_difference(rows, ref, name) for name in ("ux", "phi", "s_zz")}
+    return scalars, profiles
+
+
+def report(a, scalars, profiles):
+    lines = [f"# {a.label} against {a.ref_label}", "",
+             f"Command: `python3 workflow/compare_profiles.py {a.profiles} {a.reference} --label "
+             f"'{a.label}' --ref-label '{a.ref_label}' --theta {a.theta:g}`. Phase bin 0; u_surface, BVF and BNS from "
+             f"`chutepost balance`; bins inside both beds "
+             f"(phi > 0.3) for the profiles; z = difference / combined SE.", "",
+             f"| quantity | {a.label} | {a.ref_label} | difference | z |", "|---|---|---|---|---|"]
+    for name, (v, r) in scalars.items():
+        rel, z = scalar_difference(v, r)
+        lines.append(f"| {name} | {v[0]:.5g} +/- {v[1]:.2g} | {r[0]:.5g} +/- {r[1]:.2g} | {rel:+.2%} | {z:+.2f} |")
+    lines += ["", "| profile | bins | rms relative difference | rms z | largest abs z |", "|---|---|---|---|---|"]
+    for name, d in profiles.items():
+        lines.append(f"| {name} | {d['bins']} | {d['rms_rel']:.2%} | {d['rms_z']:.2f} | {d['max_z']:.2f} |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("profiles")
+    p.add_argument("reference")
+    p.add_argument("--label", default="run")
+    p.add_argument("--ref-label", default="reference")
+    p.add_argument("--theta", type=float, required=True, help="inclination, degrees")
+    p.add_argument("--chutepost", default=os.path.join(ROOT, "build", "postproc", "chutepost"))
+    p.add_argument("-o", "--output")
+    a = p.parse_args(argv)
+    try:
+        rows, ref = phase_rows(read_csv(a.profiles)), phase_rows(read_csv(a.reference))
+        text = report(a, *compare(a, rows, ref))
+    except (OSError, ValueError, KeyError) as exc:
+        print(f"compare_profiles: {exc}", file=sys.stderr)
+        return 2
+    if a.output:
+        write_atomic(a.output, text)
+    print(text, end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

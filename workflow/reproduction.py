@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""The reproduction report from a campaign's runs (workflow/vibrochute/reproduction.py):
+
+    reproduction.py SCENE_DIR [--thetas "19 24"] [--freqs "0.1 0.2 1 10"] [--gamma 0.5]
+                    [--nphase 8] --out docs/reproduction.md
+
+writes OUT and its figures in OUT without .md (docs/reproduction/).
+"""
+import argparse
+import os
+import shlex
+import sys
+
+from vibrochute import reproduction
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("scene_dir")
+    p.add_argument("--thetas", default="19 24")
+    p.add_argument("--freqs", default="0.1 0.2 1 10")
+    p.add_argument("--gamma", default="0.5")
+    p.add_argument("--nphase", default="8")
+    p.add_argument("--out", required=True)
+    a = p.parse_args(argv)
+    if not os.path.isdir(a.scene_dir):
+        print(f"reproduction: {a.scene_dir}: no such scene directory", file=sys.stderr)
+        return 2
+    a.command = "python3 workflow/reproduction.py " + shlex.join(argv if argv is not None else sys.argv[1:])
+    print(f"reproduction: {reproduction.write(a)}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,178 @@
+"""The post-processed outputs of a stage folder as measured values with standard errors,
+and the tests the findings are built from (workflow/findings.py): a Value, a Run (one
+stage folder's bulk, profiles, balance, network and flow-curve outputs), a Report of
+verdicts, and the comparisons (near, peak_near, fundamental, both) that treat a miss by
+less than 2 SE as undecided rather than as a verdict."""
+import csv
+import json
+import math
+import os
+
+
+def read_rows(path):
+    """Rows of a CSV as dicts of floats (non-numeric fields kept as text); None if absent."""
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        rows = []
+        for r in csv.DictReader(f):
+            rows.append({k: _number(v) for k, v in r.items()})
+        return rows
+
+
+def read_json(path):
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def _number(v):
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return v
+
+
+class Value:
+    """A measured number with its standard error."""
+
+    def __init__(self, v, se=0.0):
+        self.v, self.se = v, se
+
+    def __str__(self):
+        se = f"{self.se:.2g}" if math.isfinite(self.se) else "n/a (one block)"
+        return f"{self.v:.4g} +/- {se}"
+
+
+def ratio(a, b):
+    """a / b with first-order error propagation."""
+    r = a.v / b.v
+    return Value(r, abs(r) * math.hypot(a.se / a.v if a.v else 0.0, b.se / b.v))
+
+
+def mean_of(values):
+    """Mean of independent Values."""
+    n = len(values)
+    return Value(sum(x.v for x in values) / n, math.sqrt(sum(x.se ** 2 for x in values)) / n)
+
+
+WITHIN_SE = "within 2 SE"
+# The verdict of a finding missed by less than 2 SE: the data neither show nor exclude it.
+# Its own verdict; never counted as holding.
+UNDECIDED = "undecided (missed by less than 2 SE)"
+
+
+def fundamental(values, phases):
+    """First harmonic of a periodic phase series, v(p) ~ c + R cos(2 pi (p - peak)), by
+    least squares over equally spaced phases (errors of the phases independent):
+    (R, R_se, peak, peak_se), peak in cycles."""
+    n = len(values)
+    cos = [math.cos(2 * math.pi * p) for p in phases]
+    sin = [math.sin(2 * math.pi * p) for p in phases]
+    a = 2 / n * sum(v.v * c for v, c in zip(values, cos))
+    b = 2 / n * sum(v.v * s for v, s in zip(values, sin))
+    a_se = 2 / n * math.sqrt(sum((v.se * c) ** 2 for v, c in zip(values, cos)))
+    b_se = 2 / n * math.sqrt(sum((v.se * s) ** 2 for v, s in zip(values, sin)))
+    r2 = a * a + b * b
+    R = math.sqrt(r2)
+    if r2 == 0:
+        return 0.0, math.hypot(a_se, b_se), float("nan"), float("inf")
+    R_se = math.sqrt((a * a_se) ** 2 + (b * b_se) ** 2) / R
+    peak = (math.atan2(b, a) / (2 * math.pi)) % 1.0
+    peak_se = math.sqrt((a * b_se) ** 2 + (b * a_se) ** 2) / r2 / (2 * math.pi)
+    return R, R_se, peak, peak_se
+
+
+def peak_near(values, phases, target, tol):
+    """Verdict and text: the fundamental's peak lies within tol (cycles) of target. A
+    series without a significant fundamental (R < 3 SE) has no peak to speak of: False."""
+    R, R_se, peak, peak_se = fundamental(values, phases)
+    text = f"fundamental peak at phase {peak:.3g} +/- {peak_se:.2g} (amplitude {R:.3g} +/- {R_se:.2g})"
+    if not R > 3 * R_se:
+        return False, text + "; amplitude not significant"
+    off = phase_distance(peak, target)
+    if off <= tol:
+        return True, text
+    return (WITHIN_SE if off <= tol + 2 * peak_se else False), text
+
+
+def near(value, target, tol):
+    """True when |value - target| < tol; WITHIN_SE when only the band widened by 2 standard
+    errors reaches the value (the data do not exclude the finding); else False."""
+    off = abs(value.v - target)
+    if off < tol:
+        return True
+    return WITHIN_SE if math.isfinite(value.se) and off < tol + 2 * value.se else False
+
+
+def both(*oks):
+    """Verdict of a finding made of several tests: the weakest of them."""
+    if False in oks:
+        return False
+    return WITHIN_SE if WITHIN_SE in oks else True
+
+
+def phase_distance(a, b):
+    """Distance between two phases on the unit circle of the cycle (0..0.5)."""
+    d = abs(a - b) % 1.0
+    return min(d, 1.0 - d)
+
+
+class Run:
+    """The post-processed outputs of one stage directory (NV flow or vibrated)."""
+
+    def __init__(self, path):
+        self.path = path
+        self.bulk = read_rows(os.path.join(path, "bulk.csv"))
+        self.profiles = read_rows(os.path.join(path, "profiles.csv"))
+        self.balance = read_rows(os.path.join(path, "balance.csv"))
+        self.network = read_rows(os.path.join(path, "network.csv"))
+        self.flowcurve = read_json(os.path.join(path, "flowcurve.json"))
+        self.flow_check = read_json(os.path.join(path, "flow-check.json"))  # NV only
+
+    @property
+    def present(self):
+        """All a finding reads besides the optional network statistics."""
+        return None not in (self.bulk, self.profiles, self.balance)
+
+    def series(self, name):
+        """Per-phase Values of a bulk.csv column."""
+        return [Value(r[name], r[name + "_se"]) for r in self.bulk]
+
+    def phases(self):
+        return [r["phase"] for r in self.bulk]
+
+    def cycle_mean(self, name):
+        return mean_of(self.series(name))
+
+    def bulk_bins(self, phase_bin, derivative=False):
+        """Depth bins between the first above the base and the one under the surface; for
+        a quantity from a centred depth derivative, only bins whose neighbours are bulk
+        bins too (the derivative of bin 1 reaches into the base bin 0, that of the bin under
+        the surface into the surface bin)."""
+        top = int(self.bulk[phase_bin]["surface"])
+        return range(2, top - 1) if derivative else range(1, top)
+
+    def depth_mean(self, table, name, phase_bin, derivative=False):
+        rows = [r for r in table if int(r["phase_bin"]) == phase_bin]
+        sel = [Value(rows[k][name], rows[k][name + "_se"]) for k in self.bulk_bins(phase_bin, derivative)
+               if k < len(rows) and math.isfinite(rows[k][name])]
+        return mean_of(sel) if sel else None
+
+
+class Report:
+    def __init__(self):
+        self.rows = []
+
+    def add(self, angle, finding, measured, criterion, ok):
+        """ok: True, False, None (not measured) or WITHIN_SE."""
+        verdict = {None: "not measured", True: "consistent", False: "not consistent",
+                   WITHIN_SE: UNDECIDED}[ok]
+        self.rows.append((angle, finding, measured, criterion, verdict))
+
+    def missing(self, angle, finding, what):
+        self.add(angle, finding, f"missing: {what}", "", None)
+
+
+VERDICTS = ("consistent", UNDECIDED, "not consistent", "not measured")

@@ -1,0 +1,78 @@
+"""Reading chutepost's profiles.csv and comparing two of them: the scalar summaries a
+preset or a warm start is judged by (surface velocity and bulk volume fraction from
+`chutepost balance`, the mass-weighted mean velocity) and profile differences in units
+of their combined standard error."""
+import math
+import os
+import subprocess
+import tempfile
+
+
+BED_PHI = 0.3  # a bin is inside the bed in both profiles when phi is above this in each
+
+
+def read_csv(path):
+    """Rows of a numeric CSV with a header, as dicts; a bad line names file and line."""
+    with open(path) as fh:
+        head = fh.readline().strip().split(",")
+        rows = []
+        for lineno, line in enumerate(fh, 2):
+            if not line.strip():
+                continue
+            try:
+                values = [float(x) for x in line.split(",")]
+            except ValueError:
+                raise ValueError(f"{path}:{lineno}: expected {len(head)} numbers, found {line.strip()!r}")
+            if len(values) != len(head):
+                raise ValueError(f"{path}:{lineno}: expected {len(head)} values, found {len(values)}")
+            rows.append(dict(zip(head, values)))
+    return rows
+
+
+def phase_rows(rows, phase_bin=0):
+    return [r for r in rows if int(r["phase_bin"]) == phase_bin]
+
+
+def bulk_series(chutepost, profiles_csv, theta, phase_bin=0):
+    """chutepost balance's bulk values of a profiles CSV at one phase bin: u_surface, BVF
+    and BNS, each (value, SE) (the one definition of the free surface, cg/balance.cpp)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        bulk = os.path.join(tmp, "bulk.csv")
+        cmd = [chutepost, "balance", profiles_csv, "--theta", repr(float(theta)),
+               "-o", os.path.join(tmp, "balance.csv"), "--bulk", bulk]
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        if res.returncode != 0:
+            raise ValueError(f"{' '.join(cmd)}: {res.stderr.strip()}")
+        row = phase_rows(read_csv(bulk), phase_bin)[0]
+    return {k: (row[k], row[k + "_se"]) for k in ("u_surface", "BVF", "BNS")}
+
+
+def mean_ux(rows):
+    """Mass-weighted mean u_x over the bins above the base (bin 0 left out) and an SE
+    from the bins' SEs taken as independent (a lower bound where bins are correlated)."""
+    sel = [r for r in rows[1:] if r["rho"] > 0]
+    mass = sum(r["rho"] for r in sel)
+    mean = sum(r["rho"] * r["ux"] for r in sel) / mass
+    se = math.sqrt(sum((r["rho"] * r["ux_se"]) ** 2 for r in sel)) / mass
+    return mean, se
+
+
+def profile_difference(rows, ref, name):
+    """Field `name` against the reference over the bins inside both beds: rms relative
+    difference, rms and largest |difference| / combined SE, and the bins compared."""
+    rel, z = [], []
+    for r, q in zip(rows, ref):
+        if r["phi"] > BED_PHI and q["phi"] > BED_PHI and abs(q[name]) > 0:
+            rel.append((r[name] - q[name]) / abs(q[name]))
+            z.append((r[name] - q[name]) / max(1e-300, math.hypot(r[name + "_se"], q[name + "_se"])))
+    if not rel:
+        return {"rms_rel": math.nan, "rms_z": math.nan, "max_z": math.nan, "bins": 0}
+    return {"rms_rel": math.sqrt(sum(x * x for x in rel) / len(rel)),
+            "rms_z": math.sqrt(sum(x * x for x in z) / len(z)),
+            "max_z": max(abs(x) for x in z), "bins": len(rel)}
+
+
+def scalar_difference(value, ref):
+    """(relative difference, difference / combined SE) of two (mean, SE) pairs."""
+    (a, sa), (b, sb) = value, ref
+    return (a - b) / abs(b), (a - b) / max(1e-300, math.hypot(sa, sb))

@@ -1,0 +1,215 @@
+"""The reproduction report (make reproduction): for each figure of the study's section 4
+our figure of the same case with the study's statement and our numbers beside it, the
+findings table with a row per case, the headline numbers, and what every case cost.
+Every number is read from a file the pipeline wrote (findings.csv, bulk.csv, meta.json,
+steady.json, flow-check.json, the LIGGGHTS logs); nothing is typed in here."""
+import csv
+import os
+import shutil
+import time
+
+from .files import load_json, write_atomic
+from .profiles import phase_rows, read_csv
+from .thermo import loop_totals
+
+# The study's figures of section 4: (figure, angle, frequency or None for all, our
+# figure file, the study's statement, the finding rows (prefixes) that test it).
+FIGURES = [
+    ("3a", "19", None, "plots/velocity_by_frequency.png",
+     "19 deg at T/2: nearly static at f = 10, flows at f = 1, 0.2, 0.1; faster as f falls",
+     ["vibrated at f <= 1 the bed flows", "faster as f falls", "at f = 10 nearly static"]),
+    ("3b", "24", None, "plots/velocity_by_frequency.png",
+     "24 deg: vibration changes the mobility only at f = 0.2 and 0.1",
+     ["f = 0.1: surface velocity", "f = 0.2: surface velocity", "f = 1: surface velocity",
+      "f = 10: surface velocity"]),
+    ("4", "19", "0.1", "plots/velocity_phi.png",
+     "19 deg, f = 0.1: u_x largest at T/2, smallest at 0/T; phi stays near its static value",
+     ["f = 0.1: velocity peaks", "f = 0.1: volume fraction"]),
+    ("5", "19", "0.1", "plots/network.png",
+     "19 deg, f = 0.1: force networks span the bed at all phases, strongest at 3T/4",
+     ["f = 0.1: a force network spans"]),
+    ("6", "19", "0.1", "plots/stress.png",
+     "19 deg, f = 0.1: stresses 0.5x at T/4 and 1.5x at 3T/4 of static; stress ratio unchanged",
+     ["f = 0.1: stresses scale", "f = 0.1: stress ratio"]),
+    ("7", "19", "0.1", "plots/balance.png",
+     "19 deg, f = 0.1: the normal momentum balance A/B is close to 1",
+     ["f = 0.1: A/B"]),
+    ("8 (19 deg)", "19", "0.1", "plots/flowcurve.png",
+     "19 deg, f = 0.1: P*-g* data between the quasi-static and inertial master curves",
+     []),
+    ("8 (24 deg)", "24", "0.1", "plots/flowcurve.png",
+     "24 deg: NV data on the inertial branch; vibrated data deviate from the master curve",
+     ["NV: on the inertial branch", "NV: inertial"]),
+    ("9", "24", "0.1", "plots/velocity_phi.png",
+     "24 deg: Bagnold NV profile, BVF about 0.57; vibrated u_surface up to 15 % higher, "
+     "the bed compresses and dilates",
+     ["NV: Bagnold", "NV: bulk volume fraction", "f = 0.1: surface velocity",
+      "f = 0.1: the bed compresses"]),
+    ("10", "24", "0.1", "plots/network.png",
+     "24 deg, f = 0.1: binary collisions dominate, especially at T/4 and T/2",
+     ["f = 0.1: binary collisions"]),
+    ("11", "24", "0.1", "plots/stress.png",
+     "24 deg, f = 0.1: stress response periodic but not sinusoidal, out of phase with the base",
+     ["f = 0.1: stress response"]),
+]
+
+
+def case_dir(scene_dir, theta, freq, gamma, nphase):
+    return os.path.join(scene_dir, f"theta{theta}", f"f{freq}-G{gamma}-n{nphase}", "vibrate")
+
+
+def read_findings(scene_dir):
+    path = os.path.join(scene_dir, "findings.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def matching(rows, angle, prefixes):
+    return [r for r in rows or [] if r["angle"] == angle and any(r["finding"].startswith(p) for p in prefixes)]
+
+
+def cell(text):
+    return str(text).replace("|", "\\|")
+
+
+def stage_summary(stage_dir):
+    """One run-table row's facts of a stage folder (None when it has not finished)."""
+    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    if not meta or meta.get("status") != "done":
+        return None
+    wall, atom_steps = loop_totals(stage_dir)
+    ran = (meta.get("final_step") or 0) * float(meta.get("dt") or 0)
+    out = {"ran_t0": ran, "wall_s": wall, "atom_steps": atom_steps, "meta": meta}
+    if meta["stage"] == "flow":
+        check = load_json(os.path.join(stage_dir, "flow-check.json"))
+        warm = meta.get("warm_start", {})
+        out["start"] = warm.get("kind", "rest") if warm else "rest"
+        out["steady"] = ("steady" if check["steady"] else "NOT steady") if check else "not checked"
+    else:
+        steady = load_json(os.path.join(stage_dir, "steady.json"))
+        if steady and steady.get("steady"):
+            out["steady"] = f"steady from {steady['from_first_time']:.4g} t0"
+        else:
+            out["steady"] = "not steady" if steady else "not checked"
+    return out
+
+
+def bulk_at(stage_dir, phase_bin):
+    path = os.path.join(stage_dir, "bulk.csv")
+    if not os.path.exists(path):
+        return None
+    rows = phase_rows(read_csv(path), phase_bin)
+    return rows[0] if rows else None
+
+
+def figure_section(a, findings, figdir, rel_figdir):
+    lines = ["## The study's figures against ours", ""]
+    for fig, angle, freq, name, statement, prefixes in FIGURES:
+        src_dir = (os.path.join(a.scene_dir, f"theta{angle}") if freq is None
+                   else case_dir(a.scene_dir, angle, freq, a.gamma, a.nphase))
+        src = os.path.join(src_dir, name)
+        case = f"{angle} deg" + (f", f = {freq}" if freq else ", all f")
+        lines.append(f"### Figure {fig} ({case})")
+        lines.append("")
+        lines.append(f"Study: {statement}.")
+        lines.append("")
+        if os.path.exists(src):
+            target = f"fig{fig.split()[0]}-{angle}-{os.path.basename(name)}"
+            shutil.copyfile(src, os.path.join(figdir, target))
+            lines.append(f"![figure {fig}]({rel_figdir}/{target})")
+        else:
+            lines.append(f"Ours: not run yet (no `{os.path.relpath(src, a.scene_dir)}`).")
+        lines.append("")
+        rows = matching(findings, angle, prefixes)
+        if rows:
+            lines += ["| finding | measured | criterion | verdict |", "|---|---|---|---|"]
+            lines += [f"| {cell(r['finding'])} | {cell(r['measured'])} | {cell(r['criterion'])} | "
+                      f"{r['verdict']} |" for r in rows]
+            lines.append("")
+    return lines
+
+
+def findings_section(findings):
+    lines = ["## Findings (docs/definitions.md, the study's statements as tests)", ""]
+    if findings is None:
+        return lines + ["Not written yet: `make findings` has not run on these runs.", ""]
+    lines += ["| angle | finding | measured | criterion | verdict |", "|---|---|---|---|---|"]
+    lines += [f"| {r['angle']} | {cell(r['finding'])} | {cell(r['measured'])} | "
+              f"{cell(r['criterion'])} | {r['verdict']} |" for r in findings]
+    verdicts = {}
+    for r in findings:
+        verdicts[r["verdict"]] = verdicts.get(r["verdict"], 0) + 1
+    lines += ["", ", ".join(f"{n} {v}" for v, n in sorted(verdicts.items())) + ".", ""]
+    return lines
+
+
+def runs_section(a):
+    """Per case: how it started, how long it ran, whether steady, its cost."""
+    lines = ["## Runs and their cost", "",
+             "Wall time and atom-steps are LIGGGHTS' loop times and step counts summed over "
+             "every log of the stage (all attempts); t0 run is the stage's final step times dt.",
+             "", "| case | stage | start / cycles | t0 run | steady | wall time (h) | atom-steps |",
+             "|---|---|---|---|---|---|---|"]
+    total_wall = total_as = 0.0
+    for theta in a.thetas.split():
+        stages = [("NV control", os.path.join(a.scene_dir, f"theta{theta}", "flow"))]
+        stages += [(f"f = {f}", case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)) for f in a.freqs.split()]
+        for label, d in stages:
+            s = stage_summary(d)
+            if s is None:
+                lines.append(f"| {theta} deg, {label} | {os.path.basename(d)} | not run | | | | |")
+                continue
+            meta = s["meta"]
+            start = s.get("start") if meta["stage"] == "flow" else (
+                f"{meta['final_step'] // meta['vibration']['period_steps']} cycles")
+            lines.append(f"| {theta} deg, {label} | {meta['stage']} | {start} | {s['ran_t0']:.4g} | "
+                         f"{s['steady']} | {s['wall_s'] / 3600:.3g} | {s['atom_steps']:.3g} |")
+            total_wall += s["wall_s"]
+            total_as += s["atom_steps"]
+    lines += ["", f"All cases: {total_wall / 3600:.3g} h of LIGGGHTS loop time, {total_as:.3g} atom-steps "
+              "(base and bed not counted: minutes).", ""]
+    return lines
+
+
+def headline_section(a):
+    """Surface velocity at T/2 per case against NV, from each case's bulk.csv."""
+    lines = ["## Headline numbers", "",
+             "u_surface at T/2 (phase bin nphase/2 of bulk.csv) against the NV control's, and "
+             "the bulk volume fraction over the cycle (chutepost balance).", "",
+             "| angle | f | u_surface(T/2) | NV u_surface | ratio | BVF(0) |", "|---|---|---|---|---|---|"]
+    half = int(a.nphase) // 2
+    for theta in a.thetas.split():
+        nv = bulk_at(os.path.join(a.scene_dir, f"theta{theta}", "flow"), 0)
+        for f in a.freqs.split():
+            b = bulk_at(case_dir(a.scene_dir, theta, f, a.gamma, a.nphase), half)
+            b0 = bulk_at(case_dir(a.scene_dir, theta, f, a.gamma, a.nphase), 0)
+            if b is None or nv is None:
+                lines.append(f"| {theta} | {f} | not run | | | |")
+                continue
+            ratio = b["u_surface"] / nv["u_surface"] if nv["u_surface"] else float("nan")
+            lines.append(f"| {theta} | {f} | {b['u_surface']:.4g} +/- {b['u_surface_se']:.2g} | "
+                         f"{nv['u_surface']:.4g} +/- {nv['u_surface_se']:.2g} | {ratio:.3f} | "
+                         f"{b0['BVF']:.4f} +/- {b0['BVF_se']:.1g} |")
+    return lines + [""]
+
+
+def write(a):
+    """Write the report and its figures; returns the report's path."""
+    figdir = os.path.splitext(a.out)[0]
+    os.makedirs(figdir, exist_ok=True)
+    rel_figdir = os.path.basename(figdir)
+    findings = read_findings(a.scene_dir)
+    lines = ["# Reproduction of the study (generated by workflow/reproduction.py)", "",
+             f"Generated by `{a.command}` on {time.strftime('%Y-%m-%d %H:%M')} from the runs in "
+             f"`{a.scene_dir}` (angles {a.thetas}; f = {a.freqs}; Gamma = {a.gamma}; "
+             f"{a.nphase} phase bins). The study: \"Solid-like and liquid-like granular flows on "
+             "inclined surfaces under vibration - implications for earthquake-induced landslides\". "
+             "Where our result differs from the study's statement the verdict says so.", ""]
+    lines += runs_section(a)
+    lines += headline_section(a)
+    lines += figure_section(a, findings, figdir, rel_figdir)
+    lines += findings_section(findings)
+    write_atomic(a.out, "\n".join(lines) + "\n")
+    return a.out
