@@ -6,7 +6,8 @@ Debian's LAMMPS), as Chialvo, Sun and Sundaresan (2012) did for theirs.
 Every (phi, rate) point runs once into OUT/phi<phi>-rate<rate>/ (a finished point, with
 the same parameters, is not run again; an interrupted one reruns from its start: points
 take minutes); its pressure and shear stress are averaged after --transient strain, with
-standard errors from --blocks block means. Then the four constants are fitted to all
+standard errors from the blocking analysis of the samples (vibrochute/stats.py; an
+already-run point is re-analysed from its files, LAMMPS is not run again). Then the four constants are fitted to all
 points by least squares on ln P* (scan of phi_c, Levenberg-Marquardt for the others),
 with bootstrap standard errors and the misfit at phi_c +/- 0.005. Writes OUT/master-curve-points.csv,
 OUT/master-curve.json, OUT/master-curve.md and OUT/master-curve.png.
@@ -28,8 +29,9 @@ import time
 import numpy as np
 
 from vibrochute import liggghts
-from vibrochute.files import atomic_path, write_atomic
+from vibrochute.files import atomic_path, load_json, write_atomic
 from vibrochute.layout import DECKS
+from vibrochute.stats import blocking
 
 # Study's particles (SPEC.md 1): d = 1, rho_p = 6/pi, so sqrt(rho_p d^3 / kn) scales rates.
 RHO_P = 6 / math.pi
@@ -128,14 +130,16 @@ def point_dir(out, phi, rate):
     return os.path.join(out, f"phi{phi:.4f}-rate{rate:g}")
 
 
-def block_stats(values, blocks):
-    """Mean and standard error of the mean from `blocks` consecutive block means."""
-    chunks = np.array_split(np.asarray(values, float), blocks)
-    means = np.array([c.mean() for c in chunks if len(c)])
-    return float(means.mean()), float(means.std(ddof=1) / math.sqrt(len(means)))
+MIN_SAMPLES = 16  # stress samples after the transient, at the least
 
 
-def analyse(stress_path, transient, blocks):
+def blocked(values):
+    """Mean and blocking-analysis SE of a sample series, and whether SE(L) levelled off."""
+    b = blocking([float(x) for x in values])
+    return float(np.mean(values)), b.se, b.plateau
+
+
+def analyse(stress_path, transient):
     rows = []
     with open(stress_path) as fh:
         for n, line in enumerate(fh, 1):
@@ -150,14 +154,13 @@ def analyse(stress_path, transient, blocks):
     if data.size == 0:
         raise SystemExit(f"master_curve: {stress_path}: no stress samples")
     kept = data[data[:, 0] >= transient]
-    if len(kept) < 2 * blocks:
+    if len(kept) < MIN_SAMPLES:
         raise SystemExit(f"master_curve: {stress_path}: {len(kept)} samples after strain "
-                         f"{transient}, expected at least {2 * blocks} (longer --strain?)")
-    P, P_se = block_stats(kept[:, 1], blocks)
-    tau, tau_se = block_stats(kept[:, 2], blocks)
-    mu, mu_se = block_stats(kept[:, 2] / kept[:, 1], blocks)
-    return {"P": P, "P_se": P_se, "tau": tau, "tau_se": tau_se, "mu": mu, "mu_se": mu_se,
-            "samples": int(len(kept)), "strain_sampled": float(kept[-1, 0] - kept[0, 0])}
+                         f"{transient}, expected at least {MIN_SAMPLES} (longer --strain?)")
+    out = {"samples": int(len(kept)), "strain_sampled": float(kept[-1, 0] - kept[0, 0])}
+    for name, series in (("P", kept[:, 1]), ("tau", kept[:, 2]), ("mu", kept[:, 2] / kept[:, 1])):
+        out[name], out[name + "_se"], out[name + "_plateau"] = blocked(series)
+    return out
 
 
 # Homogeneity of the shear (decks/in.shear.lammps, profile.txt): on 2197 spheres
@@ -213,13 +216,15 @@ def shear_total(meta):
 def run_point(a, phi, rate, progress_label):
     d = point_dir(a.out, phi, rate)
     identity = {"phi": phi, "rate": rate, "strain": a.strain, "transient": a.transient,
-                "n_side": a.n_side, "blocks": a.blocks, "vars": sorted(a.var)}
+                "n_side": a.n_side, "vars": sorted(a.var)}
     result_path = os.path.join(d, "result.json")
-    if os.path.exists(result_path):
-        with open(result_path) as fh:
-            old = json.load(fh)
-        if old.get("identity") == identity and "homogeneous" in old:  # (older points lack it)
-            return old, False
+    old = load_json(result_path)
+    if old and {k: v for k, v in old.get("identity", {}).items() if k != "blocks"} == identity:
+        # run before with the same parameters: its files are analysed again (the analysis
+        # may have changed since), LAMMPS is not run again
+        printed = printed_meta(os.path.join(d, "log.lammps"))
+        if printed and all(os.path.exists(os.path.join(d, f)) for f in ("stress.txt", "profile.txt")):
+            return point_result(a, d, identity, phi, rate, printed), False
     os.makedirs(d, exist_ok=True)
     cmd = shlex.split(a.mpirun) + [a.lmp, "-in", os.path.join(DECKS, "in.shear.lammps"),
                                    "-log", os.path.join(d, "log.lammps"), "-echo", "none"]
@@ -236,8 +241,25 @@ def run_point(a, phi, rate, progress_label):
     if res.failed:
         raise SystemExit(f"master_curve: LAMMPS failed (exit {res.returncode}) for phi={phi} "
                          f"rate={rate}: {res.error}\n  full log: {os.path.join(d, 'log.lammps')}")
-    meta = res.meta
-    stats = analyse(os.path.join(d, "stress.txt"), a.transient, a.blocks)
+    return point_result(a, d, identity, phi, rate, res.meta), True
+
+
+def printed_meta(log_path):
+    """The VC-META values a point's LAMMPS log holds (None without a log)."""
+    if not os.path.exists(log_path):
+        return None
+    out = {}
+    with open(log_path, errors="replace") as fh:
+        for line in fh:
+            parts = line.split()
+            if len(parts) >= 3 and parts[0] == "VC-META":
+                out[parts[1]] = parts[2]
+    return out if "compress_steps" in out else None
+
+
+def point_result(a, d, identity, phi, rate, meta):
+    """result.json of a point from its stress and profile files and the deck's VC-META."""
+    stats = analyse(os.path.join(d, "stress.txt"), a.transient)
     stats.update(analyse_profile(os.path.join(d, "profile.txt"), int(meta["compress_steps"]),
                                  float(meta["dt"]), rate, a.transient))
     kn = float(meta["kn"])
@@ -246,8 +268,8 @@ def run_point(a, phi, rate, progress_label):
               "natoms": int(float(meta["natoms"])), **stats,
               "P_hat": stats["P"] * float(meta["diameter"]) / kn, "P_hat_se": stats["P_se"] * float(meta["diameter"]) / kn,
               "g_hat": rate * scale}
-    write_atomic(result_path, json.dumps(result, indent=2, sort_keys=True) + "\n")
-    return result, True
+    write_atomic(os.path.join(d, "result.json"), json.dumps(result, indent=2, sort_keys=True) + "\n")
+    return result
 
 
 # ---------------------------------------------------------------- reports
@@ -275,7 +297,7 @@ def write_reports(a, results, best, se, n_boot, sens):
              f"Command: `{summary['command']}`.", "",
              f"Constant-volume simple shear of {results[0]['natoms']} spheres (Lees-Edwards, "
              f"decks/in.shear.lammps, kn = {results[0]['kn']:g}); stresses averaged after strain "
-             f"{a.transient:g} of {a.strain:g}, standard errors from {a.blocks} block means.", "",
+             f"{a.transient:g} of {a.strain:g}, standard errors by blocking (vibrochute/stats.py).", "",
              "| constant | value +/- bootstrap SE |", "|---|---|",
              f"| phi_c | {pm('phi_c')} |", f"| a_QS | {pm('a_qs')} |", f"| a_int | {pm('a_int')} |",
              f"| b | {pm('b')} |", "",
@@ -397,7 +419,6 @@ def main(argv=None):
                    help="more points as phi:rate (slow rates deep in the quasi-static regime)")
     p.add_argument("--strain", type=float, default=6.0)
     p.add_argument("--transient", type=float, default=1.0, help="strain left out at the start")
-    p.add_argument("--blocks", type=int, default=10)
     p.add_argument("--n-side", type=int, default=13, help="n_side^3 spheres (13: 2197)")
     p.add_argument("--bootstrap", type=int, default=200)
     p.add_argument("--lmp", default="lmp")

@@ -38,7 +38,7 @@ def shear(out, phi, rate):
                     "-var", "strain", "3", "-var", "n_side", "6", "-log", os.path.join(out, "log.lammps"),
                     "-echo", "none", "-screen", "none"], check=True)
     import master_curve
-    return master_curve.analyse(os.path.join(out, "stress.txt"), transient=1.0, blocks=5)
+    return master_curve.analyse(os.path.join(out, "stress.txt"), transient=1.0)
 
 
 class MasterCurve(unittest.TestCase):
@@ -73,7 +73,7 @@ class MasterCurve(unittest.TestCase):
         out = os.path.join(self.tmp, "mc")
         cmd = [sys.executable, os.path.join(S.REPO, "workflow", "master_curve.py"), "--out", out,
                "--phis", "0.52 0.56 0.61 0.63", "--rates", "0.5 1.5", "--extra", "", "--strain", "2",
-               "--transient", "0.5", "--n-side", "5", "--blocks", "5", "--bootstrap", "5"]
+               "--transient", "0.5", "--n-side", "5", "--bootstrap", "5"]
         first = subprocess.run(cmd, capture_output=True, text=True)
         self.assertEqual(first.returncode, 0, first.stderr)
         with open(os.path.join(out, "master-curve.json")) as fh:

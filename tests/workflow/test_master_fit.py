@@ -78,7 +78,7 @@ class StressFile(unittest.TestCase):
         # strain 0..3 in steps of 0.01; P = 100 before strain 1 (left out), then 10 + (k % 2)
         lines = [f"{k} {0.01 * k:.2f} {100 if k < 100 else 10 + k % 2} {5 if k < 100 else 3}\n"
                  for k in range(301)]
-        stats = M.analyse(self.write(lines), transient=1.0, blocks=10)
+        stats = M.analyse(self.write(lines), transient=1.0)
         self.assertEqual(stats["samples"], 201)
         self.assertAlmostEqual(stats["P"], 10.5, delta=0.01)
         self.assertAlmostEqual(stats["tau"], 3.0, places=9)
@@ -88,14 +88,14 @@ class StressFile(unittest.TestCase):
     def test_bad_line_names_file_and_line(self):
         path = self.write(["0 0 1 2\n", "100 1.0 3\n"])
         with self.assertRaises(SystemExit) as ctx:
-            M.analyse(path, transient=0.5, blocks=2)
+            M.analyse(path, transient=0.5)
         self.assertIn(f"{path}:4: expected 4 columns", str(ctx.exception))
 
     def test_too_short_a_run_is_refused(self):
         path = self.write([f"{k} {0.1 * k:.1f} 1 1\n" for k in range(12)])
         with self.assertRaises(SystemExit) as ctx:
-            M.analyse(path, transient=1.0, blocks=10)
-        self.assertIn("expected at least 20", str(ctx.exception))
+            M.analyse(path, transient=1.0)
+        self.assertIn("2 samples after strain 1.0, expected at least 16", str(ctx.exception))
 
     def profile(self, densities):
         """profile.txt with snapshots every 500 steps (rate 1, dt 1e-3: 0.5 strain each)."""
