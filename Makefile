@@ -12,6 +12,7 @@
 #   make campaign SCENE=paper     the sweep, all figures, the study's findings checked
 #   make findings                 findings.md of the sweep's finished cases (SPEC.md 8)
 #   make reproduction SCENE=paper the campaign and docs/reproduction.md (study vs ours)
+#   make prune-dumps THETAS=.. FREQS=..   delete the dumps of post-processed stages
 #   make replicas SEEDS="..."     the campaign per independent packing, findings side by side
 #   make calibrate CAL_THETAS="22 23 24 25"   steady inertial branch phi_c, b (NV flows)
 #   make bench-liggghts / bench-post   throughput benchmarks (not part of make test)
