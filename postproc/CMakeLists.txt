@@ -18,6 +18,7 @@ add_library(chutepost_core STATIC
   src/cg/block_stats.cpp
   src/cg/network_contacts.cpp
   src/out/network_segments.cpp
+  src/out/csv_table.cpp
   src/out/atomic_file.cpp
   src/out/progress.cpp
   src/out/profile_csv.cpp

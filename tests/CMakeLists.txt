@@ -13,6 +13,7 @@ add_executable(unit_tests
   unit/test_flowcurve.cpp
   unit/test_steady.cpp
   unit/test_block_stats.cpp
+  unit/test_csv_table.cpp
 )
 target_link_libraries(unit_tests PRIVATE chutepost_core GTest::gtest_main)
 gtest_discover_tests(unit_tests)

@@ -7,6 +7,7 @@
 #include "io/errors.hpp"
 #include "io/run_meta.hpp"
 #include "out/atomic_file.hpp"
+#include "out/csv_table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -45,23 +46,29 @@ int run_balance(const BalanceOptions &o) {
       !o.output.empty() ? o.output : (fs::path(o.profiles).parent_path() / "balance.csv").string();
   AtomicFile file(out);
   auto &os = file.stream();
-  os << "phase_bin,phase,z_mid,a_z,a_z_se,A,A_se,B,B_se,A_over_B,A_over_B_se,C,C_se,D,D_se,"
-        "C_over_D,C_over_D_se\n";
+  CsvTable bal(os,
+               CsvTable::concat(
+                   {"phase_bin", "phase", "z_mid"},
+                   CsvTable::expand({"a_z", "A", "B", "A_over_B", "C", "D", "C_over_D"}, kWithSe)),
+               out);
   for (const auto &r : momentum_balance(table, s)) {
-    os << r.phase << ',' << static_cast<double>(r.phase) / table.nphase() << ',' << r.z_mid << ','
-       << r.a_z << ',' << r.a_z_se << ',' << r.A << ',' << r.A_se << ',' << r.B << ',' << r.B_se
-       << ',' << r.A_over_B << ',' << r.A_over_B_se << ',' << r.C << ',' << r.C_se << ',' << r.D
-       << ',' << r.D_se << ',' << r.C_over_D << ',' << r.C_over_D_se << '\n';
+    bal << r.phase << static_cast<double>(r.phase) / table.nphase() << r.z_mid << r.a_z << r.a_z_se
+        << r.A << r.A_se << r.B << r.B_se << r.A_over_B << r.A_over_B_se << r.C << r.C_se << r.D
+        << r.D_se << r.C_over_D << r.C_over_D_se;
+    bal.end_row();
   }
   file.commit();
   const std::string bulk =
       !o.bulk.empty() ? o.bulk : (fs::path(out).parent_path() / "bulk.csv").string();
   AtomicFile bf(bulk);
-  bf.stream() << "phase_bin,phase,BNS,BNS_se,BVF,BVF_se,surface,u_surface,u_surface_se\n";
+  CsvTable bt(bf.stream(),
+              {"phase_bin", "phase", "BNS", "BNS_se", "BVF", "BVF_se", "surface", "u_surface",
+               "u_surface_se"},
+              bulk);
   for (const auto &r : bulk_series(table)) {
-    bf.stream() << r.phase << ',' << static_cast<double>(r.phase) / table.nphase() << ',' << r.bns
-                << ',' << r.bns_se << ',' << r.bvf << ',' << r.bvf_se << ',' << r.surface << ','
-                << r.u_surface << ',' << r.u_surface_se << '\n';
+    bt << r.phase << static_cast<double>(r.phase) / table.nphase() << r.bns << r.bns_se << r.bvf
+       << r.bvf_se << r.surface << r.u_surface << r.u_surface_se;
+    bt.end_row();
   }
   bf.commit();
   std::cerr << "chutepost balance: -> " << out << ", " << bulk << '\n';

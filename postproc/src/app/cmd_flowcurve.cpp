@@ -13,6 +13,7 @@
 #include "io/errors.hpp"
 #include "io/run_meta.hpp"
 #include "out/atomic_file.hpp"
+#include "out/csv_table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -147,24 +148,28 @@ int run_flowcurve(const FlowOptions &o) {
   {
     AtomicFile f(out);
     auto &os = f.stream();
-    os << "phase_bin,phase,z_mid,phi,P,gammadot,I,P_hat,g_hat,P_star,g_star,branch,flag\n";
+    CsvTable table(os,
+                   {"phase_bin", "phase", "z_mid", "phi", "P", "gammadot", "I", "P_hat", "g_hat",
+                    "P_star", "g_star", "branch", "flag"},
+                   out);
     for (const auto &p : pts) {
       double Ps = 0, gs = 0;
       scale(p, m.phi_c, Ps, gs);
-      os << p.phase << ',' << static_cast<double>(p.phase) / t.nphase() << ',' << p.z_mid << ','
-         << p.phi << ',' << p.P << ',' << p.gammadot << ',' << p.I << ',' << p.P_hat << ','
-         << p.g_hat << ',' << Ps << ',' << gs << ',' << (p.phi < m.phi_c ? "below" : "above") << ','
-         << p.flag << '\n';
+      table << p.phase << static_cast<double>(p.phase) / t.nphase() << p.z_mid << p.phi << p.P
+            << p.gammadot << p.I << p.P_hat << p.g_hat << Ps << gs
+            << (p.phi < m.phi_c ? "below" : "above") << p.flag;
+      table.end_row();
     }
     f.commit();
   }
   const fs::path base = fs::path(out).replace_extension("");
   {
     AtomicFile f(base.string() + "_master.csv");
-    f.stream() << "g_star,P_star_below,P_star_above\n";
+    CsvTable master(f.stream(), {"g_star", "P_star_below", "P_star_above"}, f.path());
     for (int k = 0; k <= 160; ++k) {
       const double g = std::pow(10.0, -8.0 + 0.0625 * k);
-      f.stream() << g << ',' << m.below(g) << ',' << m.above(g) << '\n';
+      master << g << m.below(g) << m.above(g);
+      master.end_row();
     }
     f.commit();
   }

@@ -11,6 +11,7 @@
 #include "cg/network.hpp"
 #include "io/errors.hpp"
 #include "out/atomic_file.hpp"
+#include "out/csv_table.hpp"
 #include "out/network_segments.hpp"
 
 namespace fs = std::filesystem;
@@ -62,28 +63,29 @@ int run_network(const NetworkOptions &o) {
   {
     AtomicFile f(out);
     auto &os = f.stream();
-    os << "phase_bin,phase,frames,blocks";
-    for (const char *n : FrameNetwork::names()) {
-      os << ',' << n << ',' << n << "_se," << n << "_blk," << n << "_nblk," << n << "_plateau";
-    }
-    os << '\n';
+    const auto &names = FrameNetwork::names();
+    CsvTable table(os,
+                   CsvTable::concat({"phase_bin", "phase", "frames", "blocks"},
+                                    CsvTable::expand({names.begin(), names.end()}, kWithBlocking)),
+                   out);
     const auto summary = acc.summary();
     for (int p = 0; p < np; ++p) {
       const auto &ph = summary[static_cast<std::size_t>(p)];
-      os << p << ',' << static_cast<double>(p) / np << ',' << ph.frames << ',' << ph.blocks;
+      table << p << static_cast<double>(p) / np << ph.frames << ph.blocks;
       for (std::size_t k = 0; k < FrameNetwork::kCount; ++k) {
-        os << ',' << ph.mean[k] << ',' << ph.se[k] << ',' << ph.block_len[k] << ','
-           << ph.block_count[k] << ',' << ph.plateau[k];
+        table << ph.mean[k] << ph.se[k] << ph.block_len[k] << ph.block_count[k] << ph.plateau[k];
       }
-      os << '\n';
+      table.end_row();
     }
     f.commit();
   }
   {
     AtomicFile f(base.string() + "_depth.csv");
     auto &os = f.stream();
-    os << "phase_bin,phase,z_lo,z_mid,z_hi,contacts_per_frame,mean_fn,strong_fraction,"
-          "coordination\n";
+    CsvTable table(os,
+                   {"phase_bin", "phase", "z_lo", "z_mid", "z_hi", "contacts_per_frame", "mean_fn",
+                    "strong_fraction", "coordination"},
+                   f.path());
     for (int p = 0; p < np; ++p) {
       const auto &rows = acc.depth()[static_cast<std::size_t>(p)];
       const double frames = acc.phase_frames(p);
@@ -92,11 +94,12 @@ int run_network(const NetworkOptions &o) {
         const double lo = s.profile.bins.lo(static_cast<long>(k)),
                      hi = s.profile.bins.hi(static_cast<long>(k));
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        os << p << ',' << static_cast<double>(p) / np << ',' << lo << ',' << 0.5 * (lo + hi) << ','
-           << hi << ',' << (frames > 0 ? d.contacts / frames : nan) << ','
-           << (d.contacts > 0 ? d.fn_sum / d.contacts : nan) << ','
-           << (d.contacts > 0 ? d.strong / d.contacts : nan) << ','
-           << (d.particles > 0 ? d.particle_contacts / d.particles : nan) << '\n';
+        table << p << static_cast<double>(p) / np << lo << 0.5 * (lo + hi) << hi
+              << (frames > 0 ? d.contacts / frames : nan)
+              << (d.contacts > 0 ? d.fn_sum / d.contacts : nan)
+              << (d.contacts > 0 ? d.strong / d.contacts : nan)
+              << (d.particles > 0 ? d.particle_contacts / d.particles : nan);
+        table.end_row();
       }
     }
     f.commit();
@@ -104,7 +107,7 @@ int run_network(const NetworkOptions &o) {
   {
     AtomicFile f(base.string() + "_hist.csv");
     auto &os = f.stream();
-    os << "phase_bin,phase,x_lo,x_mid,x_hi,pdf\n";
+    CsvTable table(os, {"phase_bin", "phase", "x_lo", "x_mid", "x_hi", "pdf"}, f.path());
     const double ratio = std::log(s.hist_max / s.hist_min) / s.hist_bins;
     for (int p = 0; p < np; ++p) {
       const auto &h = acc.histogram()[static_cast<std::size_t>(p)];
@@ -115,9 +118,9 @@ int run_network(const NetworkOptions &o) {
       for (int b = 0; b < s.hist_bins; ++b) {
         const double lo = s.hist_min * std::exp(ratio * b), hi = lo * std::exp(ratio);
         // probability density of x = f_n / <f_n>
-        os << p << ',' << static_cast<double>(p) / np << ',' << lo << ',' << std::sqrt(lo * hi)
-           << ',' << hi << ','
-           << (total > 0 ? h[static_cast<std::size_t>(b)] / total / (hi - lo) : 0.0) << '\n';
+        table << p << static_cast<double>(p) / np << lo << std::sqrt(lo * hi) << hi
+              << (total > 0 ? h[static_cast<std::size_t>(b)] / total / (hi - lo) : 0.0);
+        table.end_row();
       }
     }
     f.commit();
@@ -125,12 +128,12 @@ int run_network(const NetworkOptions &o) {
   {
     AtomicFile f(base.string() + "_segments.csv");
     auto &os = f.stream();
-    os << "phase_bin,phase,x1,z1,x2,z2,fn\n";
+    CsvTable table(os, {"phase_bin", "phase", "x1", "z1", "x2", "z2", "fn"}, f.path());
     for (int p = 0; p < np; ++p) {
       const auto &last = acc.last_frames()[static_cast<std::size_t>(p)];
       for (const auto &g : network_segments(last.contacts, last.z0, last.box)) {
-        os << p << ',' << static_cast<double>(p) / np << ',' << g[0] << ',' << g[1] << ',' << g[2]
-           << ',' << g[3] << ',' << g[4] << '\n';
+        table << p << static_cast<double>(p) / np << g[0] << g[1] << g[2] << g[3] << g[4];
+        table.end_row();
       }
     }
     f.commit();

@@ -14,6 +14,7 @@
 #include "cg/steady.hpp"
 #include "io/errors.hpp"
 #include "out/atomic_file.hpp"
+#include "out/csv_table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -137,13 +138,15 @@ int run_steady(const SteadyOptions &o) {
                                                   : "steady.csv";
   {
     AtomicFile f(out);
-    f.stream() << (clock.vibrated() ? "cycle" : "block") << ",time,u_surface,u_mean,bvf,ke\n";
+    CsvTable table(
+        f.stream(),
+        {clock.vibrated() ? "cycle" : "block", "time", "u_surface", "u_mean", "bvf", "ke"}, out);
     for (std::size_t k = 0; k < keys.size(); ++k) {
-      f.stream() << keys[k] << ',' << times[k];
+      table << keys[k] << times[k];
       for (const auto &s : series) {
-        f.stream() << ',' << s.values[k];
+        table << s.values[k];
       }
-      f.stream() << '\n';
+      table.end_row();
     }
     f.commit();
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "out/atomic_file.hpp"
+#include "out/csv_table.hpp"
 
 namespace chutepost {
 
@@ -19,26 +20,25 @@ void write_profiles_csv(const std::string &path, const FieldTable &t, const Dept
   }
   AtomicFile file(path);
   std::ostream &o = file.stream();
-  o << "phase_bin,phase,z_lo,z_mid,z_hi,frames,blocks,samples";
-  for (const auto &n : t.names) {
-    o << ',' << n << ',' << n << "_se," << n << "_blk," << n << "_nblk," << n << "_plateau";
-  }
-  o << '\n';
+  CsvTable table(o,
+                 CsvTable::concat(
+                     {"phase_bin", "phase", "z_lo", "z_mid", "z_hi", "frames", "blocks", "samples"},
+                     CsvTable::expand(t.names, kWithBlocking)),
+                 path);
   for (int p = 0; p < t.nphase; ++p) {
     for (std::size_t k = 0; k < last; ++k) {
       const long kk = static_cast<long>(k);
       if (bins.lo(kk) >= zmax) {
         break;
       }
-      o << p << ',' << static_cast<double>(p) / t.nphase << ',' << bins.lo(kk) << ','
-        << 0.5 * (bins.lo(kk) + bins.hi(kk)) << ',' << bins.hi(kk) << ',' << t.frames[p] << ','
-        << t.blocks_used[p] << ',' << t.samples[p * t.nbins + k];
+      table << p << static_cast<double>(p) / t.nphase << bins.lo(kk)
+            << 0.5 * (bins.lo(kk) + bins.hi(kk)) << bins.hi(kk) << t.frames[p] << t.blocks_used[p]
+            << t.samples[p * t.nbins + k];
       for (std::size_t f = 0; f < t.nfields; ++f) {
         const std::size_t g = t.index(p, k, f);
-        o << ',' << t.value[g] << ',' << t.se[g] << ',' << t.block_units[g] << ','
-          << t.block_count[g] << ',' << t.plateau[g];
+        table << t.value[g] << t.se[g] << t.block_units[g] << t.block_count[g] << t.plateau[g];
       }
-      o << '\n';
+      table.end_row();
     }
   }
   file.commit();
