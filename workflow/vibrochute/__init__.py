@@ -13,6 +13,7 @@
     profiles   reading and comparing profiles.csv (compare_profiles.py)
     casedata   a stage folder's outputs as values with SEs (findings.py)
     reproduction the campaign report (reproduction.py)
+    accuracy_report the speed-against-error report (bench_accuracy.py)
     files      atomic writes, JSON
 
 The scripts in workflow/ import it as `vibrochute` (Python puts a script's own folder
