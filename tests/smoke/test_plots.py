@@ -2,6 +2,10 @@
 after the case's profiles, momentum balance and bulk series; make findings reports on it."""
 import csv
 import os
+import shutil
+import subprocess
+import sys
+import tempfile
 import unittest
 
 import smokelib as S
@@ -59,6 +63,43 @@ class Plots(unittest.TestCase):
         # figure 9 is of f = 0.1, not run here
         self.assertIn("Ours: not run yet (no `theta24/f0.1-G0.5-n8/vibrate/plots/velocity_phi.png`)", text)
         self.assertIn("| f = 10: surface velocity changes little |", text)
+
+    def test_preset_table_against_the_reference(self):
+        """workflow/preset_table.py on a reference tree and a 'fast' copy whose u_x is 1 %
+        higher everywhere (profiles, then balance again): +1.00 % in u_surface and u_mean,
+        1.00 % rms in u_x, none in BVF and sigma_zz; a preset not run is said to be."""
+        S.make("plots", extra=["THETA=24", "FREQ=10", "CYCLES=3"])
+        with tempfile.TemporaryDirectory() as runs:
+            ref = os.path.join(runs, "smoke-particles", "theta24")
+            shutil.copytree(os.path.join(S.scene_dir(), "theta24", "flow"), os.path.join(ref, "flow"))
+            shutil.copytree(os.path.dirname(CASE), os.path.join(ref, "f10-G0.5-n8"))
+            fast = os.path.join(runs, "smoke-particles-fast", "theta24")
+            shutil.copytree(ref, fast)
+            for stage in ("flow", "f10-G0.5-n8/vibrate"):
+                path = os.path.join(fast, stage, "profiles.csv")
+                with open(path, newline="") as fh:
+                    rows = list(csv.DictReader(fh))
+                with open(path, "w", newline="") as fh:
+                    w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+                    w.writeheader()
+                    for r in rows:
+                        r["ux"] = repr(float(r["ux"]) * 1.01)
+                        w.writerow(r)
+                subprocess.run([S.CHUTEPOST, "balance", path, "--bulk", os.path.join(fast, stage, "bulk.csv")],
+                               check=True, capture_output=True)
+            res = subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "preset_table.py"), runs,
+                                  "--scene", "smoke", "--presets", "fast balanced", "--cases", "24:0 24:10"],
+                                 capture_output=True, text=True)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        rows = [l.split("|") for l in res.stdout.splitlines() if l.startswith("| fast |")]
+        self.assertEqual(len(rows), 2)
+        for r in rows:
+            self.assertTrue(r[3].strip().startswith("+1.00 %"), r)  # u_surface
+            self.assertTrue(r[4].strip().startswith("+1.00 %"), r)  # u_mean
+            self.assertTrue(r[5].strip().startswith("+0.00 %"), r)  # BVF
+            self.assertTrue(r[7].strip().startswith("1.00 %"), r)   # u_x profile
+            self.assertTrue(r[8].strip().startswith("0.00 %"), r)   # sigma_zz profile
+        self.assertIn("| balanced | 24 deg, NV | not run (balanced)", res.stdout)
 
 
 if __name__ == "__main__":
