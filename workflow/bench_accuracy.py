@@ -224,6 +224,7 @@ def cadence(a, ref_flow, ref_prof):
     """Profiles from every k-th NV frame against those from every frame."""
     atoms, contacts = ref_frames(ref_flow, "atoms"), ref_frames(ref_flow, "contacts")
     out = []
+    us_ref = bulk_series(a.chutepost, os.path.join(ref_flow, "profiles.csv"), THETA)["u_surface"]
     for k in (1, 2, 4, 8, 16):
         if len(atoms) // k < 8:
             break
@@ -232,7 +233,6 @@ def cadence(a, ref_flow, ref_prof):
         rows = ref_prof if k == 1 else profile(a, ref_flow, extra, name)
         rel = profile_difference(rows, ref_prof, "s_zz")["rms_rel"]
         us = bulk_series(a.chutepost, os.path.join(ref_flow, name if k > 1 else "profiles.csv"), THETA)["u_surface"]
-        us_ref = bulk_series(a.chutepost, os.path.join(ref_flow, "profiles.csv"), THETA)["u_surface"]
         out.append((k * a.dump_interval, len(atoms[::k]), (us[0] - us_ref[0]) / us_ref[0], us[1] / us_ref[0], rel))
     return out
 

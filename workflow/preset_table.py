@@ -19,7 +19,8 @@ import sys
 
 from vibrochute.files import write_atomic
 from vibrochute.profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
-from vibrochute.reproduction import bulk_at, case_dir, stage_summary
+from vibrochute.layout import case_dir, flow_dir
+from vibrochute.reproduction import bulk_at, stage_summary
 
 
 def scene_dir(runs, scene, preset, mode="particles"):
@@ -29,7 +30,7 @@ def scene_dir(runs, scene, preset, mode="particles"):
 def stage_of(a, preset, theta, freq):
     d = scene_dir(a.runs, a.scene, preset)
     if float(freq) == 0:
-        return os.path.join(d, f"theta{theta}", "flow")
+        return flow_dir(d, theta)
     return case_dir(d, theta, freq, a.gamma, a.nphase)
 
 
@@ -55,8 +56,9 @@ def measures(a, preset, theta, freq):
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"]}
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
-        if os.path.exists(os.path.join(nv, "bulk.csv")):
-            (v, sv), (u, su) = cycle_mean_surface(d), (bulk_at(nv, 0)["u_surface"], bulk_at(nv, 0)["u_surface_se"])
+        nv0 = bulk_at(nv, 0)
+        if nv0 is not None:
+            (v, sv), (u, su) = cycle_mean_surface(d), (nv0["u_surface"], nv0["u_surface_se"])
             out["effect"] = (v / u - 1, math.hypot(sv / u, v * su / u ** 2))
     return out
 

@@ -176,3 +176,8 @@ class Report:
 
 
 VERDICTS = ("consistent", UNDECIDED, "not consistent", "not measured")
+
+
+def cell(text):
+    """A markdown table cell: a '|' inside would end it."""
+    return str(text).replace("|", "\\|")

@@ -9,5 +9,15 @@ STAGES = ("base", "bed", "flow", "vibrate")
 MODES = ("particles", "mesh")
 
 
+# The run tree of workflow/mk/config.mk: SCENE_DIR/theta<T>/flow (the NV control) and
+# SCENE_DIR/theta<T>/f<F>-G<G>-n<N>/vibrate (a case).
+def flow_dir(scene_dir, theta):
+    return os.path.join(scene_dir, f"theta{theta}", "flow")
+
+
+def case_dir(scene_dir, theta, freq, gamma, nphase):
+    return os.path.join(scene_dir, f"theta{theta}", f"f{freq}-G{gamma}-n{nphase}", "vibrate")
+
+
 class BadParameter(Exception):
     """A parameter a stage cannot run with: the message names it and what is allowed."""

@@ -107,13 +107,9 @@ def validate(stage, params, liggghts=None):
                                f"{', '.join(map(str, TEMPLATE_SEEDS))}; e.g. 15485863, 67867967, "
                                "104395301")
     for name, value in params.items():
-        if is_number(DEFAULTS.get(name)) and name not in FORMULAS and not is_number(value):
+        if is_number(DEFAULTS.get(name)) and not is_number(value):
             raise BadParameter(f"parameter {name}={value!r} is not a number")
     decks.check(stage, deck_vars(params), liggghts or os.environ.get("LIGGGHTS", "liggghts"))
-
-
-# Deck variables whose default is a number but whose value may be a formula
-FORMULAS = ("warm_ux",)
 
 
 def is_number(text):

@@ -8,7 +8,9 @@ import os
 import shutil
 import time
 
+from .casedata import cell
 from .files import load_json, write_atomic
+from .layout import case_dir, flow_dir
 from .profiles import phase_rows, read_csv
 from .thermo import loop_totals
 
@@ -54,10 +56,6 @@ FIGURES = [
 ]
 
 
-def case_dir(scene_dir, theta, freq, gamma, nphase):
-    return os.path.join(scene_dir, f"theta{theta}", f"f{freq}-G{gamma}-n{nphase}", "vibrate")
-
-
 def read_findings(scene_dir):
     path = os.path.join(scene_dir, "findings.csv")
     if not os.path.exists(path):
@@ -68,10 +66,6 @@ def read_findings(scene_dir):
 
 def matching(rows, angle, prefixes):
     return [r for r in rows or [] if r["angle"] == angle and any(r["finding"].startswith(p) for p in prefixes)]
-
-
-def cell(text):
-    return str(text).replace("|", "\\|")
 
 
 def stage_summary(stage_dir):
@@ -154,7 +148,7 @@ def runs_section(a):
              "|---|---|---|---|---|---|---|"]
     total_wall = total_as = 0.0
     for theta in a.thetas.split():
-        stages = [("NV control", os.path.join(a.scene_dir, f"theta{theta}", "flow"))]
+        stages = [("NV control", flow_dir(a.scene_dir, theta))]
         stages += [(f"f = {f}", case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)) for f in a.freqs.split()]
         for label, d in stages:
             s = stage_summary(d)
@@ -181,7 +175,7 @@ def headline_section(a):
              "| angle | f | u_surface(T/2) | NV u_surface | ratio | BVF(0) |", "|---|---|---|---|---|---|"]
     half = int(a.nphase) // 2
     for theta in a.thetas.split():
-        nv = bulk_at(os.path.join(a.scene_dir, f"theta{theta}", "flow"), 0)
+        nv = bulk_at(flow_dir(a.scene_dir, theta), 0)
         for f in a.freqs.split():
             b = bulk_at(case_dir(a.scene_dir, theta, f, a.gamma, a.nphase), half)
             b0 = bulk_at(case_dir(a.scene_dir, theta, f, a.gamma, a.nphase), 0)
