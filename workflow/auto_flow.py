@@ -4,9 +4,10 @@
 Runs the flow stage (workflow/stage.py) to its flow_time, asks workflow/flow_check.py
 whether the last nv_sample_time is steady, and while it is not, continues the stage
 (stage.py --extend) by --chunk t0 and asks again; gives up with exit 5 past --max t0
-(the run so far is kept). The NV dumps of a window found not steady are deleted when the
-stage moves on (each is a large set of frames that no result uses); every check's report
-stays as flow-check.t<T>.md. Resumable like any stage: an interrupted run continues to
+(the run so far is kept). The NV dumps of the last window found not steady are kept
+until a later window has been checked (a verdict near the threshold may be worth a second
+look); older windows' dumps are deleted (each is a large set of frames that no result
+uses); every check's report stays as flow-check.t<T>.md. Resumable like any stage: an interrupted run continues to
 the flow_time it was asked for last.
 
     auto_flow.py --dir DIR --chutepost BIN [--chunk 500] [--max 6000] [stage.py flow options ...]
@@ -56,6 +57,7 @@ def main():
     # scene's or the user's
     meta = load_json(os.path.join(a.dir, "meta.json"))
     rc = stage(a, stage_args, float(meta["params"]["flow_time"]) if meta else None)
+    superseded = []  # dump folders of windows found not steady, oldest first
     while rc == 0:
         flow_time = float(load_json(os.path.join(a.dir, "meta.json"))["params"]["flow_time"])
         verdict = check(a)
@@ -78,8 +80,10 @@ def main():
         print(f"{label} not steady at flow_time {flow_time:g} t0; continuing to {longer:g}", file=sys.stderr)
         before = set(glob.glob(os.path.join(a.dir, "dumps.before*")))
         rc = stage(a, stage_args, longer, extend=True)
-        for superseded in set(glob.glob(os.path.join(a.dir, "dumps.before*"))) - before:
-            shutil.rmtree(superseded)
+        superseded += sorted(set(glob.glob(os.path.join(a.dir, "dumps.before*"))) - before)
+        for old in superseded[:-1]:
+            shutil.rmtree(old)
+        superseded = superseded[-1:]
     return rc
 
 

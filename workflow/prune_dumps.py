@@ -3,13 +3,16 @@
 dumps about 10 MB per frame, and the profiles, networks and figures are what the reports
 use. A stage is pruned only when it is done and its profiles.csv (and network.csv, when
 it dumped contacts) are newer than its last dump; dumps/PRUNED.txt then says what was
-deleted, and make no longer re-runs the stage's profiles when chutepost changes (to
+deleted, and the dumps of superseded NV windows (dumps.before<step>/, kept by
+FLOW_TIME=auto and --extend) go with them; make no longer re-runs the stage's profiles when chutepost changes (to
 post-process again, run the stage again). Exit 0; 1 when a stage named was not pruned.
 
     prune_dumps.py STAGE_DIR ... [--dry-run]
 """
 import argparse
+import glob
 import os
+import shutil
 import sys
 import time
 
@@ -43,9 +46,15 @@ def prune(stage_dir, dry_run):
     size = sum(os.path.getsize(f) for f in files)
     print(f"prune_dumps: {stage_dir}: {len(frames)} frames, {len(files)} files, {size / 1e9:.2f} GB"
           + (" (dry run)" if dry_run else " deleted"), file=sys.stderr)
+    superseded = sorted(glob.glob(os.path.join(stage_dir, "dumps.before*")))
+    if superseded:
+        print(f"prune_dumps: {stage_dir}: superseded windows {', '.join(map(os.path.basename, superseded))}"
+              + (" (dry run)" if dry_run else " deleted"), file=sys.stderr)
     if not dry_run:
         for f in files:
             os.remove(f)
+        for folder in superseded:
+            shutil.rmtree(folder)
         write_atomic(os.path.join(stage_dir, "dumps", "PRUNED.txt"),
                      f"{len(frames)} frames (steps {min(frames)}-{max(frames)}), {len(files)} files, "
                      f"{size} bytes deleted on {time.strftime('%Y-%m-%d %H:%M')} by "

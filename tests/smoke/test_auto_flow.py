@@ -1,6 +1,7 @@
 """FLOW_TIME=auto (workflow/auto_flow.py): a static 19 degree bed is steady after its
 first flow_time and gets its stamp; a 24 degree flow still accelerating is continued
-chunk by chunk, its superseded NV dumps deleted and every check kept, until --max
+chunk by chunk, the dumps of the last window found not steady kept and older ones
+deleted, every check kept, until --max
 stops it with exit 5 and no stamp."""
 import glob
 import os
@@ -51,7 +52,8 @@ class AutoFlow(unittest.TestCase):
         self.assertEqual(meta["final_step"], 60000)
         self.assertEqual(meta["extended_from"], ["4", "5"])
         self.assertEqual(S.dump_steps(d), list(range(50000, 60001, 2000)))
-        self.assertEqual(glob.glob(os.path.join(d, "dumps.before*")), [])
+        # the window 4-5 t0 (the last found not steady) kept, the window 3-4 t0 deleted
+        self.assertEqual(glob.glob(os.path.join(d, "dumps.before*")), [os.path.join(d, "dumps.before50000")])
         for t in (4, 5, 6):
             self.assertTrue(os.path.exists(os.path.join(d, f"flow-check.t{t}.md")), t)
 

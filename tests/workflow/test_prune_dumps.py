@@ -1,5 +1,6 @@
 """workflow/prune_dumps.py on fabricated stage folders: a finished, post-processed stage
-loses its dumps and says so in dumps/PRUNED.txt, its outputs kept; a stage whose network
+loses its dumps (and a superseded window's, dumps.before<step>/) and says so in
+dumps/PRUNED.txt, its outputs kept; a stage whose network
 is missing, or older than its dumps, or that is not finished, keeps them (exit 1)."""
 import json
 import os
@@ -39,12 +40,14 @@ class PruneDumps(unittest.TestCase):
     def test_post_processed_stage_is_pruned(self):
         with tempfile.TemporaryDirectory() as tmp:
             d = stage(tmp, "case")
+            os.makedirs(os.path.join(d, "dumps.before100"))
             res = self.run_script(d)
             self.assertEqual(res.returncode, 0, res.stderr)
             self.assertEqual(sorted(os.listdir(os.path.join(d, "dumps"))), ["PRUNED.txt"])
             with open(os.path.join(d, "dumps", "PRUNED.txt")) as fh:
                 self.assertIn("2 frames (steps 100-200), 4 files, 4000 bytes deleted", fh.read())
             self.assertTrue(os.path.exists(os.path.join(d, "profiles.csv")))
+            self.assertFalse(os.path.exists(os.path.join(d, "dumps.before100")))
 
     def test_stages_not_ready_keep_their_dumps(self):
         with tempfile.TemporaryDirectory() as tmp:
