@@ -14,6 +14,7 @@ import tempfile
 import unittest
 
 import smokelib as S
+from vibrochute import shear_point
 
 DECKS = os.path.join(S.REPO, "decks")
 V_IN = 0.5  # approach speed of in.collision
@@ -37,8 +38,7 @@ def shear(out, phi, rate):
                     "-var", "outdir", out, "-var", "phi", str(phi), "-var", "rate", str(rate),
                     "-var", "strain", "3", "-var", "n_side", "6", "-log", os.path.join(out, "log.lammps"),
                     "-echo", "none", "-screen", "none"], check=True)
-    import master_curve
-    return master_curve.analyse(os.path.join(out, "stress.txt"), transient=1.0)
+    return shear_point.analyse(os.path.join(out, "stress.txt"), transient=1.0)
 
 
 class MasterCurve(unittest.TestCase):
