@@ -27,8 +27,9 @@ if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(SMOKE_RUNS ${CMAKE_BINARY_DIR}/smoke-runs)
-# PYTHONPATH: the tests import the workflow's scripts and its package (workflow/vibrochute)
-set(PY_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/workflow;PYTHONDONTWRITEBYTECODE=1")
+# PYTHONPATH: the tests import the workflow's scripts and its package (workflow/vibrochute),
+# and the fabricated inputs more than one test folder uses (tests/fabricate.py)
+set(PY_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/workflow:${CMAKE_CURRENT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 set(SMOKE_ENV "VC_SMOKE_RUNS=${SMOKE_RUNS};VC_CHUTEPOST=$<TARGET_FILE:chutepost>;${PY_ENV}")
 add_test(NAME smoke.states COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/make_states.py)
 set_tests_properties(smoke.states PROPERTIES FIXTURES_SETUP smoke_states ENVIRONMENT "${SMOKE_ENV}"

@@ -9,6 +9,7 @@ import tempfile
 import unittest
 
 import smokelib as S
+from fabricate import scaled_profiles
 
 CASE = os.path.join(S.scene_dir(), "theta24", "f10-G0.5-n8", "vibrate")
 
@@ -77,14 +78,7 @@ class Plots(unittest.TestCase):
             shutil.copytree(ref, fast)
             for stage in ("flow", "f10-G0.5-n8/vibrate"):
                 path = os.path.join(fast, stage, "profiles.csv")
-                with open(path, newline="") as fh:
-                    rows = list(csv.DictReader(fh))
-                with open(path, "w", newline="") as fh:
-                    w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
-                    w.writeheader()
-                    for r in rows:
-                        r["ux"] = repr(float(r["ux"]) * 1.01)
-                        w.writerow(r)
+                scaled_profiles(path, path, 1.01)
                 subprocess.run([S.CHUTEPOST, "balance", path, "--bulk", os.path.join(fast, stage, "bulk.csv")],
                                check=True, capture_output=True)
             res = subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "preset_table.py"), runs,

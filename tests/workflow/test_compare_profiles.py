@@ -1,28 +1,18 @@
 """workflow/compare_profiles.py on a profile and a copy with u_x raised by exactly 1 %:
 the surface and mean velocities differ by +1.00 %, the u_x profile by 1.00 % rms, phi,
 BVF, BNS and sigma_zz not at all; a broken CSV is refused with its file and line."""
-import csv
 import os
 import subprocess
 import sys
 import tempfile
 import unittest
 
+from fabricate import scaled_profiles
+
 REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 SCRIPT = os.path.join(REPO, "workflow", "compare_profiles.py")
 PROFILES = os.path.join(REPO, "docs", "measured", "paper-24-nv-3000", "profiles.csv")
 CHUTEPOST = os.environ.get("VC_CHUTEPOST", os.path.join(REPO, "build", "postproc", "chutepost"))
-
-
-def scaled_copy(path, out, factor):
-    with open(path, newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    with open(out, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            r["ux"] = repr(float(r["ux"]) * factor)
-            w.writerow(r)
 
 
 class CompareProfiles(unittest.TestCase):
@@ -33,7 +23,7 @@ class CompareProfiles(unittest.TestCase):
     def test_one_percent_faster(self):
         with tempfile.TemporaryDirectory() as tmp:
             fast = os.path.join(tmp, "profiles.csv")
-            scaled_copy(PROFILES, fast, 1.01)
+            scaled_profiles(PROFILES, fast, 1.01)
             res = self.run_script(fast, PROFILES)
         self.assertEqual(res.returncode, 0, res.stderr)
         rows = {l.split("|")[1].strip(): l.split("|") for l in res.stdout.splitlines() if l.startswith("| ")}
