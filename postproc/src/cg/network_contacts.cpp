@@ -1,5 +1,7 @@
 #include "cg/network_contacts.hpp"
 
+#include "cg/flow_contacts.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -49,42 +51,16 @@ std::vector<NetworkContact> frame_contacts(const AtomFrame &atoms, const Contact
                                            const ContactFrame *walls, const FlowSet &flow,
                                            double z0) {
   const Box &box = atoms.header.box;
-  const IdIndex index(atoms.id);
   std::vector<NetworkContact> cs;
-  if (contacts != nullptr) {
-    for (std::size_t c = 0; c < contacts->size(); ++c) {
-      const long i = index.find(contacts->id_i[c]), j = index.find(contacts->id_j[c]);
-      if (i < 0 || j < 0) {
-        continue;
-      }
-      const long si = flow.slot[static_cast<std::size_t>(i)];
-      const long sj = flow.slot[static_cast<std::size_t>(j)];
-      if (si < 0 && sj < 0) {
-        continue;
-      }
-      const Vec3 &pi = contacts->pos_i[c], &pj = contacts->pos_j[c];
-      const Vec3 b = min_image(pi, pj, box);
-      const double zc = contacts->has_contact_point ? contacts->contact_point[c][2] - z0
-                                                    : 0.5 * (pi[2] + pj[2]) - z0;
-      if (si >= 0 && sj >= 0) {
-        add_contact(cs, si, sj, pi, b, contacts->force[c], zc);
-      } else if (si >= 0) {
-        add_contact(cs, si, -1, pi, b, contacts->force[c], zc);
-      } else {
-        add_contact(cs, sj, -1, pj, Vec3{-b[0], -b[1], -b[2]}, contacts->force[c], zc);
-      }
-    }
-  }
-  if (walls != nullptr) {
-    for (std::size_t c = 0; c < walls->size(); ++c) {
-      const long i = index.find(walls->id_i[c]);
-      if (i >= 0 && flow.slot[static_cast<std::size_t>(i)] >= 0) {
-        add_contact(cs, flow.slot[static_cast<std::size_t>(i)], -1, walls->pos_i[c],
-                    min_image(walls->pos_i[c], walls->contact_point[c], box), walls->force[c],
-                    walls->contact_point[c][2] - z0);
-      }
-    }
-  }
+  const auto slot = [&](long i) { return flow.slot[static_cast<std::size_t>(i)]; };
+  for_each_flow_contact(
+      IdIndex(atoms.id), contacts, walls, [&](long i) { return slot(i) >= 0; },
+      [&](const FlowContact &fc) {
+        const double zc = fc.contact_point != nullptr ? (*fc.contact_point)[2] - z0
+                                                      : 0.5 * (fc.centre[2] + fc.other[2]) - z0;
+        add_contact(cs, slot(fc.flow), fc.partner >= 0 ? slot(fc.partner) : -1, fc.centre,
+                    min_image(fc.centre, fc.other, box), fc.force, zc);
+      });
   return cs;
 }
 

@@ -2,7 +2,8 @@
 // a flow particle, with its unit normal, normal and tangential force magnitudes, depth
 // and branch vector (minimum image), indexed by compact flow-particle numbers. Built
 // once per frame and shared by the statistics (cg/network.cpp) and the picture
-// segments (out/network_segments.cpp).
+// segments (out/network_segments.cpp); the walk over the dumps is cg/flow_contacts.hpp,
+// shared with the profiles.
 #pragma once
 
 #include <vector>

@@ -1,5 +1,6 @@
 #include "cg/profile_sums.hpp"
 
+#include "cg/flow_contacts.hpp"
 #include "cg/frame_geometry.hpp"
 
 #include <algorithm>
@@ -211,53 +212,31 @@ void ProfileAccumulator::add(const AtomFrame &atoms, const ContactFrame *contact
       }
     });
   };
-  auto contact_point = [&](const ContactFrame &cf, std::size_t c, long flow, long other) {
-    if (cf.has_contact_point) {
-      return cf.contact_point[c];
-    }
-    // without contact points: on the line of centres, at the base sphere's radius
+  // a base contact without a dumped contact point: on the line of centres, at the base
+  // sphere's radius
+  auto on_line_of_centres = [&](long flow, long base) {
     const Vec3 pf{atoms.x[flow], atoms.y[flow], atoms.z[flow]};
-    const Vec3 po{atoms.x[other], atoms.y[other], atoms.z[other]};
-    const Vec3 d = min_image(pf, po, box);
-    const double t = atoms.radius[other] / (atoms.radius[flow] + atoms.radius[other]);
-    return Vec3{po[0] + t * d[0], po[1] + t * d[1], po[2] + t * d[2]};
+    const Vec3 pb{atoms.x[base], atoms.y[base], atoms.z[base]};
+    const Vec3 d = min_image(pf, pb, box);
+    const double t = atoms.radius[base] / (atoms.radius[flow] + atoms.radius[base]);
+    return Vec3{pb[0] + t * d[0], pb[1] + t * d[1], pb[2] + t * d[2]};
   };
   if (contacts != nullptr) {
     B.contact_frames[static_cast<std::size_t>(p)] += 1.0;
-    for (std::size_t c = 0; c < contacts->size(); ++c) {
-      const long i = index.find(contacts->id_i[c]), j = index.find(contacts->id_j[c]);
-      if (i < 0 || j < 0) {
-        ++unmatched_;
-        continue;
-      }
-      const bool fi = is_flow(atoms.type[i]), fj = is_flow(atoms.type[j]);
-      const Vec3 &pi = contacts->pos_i[c], &pj = contacts->pos_j[c], &f = contacts->force[c];
-      if (fi && fj) {
-        add_branch(min_image(pi, pj, box), f, pj[2], pi[2]);
-        ++contact_count_[static_cast<std::size_t>(i)];
-        ++contact_count_[static_cast<std::size_t>(j)];
-      } else if (fi || fj) {
-        const long flow = fi ? i : j, other = fi ? j : i;
-        const Vec3 &pf = fi ? pi : pj;
-        const Vec3 cp = contact_point(*contacts, c, flow, other);
-        const Vec3 ff = fi ? f : Vec3{-f[0], -f[1], -f[2]};
-        add_branch(min_image(pf, cp, box), ff, cp[2], pf[2]);
-        ++contact_count_[static_cast<std::size_t>(flow)];
-      }
-    }
   }
-  if (walls != nullptr) {
-    for (std::size_t c = 0; c < walls->size(); ++c) {
-      const long i = index.find(walls->id_i[c]);
-      if (i < 0) {
-        ++unmatched_;
-        continue;
-      }
-      const Vec3 &pi = walls->pos_i[c], &cp = walls->contact_point[c];
-      add_branch(min_image(pi, cp, box), walls->force[c], cp[2], pi[2]);
-      ++contact_count_[static_cast<std::size_t>(i)];
-    }
-  }
+  unmatched_ += for_each_flow_contact(
+      index, contacts, walls, [&](long i) { return is_flow(atoms.type[i]); },
+      [&](const FlowContact &fc) {
+        // the branch ends at the other flow particle's centre, else at the contact point
+        const Vec3 end = fc.partner >= 0               ? fc.other
+                         : fc.contact_point != nullptr ? *fc.contact_point
+                                                       : on_line_of_centres(fc.flow, fc.base);
+        add_branch(min_image(fc.centre, end, box), fc.force, end[2], fc.centre[2]);
+        ++contact_count_[static_cast<std::size_t>(fc.flow)];
+        if (fc.partner >= 0) {
+          ++contact_count_[static_cast<std::size_t>(fc.partner)];
+        }
+      });
   if (contacts != nullptr || walls != nullptr) {
     for (std::size_t i = 0; i < atoms.size(); ++i) {
       const long kc = bins.index(atoms.z[i] - z0);
