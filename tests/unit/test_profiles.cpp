@@ -201,6 +201,35 @@ TEST(Profiles, BaseContactBranchRunsFromTheContactPoint) {
   EXPECT_NEAR(t.at(0, 0, t.field("coord")), 1.0, 1e-14);
 }
 
+TEST(Profiles, BaseContactWithoutContactPointEndsAtTheBaseRadius) {
+  // a base sphere of radius 0.6 at z = 0.2 touching a flow sphere (radius 0.5) at z = 1.5,
+  // dumped without contact points: the branch ends on the line of centres at the base
+  // sphere's radius, z_c = 0.2 + 0.6 / 1.1 * 1.3 (the midpoint of the centres would be 0.85)
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  auto atoms = column(0, {1.5});
+  atoms.id.push_back(99);
+  atoms.type.push_back(1);
+  atoms.x.push_back(0.5);
+  atoms.y.push_back(1.0);
+  atoms.z.push_back(0.2);
+  for (auto *v : {&atoms.vx, &atoms.vy, &atoms.vz, &atoms.fx, &atoms.fy, &atoms.fz}) {
+    v->push_back(0.0);
+  }
+  atoms.radius.push_back(0.6);
+  atoms.mass.push_back(1.0);
+  ContactFrame c;
+  c.id_i = {1};
+  c.id_j = {99};
+  c.pos_i = {{0.5, 1.0, 1.5}};
+  c.pos_j = {{0.5, 1.0, 0.2}};
+  c.force = {{0.0, 0.0, 4.0}};
+  acc.add(atoms, &c, nullptr);
+  const FieldTable t = compute_fields(acc, 1.0);
+  const double zc = 0.2 + 0.6 / 1.1 * 1.3;
+  EXPECT_NEAR(t.at(0, 0, t.field("sc_zz")), (1.0 - zc) * 4.0 / kArea, 1e-14);
+  EXPECT_NEAR(t.at(0, 1, t.field("sc_zz")), 0.5 * 4.0 / kArea, 1e-14);
+}
+
 TEST(Profiles, MethodOfPlanesWeighsWhatIsAbove) {
   ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
   auto atoms = column(0, {0.25, 1.5, 1.75, 3.5});
