@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/inputs.hpp"
 #include "cg/balance.hpp"
 #include "io/errors.hpp"
 #include "io/run_meta.hpp"
@@ -21,8 +22,7 @@ struct BalanceOptions {
 
 int run_balance(const BalanceOptions &o) {
   ProfileTable table(o.profiles);
-  const std::string meta_path =
-      !o.meta.empty() ? o.meta : (fs::path(o.profiles).parent_path() / "meta.json").string();
+  const std::string meta_path = beside(o.meta, o.profiles, "meta.json");
   std::optional<RunMeta> meta;
   if (fs::exists(meta_path)) {
     meta = read_run_meta(meta_path);
@@ -42,8 +42,7 @@ int run_balance(const BalanceOptions &o) {
   if (f > 0 && table.nphase() < 3) {
     std::cerr << "chutepost balance: warning: fewer than 3 phase bins: a_z is taken as 0\n";
   }
-  const std::string out =
-      !o.output.empty() ? o.output : (fs::path(o.profiles).parent_path() / "balance.csv").string();
+  const std::string out = beside(o.output, o.profiles, "balance.csv");
   AtomicFile file(out);
   auto &os = file.stream();
   CsvTable bal(os,
@@ -58,8 +57,7 @@ int run_balance(const BalanceOptions &o) {
     bal.end_row();
   }
   file.commit();
-  const std::string bulk =
-      !o.bulk.empty() ? o.bulk : (fs::path(out).parent_path() / "bulk.csv").string();
+  const std::string bulk = beside(o.bulk, out, "bulk.csv");
   AtomicFile bf(bulk);
   CsvTable bt(bf.stream(),
               {"phase_bin", "phase", "BNS", "BNS_se", "BVF", "BVF_se", "surface", "u_surface",

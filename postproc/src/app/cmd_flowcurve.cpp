@@ -32,8 +32,7 @@ struct FlowOptions {
 // the options, which override.
 FlowSettings flow_settings(const std::string &profiles, const std::string &meta,
                            const FlowOptions &o) {
-  const std::string meta_path =
-      !meta.empty() ? meta : (fs::path(profiles).parent_path() / "meta.json").string();
+  const std::string meta_path = beside(meta, profiles, "meta.json");
   FlowSettings s;
   if (fs::exists(meta_path)) {
     const RunMeta m = read_run_meta(meta_path);
@@ -142,9 +141,7 @@ int run_flowcurve(const FlowOptions &o) {
   j["points"] = pts.size();
   j["usable_points"] = usable;
 
-  const std::string out = !o.output.empty()
-                              ? o.output
-                              : (fs::path(o.profiles).parent_path() / "flowcurve.csv").string();
+  const std::string out = beside(o.output, o.profiles, "flowcurve.csv");
   {
     AtomicFile f(out);
     auto &os = f.stream();

@@ -54,10 +54,7 @@ int run_network(const NetworkOptions &o) {
   if (report.used == 0) {
     throw InputError(r.atoms.front(), "no frame with contacts to analyse");
   }
-  const std::string out = !o.output.empty() ? o.output
-                          : !o.in.run_dir.empty()
-                              ? (fs::path(o.in.run_dir) / "network.csv").string()
-                              : "network.csv";
+  const std::string out = o.in.output_path(o.output, "network.csv");
   const fs::path base = fs::path(out).replace_extension("");
   const int np = acc.nphase();
   {

@@ -85,10 +85,7 @@ int run_profiles(const ProfileOptions &o) {
 
   const double rho_p = r.atom_options.density;
   const FieldTable table = compute_fields(acc, rho_p);
-  const std::string out = !o.output.empty() ? o.output
-                          : !o.in.run_dir.empty()
-                              ? (fs::path(o.in.run_dir) / "profiles.csv").string()
-                              : "profiles.csv";
+  const std::string out = o.in.output_path(o.output, "profiles.csv");
   write_profiles_csv(out, table, acc.settings().bins, o.zmax);
   const std::string summary_path =
       !o.summary.empty() ? o.summary : (fs::path(out).replace_extension(".json")).string();

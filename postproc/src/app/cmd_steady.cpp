@@ -133,9 +133,7 @@ int run_steady(const SteadyOptions &o) {
   SteadyCriteria criteria = o.criteria;
   criteria.min_window = window_blocks(o, times);
   const SteadyResult res = detect_steady(series, criteria);
-  const std::string out = !o.output.empty()       ? o.output
-                          : !o.in.run_dir.empty() ? (fs::path(o.in.run_dir) / "steady.csv").string()
-                                                  : "steady.csv";
+  const std::string out = o.in.output_path(o.output, "steady.csv");
   {
     AtomicFile f(out);
     CsvTable table(

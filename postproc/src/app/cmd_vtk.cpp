@@ -24,9 +24,7 @@ int run_vtk(const VtkOptions &o) {
   if (o.every < 1 || o.max_frames < 1) {
     throw UsageError("--every and --max-frames must be >= 1");
   }
-  const fs::path out = !o.outdir.empty()       ? fs::path(o.outdir)
-                       : !o.in.run_dir.empty() ? fs::path(o.in.run_dir) / "vtk"
-                                               : fs::path("vtk");
+  const fs::path out = o.in.output_path(o.outdir, "vtk");
   fs::create_directories(out);
   const double dt = r.meta && r.meta->dt > 0 ? r.meta->dt : 1.0;
   const PhaseClock clock = PhaseClock::none(dt);

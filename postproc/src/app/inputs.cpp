@@ -56,6 +56,14 @@ ProfileSettings run_profile_settings(const RunMeta &m) {
   return s;
 }
 
+std::string InputOptions::output_path(const std::string &given, const std::string &name) const {
+  return !given.empty() ? given : !run_dir.empty() ? (fs::path(run_dir) / name).string() : name;
+}
+
+std::string beside(const std::string &given, const std::string &file, const std::string &name) {
+  return !given.empty() ? given : (fs::path(file).parent_path() / name).string();
+}
+
 ResolvedInputs resolve_inputs(const InputOptions &opt) {
   ResolvedInputs r;
   std::string meta_path = opt.meta_file;

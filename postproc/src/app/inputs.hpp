@@ -37,7 +37,14 @@ struct InputOptions {
   bool no_contacts = false;
 
   void add_to(CLI::App &cmd);
+  // Where an output goes: the path given, else NAME in the run folder (--run), else NAME
+  // in the current folder.
+  std::string output_path(const std::string &given, const std::string &name) const;
 };
+
+// A file that belongs beside another (a table's meta.json, its balance.csv): the path
+// given, else NAME in the folder of `file`.
+std::string beside(const std::string &given, const std::string &file, const std::string &name);
 
 struct ResolvedInputs {
   std::optional<RunMeta> meta;
