@@ -1,6 +1,7 @@
 """The figure targets run on a pipeline case (smoke scene) and write non-empty PNGs,
 after the case's profiles, momentum balance and bulk series; make findings reports on it."""
 import csv
+import math
 import os
 import shutil
 import subprocess
@@ -93,6 +94,13 @@ class Plots(unittest.TestCase):
             self.assertTrue(r[5].strip().startswith("+0.00 %"), r)  # BVF
             self.assertTrue(r[7].strip().startswith("1.00 %"), r)   # u_x profile
             self.assertTrue(r[8].strip().startswith("0.00 %"), r)   # sigma_zz profile
+        # sound crosses the bed (surface height H) in H / sqrt(kn / m) = H / sqrt(2e5) t0,
+        # against the period 0.1 t0 at f = 10; none for NV
+        with open(os.path.join(CASE, "bulk.csv")) as f:
+            height = float(next(csv.DictReader(f))["surface"])
+        crossing = f"{height / math.sqrt(2e5) * 10:.3g}"
+        self.assertEqual(rows[1][9].strip(), f"{crossing} / {crossing}", rows[1])
+        self.assertEqual(rows[0][9].strip(), "", rows[0])
         self.assertIn("| balanced | 24 deg, NV | not run (balanced)", res.stdout)
 
 

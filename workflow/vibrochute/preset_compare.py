@@ -1,0 +1,103 @@
+"""The accuracy presets against the reference on the cases a campaign ran: for each preset
+and case (angle, f; f = 0 is the NV control), the surface velocity, mean velocity, BVF,
+the vibration effect (cycle-mean u_surface over the NV control's, minus 1), the u_x and
+sigma_zz profile differences, each against the reference preset's same case with the
+combined standard error, the sound-crossing time over the period (the rule for a
+softened preset at high frequency), and the case's atom-steps and wall time. Reads
+RUNS/<scene>-<mode>[-<preset>]/ only (workflow/preset_table.py, make reproduction)."""
+import math
+import os
+
+from .layout import case_dir, flow_dir
+from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
+from .reproduction import bulk_at, stage_summary
+
+
+def scene_dir(runs, scene, preset, mode="particles"):
+    return os.path.join(runs, f"{scene}-{mode}" + ("" if preset == "reference" else f"-{preset}"))
+
+
+def stage_of(a, preset, theta, freq):
+    d = scene_dir(a.runs, a.scene, preset)
+    if float(freq) == 0:
+        return flow_dir(d, theta)
+    return case_dir(d, theta, freq, a.gamma, a.nphase)
+
+
+def cycle_mean_surface(stage_dir):
+    """Mean u_surface over the phase bins of bulk.csv and its SE (bins independent)."""
+    path = os.path.join(stage_dir, "bulk.csv")
+    rows = read_csv(path)
+    n = len(rows)
+    return (sum(r["u_surface"] for r in rows) / n,
+            math.sqrt(sum(r["u_surface_se"] ** 2 for r in rows)) / n)
+
+
+def measures(a, preset, theta, freq):
+    """The numbers of one case of one preset, or None when it has not been run."""
+    d = stage_of(a, preset, theta, freq)
+    summary = stage_summary(d)
+    if summary is None or not os.path.exists(os.path.join(d, "bulk.csv")):
+        return None
+    b0 = bulk_at(d, 0)
+    rows = phase_rows(read_csv(os.path.join(d, "profiles.csv")))
+    out = {"dir": d, "rows": rows, "u_surface": (b0["u_surface"], b0["u_surface_se"]),
+           "surface": b0["surface"], "meta": summary["meta"],
+           "u_mean": mean_ux(rows), "bvf": (b0["BVF"], b0["BVF_se"]),
+           "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"]}
+    if float(freq) > 0:
+        nv = stage_of(a, preset, theta, 0)
+        nv0 = bulk_at(nv, 0)
+        if nv0 is not None:
+            (v, sv), (u, su) = cycle_mean_surface(d), (nv0["u_surface"], nv0["u_surface_se"])
+            out["effect"] = (v / u - 1, math.hypot(sv / u, v * su / u ** 2))
+    return out
+
+
+def fmt(rel_z):
+    rel, z = rel_z
+    return f"{100 * rel:+.2f} % ({z:+.1f} SE)"
+
+
+def sound_crossing(m, freq):
+    """t_sound / T: the time sound needs to cross the bed, H / (d sqrt(kn / m)), over the
+    period (H the bed's surface height, kn and m the stage's contacts as the deck set them)."""
+    derived = m["meta"]["derived"]
+    t_sound = m["surface"] / (float(derived["diameter"]) * math.sqrt(float(derived["kn"]) /
+                                                                      float(derived["particle_mass"])))
+    return t_sound * float(freq)
+
+
+def table(a):
+    """Markdown rows: a.presets against the reference on a.cases ("theta:f", f = 0 for NV)
+    of the runs under a.runs (scene a.scene, Gamma a.gamma, a.nphase phase bins)."""
+    lines = ["| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
+             "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
+             "atom-steps (x ref) | wall time h (x ref) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for case in a.cases.split():
+        theta, freq = case.split(":")
+        ref = measures(a, "reference", theta, freq)
+        label = f"{theta} deg, " + ("NV" if float(freq) == 0 else f"f = {freq}")
+        for preset in a.presets.split():
+            m = measures(a, preset, theta, freq)
+            if m is None or ref is None:
+                lines.append(f"| {preset} | {label} | not run ({'reference' if ref is None else preset}) "
+                             "| | | | | | | | |")
+                continue
+            effect = ""
+            if "effect" in m and "effect" in ref:
+                effect = (f"{100 * m['effect'][0]:+.2f} +/- {100 * m['effect'][1]:.2f} % / "
+                          f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
+            ux, szz = (profile_difference(m["rows"], ref["rows"], k) for k in ("ux", "s_zz"))
+            sound = (f"{sound_crossing(m, freq):.3g} / {sound_crossing(ref, freq):.3g}"
+                     if float(freq) > 0 else "")
+            lines.append(
+                f"| {preset} | {label} | {fmt(scalar_difference(m['u_surface'], ref['u_surface']))} | "
+                f"{fmt(scalar_difference(m['u_mean'], ref['u_mean']))} | "
+                f"{fmt(scalar_difference(m['bvf'], ref['bvf']))} | {effect} | "
+                f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f}) | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
+                f"{sound} | "
+                f"{m['atom_steps']:.3g} ({m['atom_steps'] / ref['atom_steps']:.2f}) | "
+                f"{m['wall_s'] / 3600:.3g} ({m['wall_s'] / ref['wall_s']:.2f}) |")
+    return lines
