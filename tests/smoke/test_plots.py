@@ -47,7 +47,8 @@ class Plots(unittest.TestCase):
 
     def test_reproduction_report_of_the_case(self):
         """make reproduction: the runs with their cost, the case's numbers as bulk.csv has
-        them, the figures copied beside the report, missing cases said to be missing."""
+        them, the study's statements beside our findings, the presets' table, the figures
+        copied beside the report, missing cases said to be missing."""
         S.make("reproduction", extra=["THETAS=24", "FREQS=10", "CYCLES=3"])
         report = os.path.join(S.scene_dir(), "reproduction.md")
         with open(report) as fh:
@@ -65,6 +66,12 @@ class Plots(unittest.TestCase):
         # figure 9 is of f = 0.1, not run here
         self.assertIn("Ours: not run yet (no `theta24/f0.1-G0.5-n8/vibrate/plots/velocity_phi.png`)", text)
         self.assertIn("| f = 10: surface velocity changes little |", text)
+        # the study's headline beside our finding; how the NV control ended; each preset
+        # against the reference, case by case (presets not run said to be)
+        self.assertIn("| 24 deg: u_surface little changed at f = 10 | f = 10: surface velocity changes little |",
+                      text)
+        self.assertIn("- 24 deg NV control: 20 t0 from rest; flow check over", text)
+        self.assertRegex(text, r"\| fast \| 24 deg, f = 10 \| not run \((fast|reference)\)|\| fast \| 24 deg, f = 10 \| [+-]")
 
     def test_preset_table_against_the_reference(self):
         """workflow/preset_table.py on a reference tree and a 'fast' copy whose u_x is 1 %

@@ -10,15 +10,15 @@ import os
 
 from .layout import case_dir, flow_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
-from .reproduction import bulk_at, stage_summary
+from .stage_report import bulk_at, stage_summary
 
 
-def scene_dir(runs, scene, preset, mode="particles"):
+def preset_scene_dir(runs, scene, preset, mode="particles"):
     return os.path.join(runs, f"{scene}-{mode}" + ("" if preset == "reference" else f"-{preset}"))
 
 
 def stage_of(a, preset, theta, freq):
-    d = scene_dir(a.runs, a.scene, preset)
+    d = preset_scene_dir(a.runs, a.scene, preset)
     if float(freq) == 0:
         return flow_dir(d, theta)
     return case_dir(d, theta, freq, a.gamma, a.nphase)

@@ -1,18 +1,21 @@
 """The reproduction report (make reproduction): for each figure of the study's section 4
 our figure of the same case with the study's statement and our numbers beside it, the
-findings table with a row per case, the headline numbers, and what every case cost.
+study's headline statements against our findings, the findings table with a row per
+case, the headline numbers, how each NV control ended, each accuracy preset's campaign
+against the reference case by case, and what every case of each campaign cost.
 Every number is read from a file the pipeline wrote (findings.csv, bulk.csv, meta.json,
 steady.json, flow-check.json, the LIGGGHTS logs); nothing is typed in here."""
+import argparse
 import csv
 import os
 import shutil
 import time
 
 from .casedata import cell
-from .files import load_json, write_atomic
+from .files import write_atomic
 from .layout import case_dir, flow_dir
-from .profiles import phase_rows, read_csv
-from .thermo import loop_totals
+from .preset_compare import preset_scene_dir, table
+from .stage_report import bulk_at, nv_control, stage_summary
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
 # figure file, the study's statement, the finding rows (prefixes) that test it).
@@ -68,36 +71,6 @@ def matching(rows, angle, prefixes):
     return [r for r in rows or [] if r["angle"] == angle and any(r["finding"].startswith(p) for p in prefixes)]
 
 
-def stage_summary(stage_dir):
-    """One run-table row's facts of a stage folder (None when it has not finished)."""
-    meta = load_json(os.path.join(stage_dir, "meta.json"))
-    if not meta or meta.get("status") != "done":
-        return None
-    wall, atom_steps = loop_totals(stage_dir)
-    ran = (meta.get("final_step") or 0) * float(meta.get("dt") or 0)
-    out = {"ran_t0": ran, "wall_s": wall, "atom_steps": atom_steps, "meta": meta}
-    if meta["stage"] == "flow":
-        check = load_json(os.path.join(stage_dir, "flow-check.json"))
-        warm = meta.get("warm_start", {})
-        out["start"] = warm.get("kind", "rest") if warm else "rest"
-        out["steady"] = ("steady" if check["steady"] else "NOT steady") if check else "not checked"
-    else:
-        steady = load_json(os.path.join(stage_dir, "steady.json"))
-        if steady and steady.get("steady"):
-            out["steady"] = f"steady from {steady['from_first_time']:.4g} t0"
-        else:
-            out["steady"] = "not steady" if steady else "not checked"
-    return out
-
-
-def bulk_at(stage_dir, phase_bin):
-    path = os.path.join(stage_dir, "bulk.csv")
-    if not os.path.exists(path):
-        return None
-    rows = phase_rows(read_csv(path), phase_bin)
-    return rows[0] if rows else None
-
-
 def figure_section(a, findings, figdir, rel_figdir):
     lines = ["## The study's figures against ours", ""]
     for fig, angle, freq, name, statement, prefixes in FIGURES:
@@ -139,17 +112,18 @@ def findings_section(findings):
     return lines
 
 
-def runs_section(a):
-    """Per case: how it started, how long it ran, whether steady, its cost."""
-    lines = ["## Runs and their cost", "",
+def runs_section(a, scene_dir, title):
+    """Per case of one campaign (scene_dir): how it started, how long it ran, whether
+    steady, its cost."""
+    lines = [f"## {title}", "",
              "Wall time and atom-steps are LIGGGHTS' loop times and step counts summed over "
              "every log of the stage (all attempts); t0 run is the stage's final step times dt.",
              "", "| case | stage | start / cycles | t0 run | steady | wall time (h) | atom-steps |",
              "|---|---|---|---|---|---|---|"]
     total_wall = total_as = 0.0
     for theta in a.thetas.split():
-        stages = [("NV control", flow_dir(a.scene_dir, theta))]
-        stages += [(f"f = {f}", case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)) for f in a.freqs.split()]
+        stages = [("NV control", flow_dir(scene_dir, theta))]
+        stages += [(f"f = {f}", case_dir(scene_dir, theta, f, a.gamma, a.nphase)) for f in a.freqs.split()]
         for label, d in stages:
             s = stage_summary(d)
             if s is None:
@@ -165,6 +139,39 @@ def runs_section(a):
     lines += ["", f"All cases: {total_wall / 3600:.3g} h of LIGGGHTS loop time, {total_as:.3g} atom-steps "
               "(base and bed not counted: minutes).", ""]
     return lines
+
+
+# The study's headline statements (its abstract and conclusions) and the finding rows
+# (angle, prefix) that test each.
+HEADLINES = [
+    ("19 deg is static without vibration", "19", "NV: the bed is static"),
+    ("19 deg flows under vibration at f <= 1", "19", "vibrated at f <= 1 the bed flows"),
+    ("19 deg: slower as f rises", "19", "faster as f falls"),
+    ("19 deg: nearly static at f = 10", "19", "at f = 10 nearly static"),
+    ("24 deg: BVF about 0.57", "24", "NV: bulk volume fraction"),
+    ("24 deg: a Bagnold profile", "24", "NV: Bagnold"),
+    ("24 deg: u_surface up to 15 % higher at f = 0.1", "24", "f = 0.1: surface velocity"),
+    ("24 deg: u_surface up to 15 % higher at f = 0.2", "24", "f = 0.2: surface velocity"),
+    ("24 deg: u_surface little changed at f = 1", "24", "f = 1: surface velocity"),
+    ("24 deg: u_surface little changed at f = 10", "24", "f = 10: surface velocity"),
+]
+
+
+def statements_section(a, findings):
+    """The study's headline statements, each beside our number and the verdict."""
+    lines = ["## The study's headline statements against ours", "",
+             "| the study | finding (ours) | measured | verdict |", "|---|---|---|---|"]
+    for statement, angle, prefix in HEADLINES:
+        rows = matching(findings, angle, [prefix])
+        if not rows:
+            lines.append(f"| {statement} | {prefix} | not measured yet | |")
+        for r in rows:
+            lines.append(f"| {statement} | {cell(r['finding'])} | {cell(r['measured'])} | {r['verdict']} |")
+    lines.append("")
+    for theta in a.thetas.split():
+        state = nv_control(flow_dir(a.scene_dir, theta))
+        lines.append(f"- {theta} deg NV control: " + (state or "not run") + ".")
+    return lines + [""]
 
 
 def headline_section(a):
@@ -189,6 +196,28 @@ def headline_section(a):
     return lines + [""]
 
 
+def presets_section(a):
+    """Each accuracy preset's campaign against the reference, case by case, and its cost
+    (the campaigns RUNS/<scene>-<mode>-<preset>/ beside the reference's scene folder)."""
+    runs, name = os.path.split(os.path.abspath(a.scene_dir))
+    scene = name.split("-")[0]
+    lines = ["## Accuracy presets against the reference", "",
+             "Each preset's case against the reference preset's same case (differences with "
+             "the combined standard error in brackets, profiles in rms; t_sound / T: the time "
+             "sound needs to cross the bed, H / (d sqrt(kn / m)), over the period).", ""]
+    cases = " ".join(f"{t}:{f}" for t in a.thetas.split() for f in ["0"] + a.freqs.split())
+    opts = argparse.Namespace(runs=runs, scene=scene, presets=a.presets, cases=cases,
+                              gamma=a.gamma, nphase=a.nphase)
+    lines += table(opts) + [""]
+    for preset in a.presets.split():
+        d = preset_scene_dir(runs, scene, preset)
+        if os.path.isdir(d):
+            lines += runs_section(a, d, f"Runs and their cost ({preset} preset)")
+        else:
+            lines += [f"The {preset} campaign has not been run (no `{os.path.relpath(d, runs)}`).", ""]
+    return lines
+
+
 def write(a):
     """Write the report and its figures; returns the report's path."""
     figdir = os.path.splitext(a.out)[0]
@@ -201,8 +230,10 @@ def write(a):
              f"{a.nphase} phase bins). The study: \"Solid-like and liquid-like granular flows on "
              "inclined surfaces under vibration - implications for earthquake-induced landslides\". "
              "Where our result differs from the study's statement the verdict says so.", ""]
-    lines += runs_section(a)
+    lines += runs_section(a, a.scene_dir, "Runs and their cost (reference preset)")
+    lines += statements_section(a, findings)
     lines += headline_section(a)
+    lines += presets_section(a)
     lines += figure_section(a, findings, figdir, rel_figdir)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")

@@ -1,0 +1,57 @@
+"""What a finished stage folder says about itself: how it started, how long it ran and
+what it cost (LIGGGHTS' loop lines over all its logs), whether it was steady, and its
+bulk series (bulk.csv of chutepost balance). Read by the report and the preset table."""
+import os
+
+from .files import load_json
+from .profiles import phase_rows, read_csv
+from .thermo import loop_totals
+
+
+def stage_summary(stage_dir):
+    """One run-table row's facts of a stage folder (None when it has not finished)."""
+    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    if not meta or meta.get("status") != "done":
+        return None
+    wall, atom_steps = loop_totals(stage_dir)
+    ran = (meta.get("final_step") or 0) * float(meta.get("dt") or 0)
+    out = {"ran_t0": ran, "wall_s": wall, "atom_steps": atom_steps, "meta": meta}
+    if meta["stage"] == "flow":
+        check = load_json(os.path.join(stage_dir, "flow-check.json"))
+        warm = meta.get("warm_start", {})
+        out["start"] = warm.get("kind", "rest") if warm else "rest"
+        out["steady"] = ("steady" if check["steady"] else "NOT steady") if check else "not checked"
+    else:
+        steady = load_json(os.path.join(stage_dir, "steady.json"))
+        if steady and steady.get("steady"):
+            out["steady"] = f"steady from {steady['from_first_time']:.4g} t0"
+        else:
+            out["steady"] = "not steady" if steady else "not checked"
+    return out
+
+
+def bulk_at(stage_dir, phase_bin):
+    path = os.path.join(stage_dir, "bulk.csv")
+    if not os.path.exists(path):
+        return None
+    rows = phase_rows(read_csv(path), phase_bin)
+    return rows[0] if rows else None
+
+
+def nv_control(flow_stage):
+    """How an NV control ended: its duration, start and the flow check's verdict with the
+    thermo means of the checked window (None when it has not finished)."""
+    s = stage_summary(flow_stage)
+    if s is None:
+        return None
+    check = load_json(os.path.join(flow_stage, "flow-check.json"))
+    text = f"{s['ran_t0']:.4g} t0 from {s['start']}"
+    if not check:
+        return text + "; not checked"
+    thermo = check.get("thermo", {})
+    state = ("static" if all(v.get("static") for v in thermo.values()) else
+             "steady flow" if check["steady"] else "NOT steady")
+    ux = thermo.get("u_x", {})
+    lo, hi = check["window"]
+    return (text + f"; flow check over {lo:.4g}-{hi:.4g} t0: {state}"
+            + (f" (mean u_x {ux['mean']:.3g} (g d)^1/2, drift {100 * ux['relative_drift']:+.2f} %)" if ux else ""))
