@@ -5,7 +5,7 @@ import math
 import random
 import unittest
 
-import flow_check as FC
+from vibrochute import flow_criterion as FC
 
 T_FROM, T_TO, EVERY = 1800.0, 2000.0, 10.0
 

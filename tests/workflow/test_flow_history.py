@@ -1,8 +1,12 @@
 """workflow/flow_history.py on fabricated flow stages: the logs of all attempts are read
 in order (a later attempt wins at a step both hold), --until cuts the history at a time,
 and the extrapolation is taken at the NV window before that time, not before flow_time;
-a series without noise has no SE and is reported, not divided by zero."""
+a series without noise has no SE and is reported, not divided by zero; the flow check's
+criterion over sliding windows finds when an approach u = 5 - 4 exp(-t / 300) first
+changes by less than 0.5 % over 200 t0 (4 exp(-T / 300) (exp(2/3) - 1) / u < 0.005: the
+window ending at T = 1600; 0.51 % at 1500), and a constant run at once."""
 import json
+import math
 import os
 import tempfile
 import unittest
@@ -50,6 +54,21 @@ class Thermo(unittest.TestCase):
         self.assertAlmostEqual(fit[0], 300.0, delta=30.0)
         lines, _ = FH.steadiness(table, self.dir, 200.0)
         self.assertTrue(any("(t = 2800 t0)" in line for line in lines), lines)
+
+
+class PassTable(unittest.TestCase):
+    def test_first_window_that_passes(self):
+        approach = {float(t): (5.0 - 4.0 * math.exp(-t / 300.0), 0.5 * (5.0 - 4.0 * math.exp(-t / 300.0)) ** 2)
+                    for t in range(10, 2001, 10)}
+        constant = {float(t): (5.0, 12.5) for t in range(10, 2001, 10)}
+        lines = FH.pass_section(approach, constant, "other", 100.0, 200.0, 10.0)
+        rows = {l.split("|")[1].strip(): l.split("|") for l in lines if l.startswith("| ") and "-" in l.split("|")[1]}
+        self.assertEqual(rows["800-1000"][4].strip(), "fails")
+        self.assertEqual(rows["1300-1500"][4].strip(), "fails")
+        for window in ("1400-1600", "1600-1800", "1800-2000"):
+            self.assertEqual(rows[window][4].strip(), "passes", window)
+        self.assertIn("- this run: first passes over the window ending at 1600 t0.", lines)
+        self.assertIn("- other: first passes over the window ending at 200 t0.", lines)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,54 @@
+"""The thermo part of the steady-flow criterion (workflow/flow_check.py, docs/pipeline.md
+"Default flow duration"): the straight-line trend of the mean x velocity and of the
+kinetic energy per particle over a window, every thermo row of it, the slope's standard
+error from a blocking analysis of the residuals (the flow remembers its state far longer
+than a thermo interval); steady when the slope is within t_max standard errors of zero
+or changes the quantity by less than a tolerance of its mean, or the bed is at rest.
+flow_history.py applies the same test to window means of runs whose logs are gone."""
+from .stats import trend
+
+# A bed at rest (19 degrees) has no flow to drift: below these it is steady as "static"
+# (the bounds of tests/smoke/test_flow_states.py: u_x in sqrt(g d), KE in m g d).
+STATIC_U, STATIC_KE = 1e-3, 1e-5
+
+
+def trend_verdict(points, windows, width, t_max, tol, static):
+    """Trend test of the (t, value) thermo rows of a stretch of `width` t0 (correlated:
+    the slope's SE from the blocked residuals)."""
+    fit = trend(points, correlated=True)
+    drift = fit.slope * width / fit.mean if fit.mean else float("inf")
+    significance = fit.significance
+    at_rest = max(abs(v) for _, v in points) < static
+    steady = at_rest or abs(significance) <= t_max or abs(drift) < tol
+    return {"windows": windows, "samples": len(points), "slope": fit.slope,
+            "slope_se": fit.slope_se, "se_inflation": fit.inflation, "se_plateau": fit.plateau,
+            "slope_over_se": significance, "mean": fit.mean, "relative_drift": drift,
+            "tolerance": tol, "static": at_rest, "steady": steady}
+
+
+def window_means(rows, t_from, t_to, every):
+    """{window end: (mean u_x, mean KE)} of (time, ke, vx) rows over windows of `every` t0
+    from t_from (exclusive) to t_to, whole windows only."""
+    n = int(round((t_to - t_from) / every))
+    sums = [[0.0, 0.0, 0] for _ in range(n)]
+    for t, ke, vx in rows:
+        k = int((t - t_from - 1e-9) // every)
+        if t > t_from + 1e-9 and 0 <= k < n:
+            sums[k][0] += vx
+            sums[k][1] += ke
+            sums[k][2] += 1
+    return {t_from + (k + 1) * every: (s[0] / s[2], s[1] / s[2]) for k, s in enumerate(sums) if s[2]}
+
+
+def thermo_criterion(rows, t_from, t_to, every, t_max, u_tol, ke_tol):
+    """Criterion 1 over (t_from, t_to]: {series: verdict}, or an error text."""
+    sel = window_means(rows, t_from, t_to, every)
+    if len(sel) < 4:
+        return None, (f"{len(sel)} windows of {every:g} t0 in the sample window {t_from:g}-{t_to:g} "
+                      "t0; need at least 4 (a smaller --every)")
+    width = t_to - t_from
+    inside = [(t, ke, vx) for t, ke, vx in rows if t_from + 1e-9 < t <= t_to + 1e-9]
+    ux = [(t, vx) for t, _, vx in inside]
+    ke = [(t, k) for t, k, _ in inside]
+    return {"u_x": trend_verdict(ux, len(sel), width, t_max, u_tol, STATIC_U),
+            "ke": trend_verdict(ke, len(sel), width, t_max, ke_tol, STATIC_KE)}, None
