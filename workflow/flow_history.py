@@ -150,10 +150,29 @@ def pass_section(table, other, label, step, width, every):
                     first[key] = t
         t += step
     lines.append("")
-    for key in ["this run"] + ([label] if other else []):
-        lines.append(f"- {key}: first passes over the window ending at "
-                     + (f"{first[key]:g} t0." if key in first else "none of these windows."))
+    for key, tab in [("this run", table)] + ([(label, other)] if other else []):
+        if key not in first:
+            lines.append(f"- {key}: passes over none of these windows.")
+            continue
+        lines.append(f"- {key}: first passes over the window ending at {first[key]:g} t0"
+                     + window_scatter(tab, first[key], width) + ".")
     return lines
+
+
+def window_scatter(table, t_first, width):
+    """The scatter of mean u_x between back-to-back windows from the first passing one on:
+    how far a window's mean wanders in a flow the criterion calls steady."""
+    means, t = [], t_first
+    while t <= max(table) + 1e-9:
+        sel = [vx for tt, (vx, _) in table.items() if t - width < tt <= t + 1e-9]
+        means.append(sum(sel) / len(sel))
+        t += width
+    if len(means) < 3:
+        return ""
+    mean = sum(means) / len(means)
+    sd = math.sqrt(sum((m - mean) ** 2 for m in means) / (len(means) - 1))
+    return (f"; the {len(means)} back-to-back {width:g} t0 windows from there on have mean u_x "
+            f"{mean:.4g}, scattered by {sd / mean:.2%} (standard deviation of the window means)")
 
 
 def figure(table, name, constants, fit_from):

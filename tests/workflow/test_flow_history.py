@@ -67,8 +67,12 @@ class PassTable(unittest.TestCase):
         self.assertEqual(rows["1300-1500"][4].strip(), "fails")
         for window in ("1400-1600", "1600-1800", "1800-2000"):
             self.assertEqual(rows[window][4].strip(), "passes", window)
-        self.assertIn("- this run: first passes over the window ending at 1600 t0.", lines)
-        self.assertIn("- other: first passes over the window ending at 200 t0.", lines)
+        first = next(l for l in lines if l.startswith("- this run:"))
+        self.assertTrue(first.startswith("- this run: first passes over the window ending at 1600 t0;"), first)
+        other = next(l for l in lines if l.startswith("- other:"))
+        # the constant run: ten back-to-back windows from 200 t0, all at 5
+        self.assertIn("first passes over the window ending at 200 t0; the 10 back-to-back 200 t0 windows "
+                      "from there on have mean u_x 5, scattered by 0.00%", other)
 
 
 if __name__ == "__main__":
