@@ -4,15 +4,22 @@ velocity, mean velocity, bulk volume fraction, and the u_x, phi and sigma_zz pro
 each difference in units of the combined standard error. Used to check that a
 warm-started flow reaches the same state as one from rest, or a preset the reference.
 
-    compare_profiles.py PROFILES.csv REFERENCE.csv --theta T [--label NAME] [--ref-label NAME] [-o OUT.md]
+    compare_profiles.py PROFILES.csv REFERENCE.csv --theta T [--label NAME] [--ref-label NAME]
+                        [--window-scatter REL] [-o OUT.md]
+
+--window-scatter REL: the relative scatter of the mean velocity between back-to-back
+sample windows of the same flow (workflow/flow_history.py --pass-every reports it), which
+the standard errors from blocks inside one window cannot see when the flow wanders more
+slowly than the window is long; the mean velocity's difference is then also given in
+units of sqrt(se^2 + se_ref^2 + 2 (REL u_ref)^2).
 
 Exit 0; 2 on unreadable input. The verdict is stated, not enforced: |z| below 2 for the
 scalars and an rms z near 1 for the profiles is "the same within the errors".
 """
 import argparse
-import sys
-
+import math
 import os
+import sys
 
 from vibrochute.files import write_atomic
 from vibrochute.layout import ROOT
@@ -32,15 +39,22 @@ def compare(a, rows, ref):
 
 
 def report(a, scalars, profiles):
+    command = (f"python3 workflow/compare_profiles.py {a.profiles} {a.reference} --label '{a.label}' "
+               f"--ref-label '{a.ref_label}' --theta {a.theta:g}"
+               + (f" --window-scatter {a.window_scatter:g}" if a.window_scatter else ""))
     lines = [f"# {a.label} against {a.ref_label}", "",
-             f"Command: `python3 workflow/compare_profiles.py {a.profiles} {a.reference} --label "
-             f"'{a.label}' --ref-label '{a.ref_label}' --theta {a.theta:g}`. Phase bin 0; u_surface, BVF and BNS from "
-             f"`chutepost balance`; bins inside both beds "
-             f"(phi > 0.3) for the profiles; z = difference / combined SE.", "",
+             f"Command: `{command}`. Phase bin 0; u_surface, BVF and BNS from `chutepost balance`; "
+             "bins inside both beds (phi > 0.3) for the profiles; z = difference / combined SE.", "",
              f"| quantity | {a.label} | {a.ref_label} | difference | z |", "|---|---|---|---|---|"]
     for name, (v, r) in scalars.items():
         rel, z = scalar_difference(v, r)
         lines.append(f"| {name} | {v[0]:.5g} +/- {v[1]:.2g} | {r[0]:.5g} +/- {r[1]:.2g} | {rel:+.2%} | {z:+.2f} |")
+    if a.window_scatter:
+        (v, sv), (r, sr) = scalars["u_mean (mass-weighted)"]
+        wide = math.sqrt(sv ** 2 + sr ** 2 + 2 * (a.window_scatter * r) ** 2)
+        lines += ["", f"With the window-to-window scatter of the mean velocity ({a.window_scatter:.2%} of it per "
+                  f"window, --window-scatter): u_mean differs by {(v - r) / wide:+.2f} of "
+                  "sqrt(se^2 + se_ref^2 + 2 (scatter u_ref)^2)."]
     lines += ["", "| profile | bins | rms relative difference | rms z | largest abs z |", "|---|---|---|---|---|"]
     for name, d in profiles.items():
         lines.append(f"| {name} | {d['bins']} | {d['rms_rel']:.2%} | {d['rms_z']:.2f} | {d['max_z']:.2f} |")
@@ -55,6 +69,8 @@ def main(argv=None):
     p.add_argument("--ref-label", default="reference")
     p.add_argument("--theta", type=float, required=True, help="inclination, degrees")
     p.add_argument("--chutepost", default=os.path.join(ROOT, "build", "postproc", "chutepost"))
+    p.add_argument("--window-scatter", type=float,
+                   help="relative scatter of the mean velocity between sample windows of the flow")
     p.add_argument("-o", "--output")
     a = p.parse_args(argv)
     try:

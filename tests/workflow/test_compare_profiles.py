@@ -1,6 +1,7 @@
 """workflow/compare_profiles.py on a profile and a copy with u_x raised by exactly 1 %:
 the surface and mean velocities differ by +1.00 %, the u_x profile by 1.00 % rms, phi,
-BVF, BNS and sigma_zz not at all; a broken CSV is refused with its file and line."""
+BVF, BNS and sigma_zz not at all, and against a 1 % window-to-window scatter the mean
+velocity's difference is 0.71 of the widened error; a broken CSV is refused with its file and line."""
 import os
 import subprocess
 import sys
@@ -16,8 +17,8 @@ CHUTEPOST = os.environ.get("VC_CHUTEPOST", os.path.join(REPO, "build", "postproc
 
 
 class CompareProfiles(unittest.TestCase):
-    def run_script(self, a, b):
-        return subprocess.run([sys.executable, SCRIPT, a, b, "--theta", "24", "--chutepost", CHUTEPOST],
+    def run_script(self, a, b, *extra):
+        return subprocess.run([sys.executable, SCRIPT, a, b, "--theta", "24", "--chutepost", CHUTEPOST, *extra],
                               capture_output=True, text=True)
 
     def test_one_percent_faster(self):
@@ -34,6 +35,17 @@ class CompareProfiles(unittest.TestCase):
         self.assertEqual(rows["ux"][3].strip(), "1.00%")
         self.assertEqual(rows["phi"][3].strip(), "0.00%")
         self.assertEqual(rows["s_zz"][3].strip(), "0.00%")
+
+    def test_window_scatter_widens_the_mean_velocity_error(self):
+        # 1 % faster against a window-to-window scatter of 1 %: z = 0.01 / sqrt(2 x 0.01^2)
+        # = 0.71 (the blocking SEs, about 0.02 %, barely count)
+        with tempfile.TemporaryDirectory() as tmp:
+            fast = os.path.join(tmp, "profiles.csv")
+            scaled_profiles(PROFILES, fast, 1.01)
+            res = self.run_script(fast, PROFILES, "--window-scatter", "0.01")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        self.assertIn("(1.00% of it per window, --window-scatter): u_mean differs by +0.71 of", res.stdout)
+        self.assertIn("--window-scatter 0.01`", res.stdout)
 
     def test_broken_csv_names_file_and_line(self):
         with tempfile.TemporaryDirectory() as tmp:

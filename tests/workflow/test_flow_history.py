@@ -72,7 +72,7 @@ class PassTable(unittest.TestCase):
         other = next(l for l in lines if l.startswith("- other:"))
         # the constant run: ten back-to-back windows from 200 t0, all at 5
         self.assertIn("first passes over the window ending at 200 t0; the 10 back-to-back 200 t0 windows "
-                      "from there on have mean u_x 5, scattered by 0.00%", other)
+                      "ending at 200 t0 and after have mean u_x 5, scattered by 0.00%", other)
 
 
 if __name__ == "__main__":
