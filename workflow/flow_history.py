@@ -78,8 +78,9 @@ def steadiness(table, stage_dir, fit_from, until=None):
     kes = [(t, ke) for t, (_, ke) in sorted(table.items())]
     t_end = pts[-1][0]
     lines = ["", "## Steadiness of the mean velocity and kinetic energy", "",
-             "Straight-line trend of the window means over the last stretches (windows taken as "
-             "independent): a steady flow has slopes within about 2 SE of zero.", "",
+             "Straight-line trend of the window means over the last stretches (the slope's SE "
+             "from the blocking analysis of the residuals: the flow remembers its state longer "
+             "than a window): a steady flow has slopes within about 2 SE of zero.", "",
              "| series | stretch / t0 | windows | slope per t0 | SE of slope | slope / SE "
              "| drift over stretch / mean |",
              "|---|---|---|---|---|---|---|"]
@@ -87,7 +88,7 @@ def steadiness(table, stage_dir, fit_from, until=None):
         for width in (100, 200, 400):
             sel = [p for p in series if p[0] > t_end - width]
             if len(sel) >= 4 and width < t_end:
-                fit = trend(sel)
+                fit = trend(sel, correlated=True)
                 slope, se, mu = fit.slope, fit.slope_se, fit.mean
                 # a noiseless series (a bed at rest) has no SE: its slope is exact
                 ratio = f"{slope / se:+.2f}" if se > 0 else "exact"
