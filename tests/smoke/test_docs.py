@@ -7,7 +7,6 @@ a smoke-scene run of the same angle and frequency), build/postproc/chutepost, me
 with atoms.*.txt and contacts.*.txt, and a user's my.dump, my.contacts and foreign.dump.
 A document and the program cannot drift apart: a renamed option, a changed list syntax
 or a path that no longer exists fails here."""
-import glob
 import os
 import re
 import shutil
@@ -16,8 +15,8 @@ import tempfile
 import unittest
 
 import smokelib as S
+from documents import shell_blocks
 
-DOCS = [os.path.join(S.REPO, "README.md")] + sorted(glob.glob(os.path.join(S.REPO, "docs", "*.md")))
 CASE = os.path.join("runs", "small-particles", "theta19", "f0.2-G0.5-n8", "vibrate")
 FLOW = os.path.join(S.scene_dir(), "theta24", "flow")
 COMMAND = re.compile(r"^(build/postproc/)?chutepost\s")
@@ -28,16 +27,13 @@ ASSIGNMENT = re.compile(r"^[A-Z_]+=\S+(\s+#.*)?$")
 def chutepost_blocks():
     """(document, block text) of the fenced blocks made only of chutepost commands."""
     found = []
-    for path in DOCS:
-        with open(path) as fh:
-            text = fh.read()
-        for block in re.findall(r"```(?:sh|bash)?\n(.*?)```", text, re.S):
-            if block.startswith(FOREIGN):
-                continue  # runs in the LIGGGHTS tutorial's folder: tests/smoke/test_foreign.py
-            lines = [l for l in block.replace("\\\n", " ").splitlines() if l.strip()]
-            commands = [l for l in lines if COMMAND.match(l.strip())]
-            if commands and all(COMMAND.match(l.strip()) or ASSIGNMENT.match(l.strip()) for l in lines):
-                found.append((os.path.relpath(path, S.REPO), block, len(commands)))
+    for doc, block in shell_blocks():
+        if block.startswith(FOREIGN):
+            continue  # runs in the LIGGGHTS tutorial's folder: tests/smoke/test_foreign.py
+        lines = [l for l in block.replace("\\\n", " ").splitlines() if l.strip()]
+        commands = [l for l in lines if COMMAND.match(l.strip())]
+        if commands and all(COMMAND.match(l.strip()) or ASSIGNMENT.match(l.strip()) for l in lines):
+            found.append((doc, block, len(commands)))
     return found
 
 

@@ -3,29 +3,23 @@ with -n (a dry run: nothing is built or simulated), it exits 0 and says nothing 
 stderr, so a renamed target, a scene file that does not exist or a broken include fails
 here. (What the commands do is tested by the smoke tests; the chutepost commands of the
 documents run for real in tests/smoke/test_docs.py.)"""
-import glob
 import os
-import re
 import shlex
 import subprocess
 import tempfile
 import unittest
 
-REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-DOCS = [os.path.join(REPO, "README.md")] + sorted(glob.glob(os.path.join(REPO, "docs", "*.md")))
+from documents import REPO, shell_blocks
 
 
 def documented_make_commands():
     """(document, command) for every line of a fenced shell block that starts with make."""
     found = []
-    for path in DOCS:
-        with open(path) as fh:
-            text = fh.read()
-        for block in re.findall(r"```(?:sh|bash)?\n(.*?)```", text, re.S):
-            for line in block.replace("\\\n", " ").splitlines():
-                command = line.split(" #")[0].strip()
-                if command.startswith("make "):
-                    found.append((os.path.relpath(path, REPO), command))
+    for doc, block in shell_blocks():
+        for line in block.replace("\\\n", " ").splitlines():
+            command = line.split(" #")[0].strip()
+            if command.startswith("make "):
+                found.append((doc, command))
     return found
 
 
