@@ -28,7 +28,7 @@ import subprocess
 import sys
 
 from vibrochute.files import load_json, write_atomic
-from vibrochute.flow_criterion import thermo_criterion
+from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, thermo_criterion
 from vibrochute.layout import ROOT
 from vibrochute.thermo import stage_thermo
 
@@ -71,9 +71,9 @@ def main(argv=None):
     p.add_argument("stage_dir")
     p.add_argument("--chutepost", default=os.path.join(ROOT, "build", "postproc", "chutepost"))
     p.add_argument("--every", type=float, help="thermo window, t0 (default nv_sample_time / 20)")
-    p.add_argument("--t-max", type=float, default=2.0, help="trend threshold, standard errors")
-    p.add_argument("--u-tol", type=float, default=0.005, help="tolerated drift of u_x / mean")
-    p.add_argument("--ke-tol", type=float, default=0.01, help="tolerated drift of KE / mean")
+    p.add_argument("--t-max", type=float, default=T_MAX, help="trend threshold, standard errors")
+    p.add_argument("--u-tol", type=float, default=U_TOL, help="tolerated drift of u_x / mean")
+    p.add_argument("--ke-tol", type=float, default=KE_TOL, help="tolerated drift of KE / mean")
     p.add_argument("--frames-per-block", type=int, default=0,
                    help="for chutepost steady (default: the NV frames / 20, at least 1)")
     p.add_argument("--rel-tol", type=float, default=0.005, help="chutepost steady --rel-tol")

@@ -34,7 +34,7 @@ import subprocess
 import sys
 
 from vibrochute.files import atomic_path, load_json, write_atomic
-from vibrochute.flow_criterion import thermo_criterion
+from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, thermo_criterion
 from vibrochute.layout import ROOT
 from vibrochute.stats import fit_approach, trend
 from vibrochute.thermo import stage_thermo
@@ -116,13 +116,12 @@ def steadiness(table, stage_dir, fit_from, until=None):
     return lines, constants
 
 
-def criterion_cells(table, t_end, width, every):
-    """The thermo criterion over (t_end - width, t_end] of a window-mean table: markdown
-    cells (u_x and KE slope / SE and drift, verdict) and whether it passed, or None."""
-    rows = [(t, ke, vx) for t, (vx, ke) in sorted(table.items())]
+def criterion_cells(rows, t_end, width, every):
+    """The thermo criterion over (t_end - width, t_end] of window-mean rows (t, KE, u_x):
+    markdown cells (u_x and KE slope / SE and drift, verdict) and whether it passed, or None."""
     if not rows or rows[-1][0] < t_end - 1e-9:
         return None
-    verdicts, error = thermo_criterion(rows, t_end - width, t_end, every, 2.0, 0.005, 0.01)
+    verdicts, error = thermo_criterion(rows, t_end - width, t_end, every, T_MAX, U_TOL, KE_TOL)
     if error:
         return None
     ok = all(v["steady"] for v in verdicts.values())
@@ -134,16 +133,18 @@ def pass_section(table, other, label, step, width, every, scatter_from=None):
     """Markdown lines: the thermo criterion at window ends every `step` t0, for this run
     and the compared one, and the first window each passes."""
     lines = ["", f"## When the flow check's thermo criterion passes (windows of {width:g} t0)", "",
-             f"The criterion of workflow/flow_check.py (trend within 2 SE, SE from blocking, or a "
-             f"drift below 0.5 % in u_x and 1 % in KE over the window) applied to the {every:g} t0 "
+             f"The criterion of workflow/flow_check.py (trend within {T_MAX:g} SE, SE from blocking, or a "
+             f"drift below {U_TOL:.1%} in u_x and {KE_TOL:.1%} in KE over the window) applied to the {every:g} t0 "
              "window means of both runs; cells: slope / SE, drift over the window / mean.", "",
              "| window / t0 | u_x | KE | verdict |" + (f" {label}: u_x | {label}: KE | {label}: verdict |" if other else ""),
              "|---|---|---|---|" + ("---|---|---|" if other else "")]
     t_last = max(max(table), max(other) if other else 0.0)
+    rows, other_rows = ([(t, ke, vx) for t, (vx, ke) in sorted(tab.items())] for tab in (table, other))
     first = {}
     t = width
     while t <= t_last + 1e-9:
-        here, there = criterion_cells(table, t, width, every), criterion_cells(other, t, width, every) if other else None
+        here = criterion_cells(rows, t, width, every)
+        there = criterion_cells(other_rows, t, width, every) if other else None
         if here or there:
             lines.append(f"| {t - width:g}-{t:g} | " + (here[0] if here else "| |") +
                          ((" | " + (there[0] if there else "| |")) if other else "") + " |")

@@ -23,6 +23,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs")
     p.add_argument("--scene", default="paper")
+    p.add_argument("--mode", default="particles")
     p.add_argument("--presets", default="balanced fast")
     p.add_argument("--cases", default="24:0 24:0.2 24:10")
     p.add_argument("--gamma", default="0.5")

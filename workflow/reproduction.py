@@ -21,6 +21,8 @@ def main(argv=None):
     p.add_argument("--freqs", default="0.1 0.2 1 10")
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")
+    p.add_argument("--scene", required=True, help="the scene's name (SCENE_DIR is RUNS/<scene>-<mode>)")
+    p.add_argument("--mode", default="particles")
     p.add_argument("--presets", default="balanced fast",
                    help="accuracy presets whose campaigns (beside SCENE_DIR) are compared with it")
     p.add_argument("--out", required=True)

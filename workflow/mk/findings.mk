@@ -40,5 +40,5 @@ replicas: $(addprefix replica-,$(SEEDS))
 REPRO_OUT ?= $(if $(filter paper,$(SCENE)),docs/reproduction.md,$(SCENE_DIR)/reproduction.md)
 .PHONY: reproduction
 reproduction: findings $(CAMPAIGN_PLOTS)
-	$(PYTHON) workflow/reproduction.py $(SCENE_DIR) --thetas "$(THETAS)" --freqs "$(FREQS)" \
+	$(PYTHON) workflow/reproduction.py $(SCENE_DIR) --scene $(SCENE) --mode $(MODE) --thetas "$(THETAS)" --freqs "$(FREQS)" \
 	  --gamma $(GAMMA) --nphase $(NPHASE) --out $(REPRO_OUT)

@@ -7,6 +7,10 @@ or changes the quantity by less than a tolerance of its mean, or the bed is at r
 flow_history.py applies the same test to window means of runs whose logs are gone."""
 from .stats import trend
 
+# The criterion's defaults (workflow/flow_check.py --t-max, --u-tol, --ke-tol): the
+# slope within 2 SE of zero, or a drift below 0.5 % of u_x and 1 % of KE over the window.
+T_MAX, U_TOL, KE_TOL = 2.0, 0.005, 0.01
+
 # A bed at rest (19 degrees) has no flow to drift: below these it is steady as "static"
 # (the bounds of tests/smoke/test_flow_states.py: u_x in sqrt(g d), KE in m g d).
 STATIC_U, STATIC_KE = 1e-3, 1e-5

@@ -9,8 +9,12 @@ STAGES = ("base", "bed", "flow", "vibrate")
 MODES = ("particles", "mesh")
 
 
-# The run tree of workflow/mk/config.mk: SCENE_DIR/theta<T>/flow (the NV control) and
-# SCENE_DIR/theta<T>/f<F>-G<G>-n<N>/vibrate (a case).
+# The run tree of workflow/mk/config.mk: RUNS/<scene>-<mode>[-<accuracy>] (SCENE_DIR),
+# SCENE_DIR/theta<T>/flow (the NV control) and SCENE_DIR/theta<T>/f<F>-G<G>-n<N>/vibrate (a case).
+def scene_dir(runs, scene, mode, accuracy="reference"):
+    return os.path.join(runs, f"{scene}-{mode}" + ("" if accuracy == "reference" else f"-{accuracy}"))
+
+
 def flow_dir(scene_dir, theta):
     return os.path.join(scene_dir, f"theta{theta}", "flow")
 

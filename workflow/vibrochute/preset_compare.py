@@ -8,17 +8,13 @@ RUNS/<scene>-<mode>[-<preset>]/ only (workflow/preset_table.py, make reproductio
 import math
 import os
 
-from .layout import case_dir, flow_dir
+from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import bulk_at, stage_summary
 
 
-def preset_scene_dir(runs, scene, preset, mode="particles"):
-    return os.path.join(runs, f"{scene}-{mode}" + ("" if preset == "reference" else f"-{preset}"))
-
-
 def stage_of(a, preset, theta, freq):
-    d = preset_scene_dir(a.runs, a.scene, preset)
+    d = scene_dir(a.runs, a.scene, a.mode, preset)
     if float(freq) == 0:
         return flow_dir(d, theta)
     return case_dir(d, theta, freq, a.gamma, a.nphase)

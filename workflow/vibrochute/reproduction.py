@@ -13,8 +13,8 @@ import time
 
 from .casedata import cell
 from .files import write_atomic
-from .layout import case_dir, flow_dir
-from .preset_compare import preset_scene_dir, table
+from .layout import case_dir, flow_dir, scene_dir
+from .preset_compare import table
 from .stage_report import bulk_at, nv_control, stage_summary
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
@@ -199,18 +199,17 @@ def headline_section(a):
 def presets_section(a):
     """Each accuracy preset's campaign against the reference, case by case, and its cost
     (the campaigns RUNS/<scene>-<mode>-<preset>/ beside the reference's scene folder)."""
-    runs, name = os.path.split(os.path.abspath(a.scene_dir))
-    scene = name.split("-")[0]
+    runs = os.path.dirname(os.path.abspath(a.scene_dir))
     lines = ["## Accuracy presets against the reference", "",
              "Each preset's case against the reference preset's same case (differences with "
              "the combined standard error in brackets, profiles in rms; t_sound / T: the time "
              "sound needs to cross the bed, H / (d sqrt(kn / m)), over the period).", ""]
     cases = " ".join(f"{t}:{f}" for t in a.thetas.split() for f in ["0"] + a.freqs.split())
-    opts = argparse.Namespace(runs=runs, scene=scene, presets=a.presets, cases=cases,
+    opts = argparse.Namespace(runs=runs, scene=a.scene, mode=a.mode, presets=a.presets, cases=cases,
                               gamma=a.gamma, nphase=a.nphase)
     lines += table(opts) + [""]
     for preset in a.presets.split():
-        d = preset_scene_dir(runs, scene, preset)
+        d = scene_dir(runs, a.scene, a.mode, preset)
         if os.path.isdir(d):
             lines += runs_section(a, d, f"Runs and their cost ({preset} preset)")
         else:
