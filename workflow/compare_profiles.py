@@ -5,19 +5,19 @@ each difference in units of the combined standard error. Used to check that a
 warm-started flow reaches the same state as one from rest, or a preset the reference.
 
     compare_profiles.py PROFILES.csv REFERENCE.csv --theta T [--label NAME] [--ref-label NAME]
-                        [--window-scatter REL] [-o OUT.md]
+                        [--window-scatter FILE.json [--window T]] [-o OUT.md]
 
---window-scatter REL: the relative scatter of the mean velocity between back-to-back
-sample windows of the same flow (workflow/flow_history.py --pass-every reports it), which
-the standard errors from blocks inside one window cannot see when the flow wanders more
-slowly than the window is long; the mean velocity's difference is then also given in
-units of sqrt(se^2 + se_ref^2 + 2 (REL u_ref)^2).
+--window-scatter FILE.json: a scene's window-to-window scatter of the mean velocity
+(workflow/window_scatter.py measures it, e.g. docs/measured/window-scatter-paper.json),
+which the standard errors from blocks inside one window cannot see when the flow wanders
+more slowly than the window is long; the velocities' differences (u_surface, u_mean, the
+u_x profile) are then also given in units of the SEs widened by it
+(vibrochute/window_scatter.py), for sample windows of T t0 (default: the measured one).
 
 Exit 0; 2 on unreadable input. The verdict is stated, not enforced: |z| below 2 for the
 scalars and an rms z near 1 for the profiles is "the same within the errors".
 """
 import argparse
-import math
 import os
 import sys
 
@@ -25,6 +25,9 @@ from vibrochute.files import write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.profiles import (bulk_series, mean_ux, phase_rows, profile_difference, read_csv,
                                  scalar_difference)
+from vibrochute.window_scatter import load
+
+VELOCITIES = ("u_surface", "u_mean (mass-weighted)", "ux")
 
 
 def compare(a, rows, ref):
@@ -38,26 +41,45 @@ def compare(a, rows, ref):
     return scalars, profiles
 
 
-def report(a, scalars, profiles):
+def widened_z(floor, window, name, pair):
+    """z of a scalar velocity difference with both SEs widened by the window scatter."""
+    if floor is None:
+        return ""
+    if name not in VELOCITIES:
+        return " |"
+    (v, sv), (r, sr) = pair
+    return f" {scalar_difference((v, floor.widen(v, sv, window)), (r, floor.widen(r, sr, window)))[1]:+.2f} |"
+
+
+def report(a, rows, ref, scalars, profiles):
+    floor = load(a.window_scatter) if a.window_scatter else None
+    window = a.window or (floor.width if floor else None)
     command = (f"python3 workflow/compare_profiles.py {a.profiles} {a.reference} --label '{a.label}' "
                f"--ref-label '{a.ref_label}' --theta {a.theta:g}"
-               + (f" --window-scatter {a.window_scatter:g}" if a.window_scatter else ""))
+               + (f" --window-scatter {a.window_scatter}" if a.window_scatter else "")
+               + (f" --window {a.window:g}" if a.window else ""))
+    wide = " z with the window scatter |" if floor else ""
     lines = [f"# {a.label} against {a.ref_label}", "",
              f"Command: `{command}`. Phase bin 0; u_surface, BVF and BNS from `chutepost balance`; "
-             "bins inside both beds (phi > 0.3) for the profiles; z = difference / combined SE.", "",
-             f"| quantity | {a.label} | {a.ref_label} | difference | z |", "|---|---|---|---|---|"]
+             "bins inside both beds (phi > 0.3) for the profiles; z = difference / combined SE"
+             + (f"; with the window scatter: velocities' SEs widened by {floor.describe()}, in quadrature, "
+                f"for windows of {window:g} t0." if floor else "."), "",
+             f"| quantity | {a.label} | {a.ref_label} | difference | z |" + wide,
+             "|---|---|---|---|---|" + ("---|" if floor else "")]
     for name, (v, r) in scalars.items():
         rel, z = scalar_difference(v, r)
-        lines.append(f"| {name} | {v[0]:.5g} +/- {v[1]:.2g} | {r[0]:.5g} +/- {r[1]:.2g} | {rel:+.2%} | {z:+.2f} |")
-    if a.window_scatter:
-        (v, sv), (r, sr) = scalars["u_mean (mass-weighted)"]
-        wide = math.sqrt(sv ** 2 + sr ** 2 + 2 * (a.window_scatter * r) ** 2)
-        lines += ["", f"With the window-to-window scatter of the mean velocity ({a.window_scatter:.2%} of it per "
-                  f"window, --window-scatter): u_mean differs by {(v - r) / wide:+.2f} of "
-                  "sqrt(se^2 + se_ref^2 + 2 (scatter u_ref)^2)."]
-    lines += ["", "| profile | bins | rms relative difference | rms z | largest abs z |", "|---|---|---|---|---|"]
+        lines.append(f"| {name} | {v[0]:.5g} +/- {v[1]:.2g} | {r[0]:.5g} +/- {r[1]:.2g} | {rel:+.2%} | {z:+.2f} |"
+                     + widened_z(floor, window, name, (v, r)))
+    lines += ["", "| profile | bins | rms relative difference | rms z | largest abs z |" + wide,
+              "|---|---|---|---|---|" + ("---|" if floor else "")]
     for name, d in profiles.items():
-        lines.append(f"| {name} | {d['bins']} | {d['rms_rel']:.2%} | {d['rms_z']:.2f} | {d['max_z']:.2f} |")
+        cell = ""
+        if floor and name in VELOCITIES:
+            w = profile_difference(rows, ref, name, floor.relative_for(window))
+            cell = f" rms {w['rms_z']:.2f}, largest {w['max_z']:.2f} |"
+        elif floor:
+            cell = " |"
+        lines.append(f"| {name} | {d['bins']} | {d['rms_rel']:.2%} | {d['rms_z']:.2f} | {d['max_z']:.2f} |" + cell)
     return "\n".join(lines) + "\n"
 
 
@@ -69,13 +91,14 @@ def main(argv=None):
     p.add_argument("--ref-label", default="reference")
     p.add_argument("--theta", type=float, required=True, help="inclination, degrees")
     p.add_argument("--chutepost", default=os.path.join(ROOT, "build", "postproc", "chutepost"))
-    p.add_argument("--window-scatter", type=float,
-                   help="relative scatter of the mean velocity between sample windows of the flow")
+    p.add_argument("--window-scatter", metavar="FILE.json",
+                   help="the scene's window-to-window scatter of the velocity (workflow/window_scatter.py)")
+    p.add_argument("--window", type=float, help="the sample windows' length, t0 (default: the measured one)")
     p.add_argument("-o", "--output")
     a = p.parse_args(argv)
     try:
         rows, ref = phase_rows(read_csv(a.profiles)), phase_rows(read_csv(a.reference))
-        text = report(a, *compare(a, rows, ref))
+        text = report(a, rows, ref, *compare(a, rows, ref))
     except (OSError, ValueError, KeyError) as exc:
         print(f"compare_profiles: {exc}", file=sys.stderr)
         return 2

@@ -38,37 +38,16 @@ from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, thermo_criterion
 from vibrochute.layout import ROOT
 from vibrochute.stats import fit_approach, trend
 from vibrochute.thermo import stage_thermo
-
-
-def windowed(rows, every):
-    """{window end time: (mean u_x, mean KE per particle)} over windows of `every` t0."""
-    out, window, t_next = {}, [], every
-    for t, ke, vx in rows:
-        window.append((ke, vx))
-        if t >= t_next:
-            n = len(window)
-            out[t_next] = (sum(w[1] for w in window) / n, sum(w[0] for w in window) / n)
-            window, t_next = [], t_next + every
-    return out
+from vibrochute.window_scatter import scatter, thermo_windows, window_means, windowed
 
 
 def compared(path, every):
     """Window means of a second flow stage directory, or of a flow-history CSV this
-    script wrote before (t,ux_mean,ke_pp: a run whose files are gone)."""
-    if os.path.isdir(path):
-        return windowed(stage_thermo(path), every)
-    with open(path) as f:
-        head = f.readline().strip()
-        if head != "t,ux_mean,ke_pp":
-            sys.exit(f"flow_history: {path}:1: expected the header t,ux_mean,ke_pp, found {head!r}")
-        out = {}
-        for lineno, line in enumerate(f, 2):
-            try:
-                t, vx, ke = (float(x) for x in line.split(","))
-            except ValueError:
-                sys.exit(f"flow_history: {path}:{lineno}: expected three numbers, found {line.strip()!r}")
-            out[t] = (vx, ke)
-    return out
+    script wrote before (a run whose files are gone)."""
+    try:
+        return thermo_windows(path, every)
+    except (OSError, ValueError) as exc:
+        sys.exit(f"flow_history: {exc}")
 
 
 def steadiness(table, stage_dir, fit_from, until=None):
@@ -166,15 +145,11 @@ def window_scatter(table, t_first, width):
     """The scatter of mean u_x between back-to-back windows ending at t_first and after
     (the first passing one, or --scatter-from when later): how far a window's mean
     wanders in a flow the criterion calls steady."""
-    means, t = [], t_first
-    while t <= max(table) + 1e-9:
-        sel = [vx for tt, (vx, _) in table.items() if t - width < tt <= t + 1e-9]
-        means.append(sum(sel) / len(sel))
-        t += width
-    if len(means) < 3:
+    means = window_means(table, t_first, width)
+    result = scatter(means)
+    if result is None:
         return ""
-    mean = sum(means) / len(means)
-    sd = math.sqrt(sum((m - mean) ** 2 for m in means) / (len(means) - 1))
+    mean, sd = result
     return (f"; the {len(means)} back-to-back {width:g} t0 windows ending at {t_first:g} t0 and after have mean u_x "
             f"{mean:.4g}, scattered by {sd / mean:.2%} (standard deviation of the window means)")
 

@@ -7,9 +7,13 @@ each against the reference preset's same case with the combined standard error, 
 case's atom-steps and wall time. Runs nothing: it reads RUNS/<scene>-<mode>[-<preset>]/.
 
     preset_table.py RUNS --scene paper --presets "balanced fast" --cases "24:0 24:0.2 24:10"
-                    [--gamma 0.5] [--nphase 8] [--out docs/measured/presets-paper.md]
+                    [--gamma 0.5] [--nphase 8] [--window-scatter FILE.json|none]
+                    [--out docs/measured/presets-paper.md]
 
-A case missing in a preset or the reference is listed as not run.
+The velocities' standard errors include the scene's window-to-window scatter
+(docs/measured/window-scatter-SCENE.json when it exists, or --window-scatter FILE; none:
+blocks inside each window only; vibrochute/window_scatter.py). A case missing in a
+preset or the reference is listed as not run.
 """
 import argparse
 import shlex
@@ -28,6 +32,7 @@ def main(argv=None):
     p.add_argument("--cases", default="24:0 24:0.2 24:10")
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")
+    p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")
     p.add_argument("--out")
     a = p.parse_args(argv)
     command = "python3 workflow/preset_table.py " + shlex.join(argv if argv is not None else sys.argv[1:])

@@ -2,7 +2,12 @@
 """The reproduction report from a campaign's runs (workflow/vibrochute/reproduction.py):
 
     reproduction.py SCENE_DIR [--thetas "19 24"] [--freqs "0.1 0.2 1 10"] [--gamma 0.5]
-                    [--nphase 8] --out docs/reproduction.md
+                    [--nphase 8] [--window-scatter FILE.json|none] --out docs/reproduction.md
+
+--window-scatter: the scene's window-to-window scatter of the velocity that widens the
+velocities' SEs (default: docs/measured/window-scatter-SCENE.json when it exists; none:
+the blocks' SEs only; vibrochute/window_scatter.py). The findings it includes were
+written by workflow/findings.py with their own --window-scatter (make passes both the same).
 
 writes OUT and its figures in OUT without .md (docs/reproduction/).
 """
@@ -25,6 +30,7 @@ def main(argv=None):
     p.add_argument("--mode", default="particles")
     p.add_argument("--presets", default="balanced fast",
                    help="accuracy presets whose campaigns (beside SCENE_DIR) are compared with it")
+    p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
     if not os.path.isdir(a.scene_dir):

@@ -89,10 +89,26 @@ class Plots(unittest.TestCase):
                 scaled_profiles(path, path, 1.01)
                 subprocess.run([S.CHUTEPOST, "balance", path, "--bulk", os.path.join(fast, stage, "bulk.csv")],
                                check=True, capture_output=True)
-            res = subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "preset_table.py"), runs,
-                                  "--scene", "smoke", "--presets", "fast balanced", "--cases", "24:0 24:10"],
-                                 capture_output=True, text=True)
+            table = [sys.executable, os.path.join(S.REPO, "workflow", "preset_table.py"), runs,
+                     "--scene", "smoke", "--presets", "fast balanced", "--cases", "24:0 24:10"]
+            res = subprocess.run(table, capture_output=True, text=True)
+            # with a 1 % window-to-window scatter per window as long as the stages' own the
+            # velocities differ by 0.01 / sqrt(1.01^2 x 0.01^2 + 0.01^2) = 0.70 of the widened
+            # SE at most (the blocking SEs add to it), BVF by as many SEs as without
+            floor = os.path.join(runs, "scatter.json")
+            with open(floor, "w") as f:
+                f.write('{"window_t0": 1, "u_x": {"relative_scatter": 0.01}}')
+            wide = subprocess.run(table + ["--window-scatter", floor], capture_output=True, text=True)
         self.assertEqual(res.returncode, 0, res.stderr)
+        self.assertEqual(wide.returncode, 0, wide.stderr)
+        self.assertIn("Standard errors from blocks inside each sample window only", res.stdout)
+        self.assertIn("include the window-to-window scatter, 1.00% of the velocity per 1 t0 window", wide.stdout)
+        for r, w in zip(*([l.split("|") for l in out.stdout.splitlines() if l.startswith("| fast |")]
+                          for out in (res, wide))):
+            for col in (3, 4):  # u_surface, u_mean: the same difference, at most 0.7 SE
+                self.assertEqual(r[col].split("(")[0], w[col].split("(")[0])
+                self.assertLessEqual(float(w[col].split("(")[1].split()[0]), 0.7, w)
+            self.assertEqual(r[5], w[5])  # BVF
         rows = [l.split("|") for l in res.stdout.splitlines() if l.startswith("| fast |")]
         self.assertEqual(len(rows), 2)
         for r in rows:

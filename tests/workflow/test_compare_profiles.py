@@ -1,7 +1,8 @@
 """workflow/compare_profiles.py on a profile and a copy with u_x raised by exactly 1 %:
 the surface and mean velocities differ by +1.00 %, the u_x profile by 1.00 % rms, phi,
-BVF, BNS and sigma_zz not at all, and against a 1 % window-to-window scatter the mean
-velocity's difference is 0.71 of the widened error; a broken CSV is refused with its file and line."""
+BVF, BNS and sigma_zz not at all, and against a 1 % window-to-window scatter the
+velocities' differences are 0.70 of the widened error (0.35 for a window a quarter as
+long); a broken CSV or scatter file is refused with its file and what was expected."""
 import os
 import subprocess
 import sys
@@ -36,16 +37,42 @@ class CompareProfiles(unittest.TestCase):
         self.assertEqual(rows["phi"][3].strip(), "0.00%")
         self.assertEqual(rows["s_zz"][3].strip(), "0.00%")
 
-    def test_window_scatter_widens_the_mean_velocity_error(self):
-        # 1 % faster against a window-to-window scatter of 1 %: z = 0.01 / sqrt(2 x 0.01^2)
-        # = 0.71 (the blocking SEs, about 0.02 %, barely count)
+    def compare_with_scatter(self, scatter, *extra):
         with tempfile.TemporaryDirectory() as tmp:
-            fast = os.path.join(tmp, "profiles.csv")
+            fast, floor = os.path.join(tmp, "profiles.csv"), os.path.join(tmp, "scatter.json")
             scaled_profiles(PROFILES, fast, 1.01)
-            res = self.run_script(fast, PROFILES, "--window-scatter", "0.01")
+            with open(floor, "w") as f:
+                f.write(scatter)
+            res = self.run_script(fast, PROFILES, "--window-scatter", floor, *extra)
+        return res, floor
+
+    def test_window_scatter_widens_the_velocity_errors(self):
+        # 1 % faster against a window-to-window scatter of 1 % per 200 t0 window: z =
+        # 0.01 / sqrt(1.01^2 x 0.01^2 + 0.01^2) = 0.70 for u_surface and u_mean (the
+        # blocking SEs, about 0.02-0.06 %, barely count); BVF keeps its SE (no widened z)
+        res, _ = self.compare_with_scatter('{"window_t0": 200, "u_x": {"relative_scatter": 0.01}}')
         self.assertEqual(res.returncode, 0, res.stderr)
-        self.assertIn("(1.00% of it per window, --window-scatter): u_mean differs by +0.71 of", res.stdout)
-        self.assertIn("--window-scatter 0.01`", res.stdout)
+        rows = {l.split("|")[1].strip(): l.split("|") for l in res.stdout.splitlines() if l.startswith("| ")}
+        self.assertEqual(rows["u_surface"][6].strip(), "+0.70")
+        self.assertEqual(rows["u_mean (mass-weighted)"][6].strip(), "+0.70")
+        self.assertEqual(rows["BVF"][6].strip(), "")
+        # per bin at most 0.70: a bin's own blocking SE only adds to the widened one
+        self.assertTrue(rows["ux"][6].strip().endswith("largest 0.70"), rows["ux"])
+        self.assertIn("1.00% of the velocity per 200 t0 window", res.stdout)
+
+    def test_a_shorter_window_scatters_more(self):
+        # 50 t0 windows against a 200 t0 measurement: the scatter doubles (sqrt(200 / 50)),
+        # z halves to 0.01 / sqrt(1.01^2 x 0.02^2 + 0.02^2) = 0.35
+        res, _ = self.compare_with_scatter('{"window_t0": 200, "u_x": {"relative_scatter": 0.01}}',
+                                           "--window", "50")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        rows = {l.split("|")[1].strip(): l.split("|") for l in res.stdout.splitlines() if l.startswith("| ")}
+        self.assertEqual(rows["u_mean (mass-weighted)"][6].strip(), "+0.35")
+
+    def test_a_scatter_file_without_its_number_is_refused(self):
+        res, floor = self.compare_with_scatter('{"window_t0": 200, "u_x": {}}')
+        self.assertEqual(res.returncode, 2)
+        self.assertIn(f"{floor}: expected u_x.relative_scatter and window_t0", res.stderr)
 
     def test_broken_csv_names_file_and_line(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -39,6 +39,11 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
             bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A_over_B": ab, "A_over_B_se": ab_se})
     write_csv(os.path.join(path, "profiles.csv"), prof)
     write_csv(os.path.join(path, "balance.csv"), bal)
+    # a 200 t0 sample window: 2e6 steps of 1e-4 t0
+    with open(os.path.join(path, "profiles.json"), "w") as f:
+        json.dump({"first_step": 1000000, "last_step": 3000000}, f)
+    with open(os.path.join(path, "meta.json"), "w") as f:
+        json.dump({"dt": 1e-4}, f)
     if nphase > 1:
         write_csv(os.path.join(path, "network.csv"), [
             {"phase_bin": k, "phase": p, "cluster_spans": spans, "cluster_spans_se": 0,
@@ -55,8 +60,8 @@ def study_like_19(scene, break_stress=False):
               lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
 
 
-def run(scene, thetas, freqs):
-    subprocess.run([sys.executable, FINDINGS, scene, "--thetas", thetas, "--freqs", freqs],
+def run(scene, thetas, freqs, *extra):
+    subprocess.run([sys.executable, FINDINGS, scene, "--thetas", thetas, "--freqs", freqs, *extra],
                    check=True, capture_output=True)
     with open(os.path.join(scene, "findings.csv")) as f:
         return list(csv.DictReader(f))
@@ -153,17 +158,32 @@ class Findings(unittest.TestCase):
         self.assertEqual(self.out_of_phase_verdict(flat), "not consistent")
 
     def test_faster_as_f_falls_needs_more_than_the_error_bars(self):
-        def verdict(speeds):
+        def verdict(speeds, scatter=None):
             with tempfile.TemporaryDirectory() as scene:
                 stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
                 for f, u in speeds.items():
                     stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
                           lambda p: 10.0, lambda p: 0.59, lambda p, u=u: u)
-                return {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1 0.2")}["faster as f falls"]
+                extra = []
+                if scatter:
+                    floor = os.path.join(scene, "scatter.json")
+                    with open(floor, "w") as f:
+                        json.dump({"window_t0": scatter[1], "u_x": {"relative_scatter": scatter[0]}}, f)
+                    extra = ["--window-scatter", floor]
+                rows = run(scene, "19", "0.1 0.2", *extra)
+                return {r["finding"]: r["verdict"] for r in rows}["faster as f falls"]
         self.assertEqual(verdict({0.1: 3.0, 0.2: 2.0}), "consistent")
         # 0.003 apart with SE 0.005 each (bulk.csv's u_surface_se) over 8 phases
         self.assertEqual(verdict({0.1: 2.003, 0.2: 2.0}), "undecided (missed by less than 2 SE)")
         self.assertEqual(verdict({0.1: 2.0, 0.2: 3.0}), "not consistent")
+        # 3 % apart: far beyond the blocks' SEs (0.0018 each), not beyond a 1 % scatter
+        # of 200 t0 window means (SE 0.021 and 0.020: 0.06 > 2 x 0.029) ...
+        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}), "consistent")
+        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 200)), "consistent")
+        # ... nor within a 2 % one (0.06 < 2 x 0.058); nor a 1 % one measured on 800 t0
+        # windows, which scatters twice as much over the stages' 200 t0
+        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.02, 200)), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 800)), "undecided (missed by less than 2 SE)")
 
     def test_inertial_branch_is_the_branch_not_the_whole_curve(self):
         def verdict(branch):

@@ -14,6 +14,10 @@ FREQS   ?= 0.1 0.2 1 10
 CAL_THETAS ?= 22 23 24 25
 # Further options of every chutepost flowcurve, e.g. FLOWCURVE_ARGS="--phi-c 0.58 --b 0.2"
 FLOWCURVE_ARGS ?=
+# The scene's window-to-window scatter of window-mean velocities, which widens their SEs
+# in the findings, the report and the preset table (docs/pipeline.md "Window-to-window
+# scatter"); none without a measurement for the scene.
+WINDOW_SCATTER ?= $(or $(wildcard docs/measured/window-scatter-$(SCENE).json),none)
 NP      ?= 2
 # One rank is not bound to a core: OpenMPI binds a 1-rank job to core 0 by default, and two
 # such runs side by side (two sweeps, ctest -j 2) then share that core at half speed each.

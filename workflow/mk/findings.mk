@@ -13,7 +13,7 @@ $(foreach t,$(ALL_THETAS),$(call flow_dir,$(t))/flow-check.json): %/flow-check.j
 .PHONY: findings campaign
 findings: $(SWEEP_TARGETS) $(FLOW_CHECKS)
 	$(PYTHON) workflow/findings.py $(SCENE_DIR) --thetas "$(THETAS)" --freqs "$(FREQS)" \
-	  --gamma $(GAMMA) --nphase $(NPHASE)
+	  --gamma $(GAMMA) --nphase $(NPHASE) --window-scatter $(WINDOW_SCATTER)
 
 campaign: $(CAMPAIGN_PLOTS)
 	@$(MAKE) --no-print-directory findings
@@ -32,7 +32,7 @@ $(addprefix replica-,$(SEEDS)): replica-%:
 
 replicas: $(addprefix replica-,$(SEEDS))
 	$(PYTHON) workflow/findings.py $(REPLICA_DIRS) --thetas "$(THETAS)" --freqs "$(FREQS)" \
-	  --gamma $(GAMMA) --nphase $(NPHASE) --replicas $(REPLICA_REPORT)
+	  --gamma $(GAMMA) --nphase $(NPHASE) --window-scatter $(WINDOW_SCATTER) --replicas $(REPLICA_REPORT)
 
 # make reproduction: the campaign's report (docs/reproduction.md and docs/reproduction/ for
 # the paper scene; SCENE_DIR/reproduction.md otherwise), from the runs' own outputs
@@ -41,4 +41,4 @@ REPRO_OUT ?= $(if $(filter paper,$(SCENE)),docs/reproduction.md,$(SCENE_DIR)/rep
 .PHONY: reproduction
 reproduction: findings $(CAMPAIGN_PLOTS)
 	$(PYTHON) workflow/reproduction.py $(SCENE_DIR) --scene $(SCENE) --mode $(MODE) --thetas "$(THETAS)" --freqs "$(FREQS)" \
-	  --gamma $(GAMMA) --nphase $(NPHASE) --out $(REPRO_OUT)
+	  --gamma $(GAMMA) --nphase $(NPHASE) --window-scatter $(WINDOW_SCATTER) --out $(REPRO_OUT)

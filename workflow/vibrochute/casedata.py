@@ -8,6 +8,8 @@ import json
 import math
 import os
 
+from .window_scatter import widened_se
+
 
 def read_rows(path):
     """Rows of a CSV as dicts of floats (non-numeric fields kept as text); None if absent."""
@@ -119,11 +121,17 @@ def phase_distance(a, b):
     return min(d, 1.0 - d)
 
 
-class Run:
-    """The post-processed outputs of one stage directory (NV flow or vibrated)."""
+# bulk.csv columns that are velocities: their window means wander with the whole bed
+WINDOW_VELOCITIES = ("u_surface",)
 
-    def __init__(self, path):
-        self.path = path
+
+class Run:
+    """The post-processed outputs of one stage directory (NV flow or vibrated); `floor`,
+    a scene's window-to-window scatter (vibrochute.window_scatter), widens the SEs of its
+    cycle-mean velocities."""
+
+    def __init__(self, path, floor=None):
+        self.path, self.floor = path, floor
         self.bulk = read_rows(os.path.join(path, "bulk.csv"))
         self.profiles = read_rows(os.path.join(path, "profiles.csv"))
         self.balance = read_rows(os.path.join(path, "balance.csv"))
@@ -144,7 +152,12 @@ class Run:
         return [r["phase"] for r in self.bulk]
 
     def cycle_mean(self, name):
-        return mean_of(self.series(name))
+        """Mean over the phase bins (taken as independent), with the window-to-window
+        scatter, common to every phase of a window, added for a velocity."""
+        value = mean_of(self.series(name))
+        if name in WINDOW_VELOCITIES:
+            value.se = widened_se(self.floor, value.v, value.se, self.path)
+        return value
 
     def bulk_bins(self, phase_bin, derivative=False):
         """Depth bins between the first above the base and the one under the surface; for

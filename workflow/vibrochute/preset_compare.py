@@ -11,6 +11,7 @@ import os
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import bulk_at, stage_summary
+from .window_scatter import choose, note, sample_window, widened_se
 
 
 def stage_of(a, preset, theta, freq):
@@ -29,23 +30,31 @@ def cycle_mean_surface(stage_dir):
             math.sqrt(sum(r["u_surface_se"] ** 2 for r in rows)) / n)
 
 
-def measures(a, preset, theta, freq):
-    """The numbers of one case of one preset, or None when it has not been run."""
+def widened(floor, value_se, stage_dir):
+    value, se = value_se
+    return value, widened_se(floor, value, se, stage_dir)
+
+
+def measures(a, preset, theta, freq, floor=None):
+    """The numbers of one case of one preset, or None when it has not been run; the
+    velocities' SEs widened by the window-to-window scatter `floor` (None: blocks only)."""
     d = stage_of(a, preset, theta, freq)
     summary = stage_summary(d)
     if summary is None or not os.path.exists(os.path.join(d, "bulk.csv")):
         return None
     b0 = bulk_at(d, 0)
     rows = phase_rows(read_csv(os.path.join(d, "profiles.csv")))
-    out = {"dir": d, "rows": rows, "u_surface": (b0["u_surface"], b0["u_surface_se"]),
+    out = {"dir": d, "rows": rows,
+           "u_surface": widened(floor, (b0["u_surface"], b0["u_surface_se"]), d),
            "surface": b0["surface"], "meta": summary["meta"],
-           "u_mean": mean_ux(rows), "bvf": (b0["BVF"], b0["BVF_se"]),
+           "u_mean": widened(floor, mean_ux(rows), d), "bvf": (b0["BVF"], b0["BVF_se"]),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"]}
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
-        nv0 = bulk_at(nv, 0)
-        if nv0 is not None:
-            (v, sv), (u, su) = cycle_mean_surface(d), (nv0["u_surface"], nv0["u_surface_se"])
+        nv0, nv_summary = bulk_at(nv, 0), stage_summary(nv)
+        if nv0 is not None and nv_summary is not None:
+            v, sv = widened(floor, cycle_mean_surface(d), d)
+            u, su = widened(floor, (nv0["u_surface"], nv0["u_surface_se"]), nv)
             out["effect"] = (v / u - 1, math.hypot(sv / u, v * su / u ** 2))
     return out
 
@@ -66,17 +75,20 @@ def sound_crossing(m, freq):
 
 def table(a):
     """Markdown rows: a.presets against the reference on a.cases ("theta:f", f = 0 for NV)
-    of the runs under a.runs (scene a.scene, Gamma a.gamma, a.nphase phase bins)."""
-    lines = ["| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
+    of the runs under a.runs (scene a.scene, Gamma a.gamma, a.nphase phase bins); the
+    velocities' SEs widened by the window-to-window scatter a.window_scatter chooses
+    (vibrochute.window_scatter.choose)."""
+    floor = choose(a.scene, getattr(a, "window_scatter", None))
+    lines = [note(floor), "","| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
              "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
              "atom-steps (x ref) | wall time h (x ref) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for case in a.cases.split():
         theta, freq = case.split(":")
-        ref = measures(a, "reference", theta, freq)
+        ref = measures(a, "reference", theta, freq, floor)
         label = f"{theta} deg, " + ("NV" if float(freq) == 0 else f"f = {freq}")
         for preset in a.presets.split():
-            m = measures(a, preset, theta, freq)
+            m = measures(a, preset, theta, freq, floor)
             if m is None or ref is None:
                 lines.append(f"| {preset} | {label} | not run ({'reference' if ref is None else preset}) "
                              "| | | | | | | | |")
@@ -85,7 +97,9 @@ def table(a):
             if "effect" in m and "effect" in ref:
                 effect = (f"{100 * m['effect'][0]:+.2f} +/- {100 * m['effect'][1]:.2f} % / "
                           f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
-            ux, szz = (profile_difference(m["rows"], ref["rows"], k) for k in ("ux", "s_zz"))
+            ux = profile_difference(m["rows"], ref["rows"], "ux", floor.relative_for(
+                min(sample_window(m["dir"]), sample_window(ref["dir"]))) if floor else 0.0)
+            szz = profile_difference(m["rows"], ref["rows"], "s_zz")
             sound = (f"{sound_crossing(m, freq):.3g} / {sound_crossing(ref, freq):.3g}"
                      if float(freq) > 0 else "")
             lines.append(

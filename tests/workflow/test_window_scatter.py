@@ -1,0 +1,81 @@
+"""workflow/window_scatter.py on flow-history CSVs whose window means are known: a flow
+alternating between two speeds window by window has the scatter of those means, not of
+its 10 t0 rows; windows before --from do not count; fewer than three windows, or a CSV
+that is not a flow history, are refused with the file and what was expected."""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCRIPT = os.path.join(REPO, "workflow", "window_scatter.py")
+
+
+def history(path, speed, t_end, every=10.0):
+    """A flow-history CSV: the mean u_x of each `every` t0 window is speed(t)."""
+    with open(path, "w") as f:
+        f.write("t,ux_mean,ke_pp\n")
+        t = every
+        while t <= t_end + 1e-9:
+            f.write(f"{t:g},{speed(t):.9g},1\n")
+            t += every
+
+
+class WindowScatter(unittest.TestCase):
+    def measure(self, speed, t_end, *extra):
+        with tempfile.TemporaryDirectory() as tmp:
+            csv, out = os.path.join(tmp, "history.csv"), os.path.join(tmp, "scatter.json")
+            history(csv, speed, t_end)
+            res = subprocess.run([sys.executable, SCRIPT, csv, "--scene", "paper", "--theta", "24",
+                                  "--window", "200", "--out", out, *extra], capture_output=True, text=True)
+            data, report = None, ""
+            if res.returncode == 0:
+                with open(out) as f:
+                    data = json.load(f)
+                with open(out[:-5] + ".md") as f:
+                    report = f.read()
+        return res, data, report, csv
+
+    def test_scatter_of_the_window_means(self):
+        # 10 at rest-like start (0-400 t0, left out by --from 600), then windows alternating
+        # 11 and 11.2 (rows inside a window wiggle by +-0.5 about its mean): window means
+        # 11, 11.2, 11, 11.2 -> sd 0.11547, relative 1.0392 %
+        def speed(t):
+            if t <= 400:
+                return 10.0
+            window = int((t - 400 - 1e-9) // 200)
+            wiggle = 0.5 if int(t // 10) % 2 else -0.5
+            return (11.0 if window % 2 == 0 else 11.2) + wiggle
+        res, data, report, _ = self.measure(speed, 1200, "--from", "600")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        self.assertEqual(data["windows"], 4)
+        self.assertAlmostEqual(data["u_x"]["mean"], 11.1, places=9)
+        self.assertAlmostEqual(data["u_x"]["sd"], math.sqrt(4 * 0.1 ** 2 / 3), places=9)
+        self.assertAlmostEqual(data["u_x"]["relative_scatter"], math.sqrt(4 * 0.1 ** 2 / 3) / 11.1, places=9)
+        self.assertEqual(data["window_t0"], 200)
+        self.assertIn("| 400-600 | 11 |", report)
+        self.assertIn("**1.04%** of the mean per 200 t0 window", report)
+
+    def test_too_few_windows_are_refused(self):
+        res, _, _, csv = self.measure(lambda t: 11.0, 700, "--from", "600")
+        self.assertEqual(res.returncode, 2)
+        self.assertIn(f"{csv}: 1 window(s) of 200 t0 ending at 600 t0 or later, expected at least 3",
+                      res.stderr)
+
+    def test_a_file_that_is_not_a_flow_history(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            bad = os.path.join(tmp, "bad.csv")
+            with open(bad, "w") as f:
+                f.write("t,ux\n10,1\n")
+            res = subprocess.run([sys.executable, SCRIPT, bad, "--scene", "paper", "--theta", "24",
+                                  "--from", "200", "--out", os.path.join(tmp, "s.json")],
+                                 capture_output=True, text=True)
+        self.assertEqual(res.returncode, 2)
+        self.assertIn(f"{bad}:1: expected the header t,ux_mean,ke_pp", res.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
