@@ -25,6 +25,7 @@ from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.params import BadParameter, number
 from vibrochute.stage import collect_params, parse_args
+from vibrochute.stagedir import own_restarts
 
 TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
          "max_time": "vib_max_time", "block_time": "steady_block_time",
@@ -46,12 +47,15 @@ def scene_times(stage_args, given):
 
 
 def cycles_done(stage_dir):
-    """Whole cycles a vibrate stage already holds (0 for a new one)."""
+    """Whole cycles a vibrate stage already holds (0 for a new one): up to its newest
+    restart, which an interrupted chunk leaves beyond meta.json's final_step (else the
+    first steadiness check after a resume is labelled with the shorter run)."""
     meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
     vib, final = meta.get("vibration"), meta.get("final_step")
     if not vib or final is None:
         return 0
-    return int(final) // int(vib["period_steps"])
+    newest = max([int(final)] + [step for step, _ in own_restarts(stage_dir)])
+    return newest // int(vib["period_steps"])
 
 
 def main():

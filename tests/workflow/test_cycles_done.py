@@ -1,0 +1,42 @@
+"""workflow/auto_cycles.py's count of the cycles a vibrate stage holds: after an
+interrupted chunk the newest restart is beyond meta.json's final_step (the last chunk
+that finished), and the count is that restart's, not the finished chunk's."""
+import json
+import os
+import tempfile
+import unittest
+
+from auto_cycles import cycles_done
+
+
+def stage(tmp, final_step, restarts):
+    os.makedirs(os.path.join(tmp, "restart"))
+    with open(os.path.join(tmp, "meta.json"), "w") as f:
+        json.dump({"final_step": final_step, "vibration": {"period_steps": 50000}}, f)
+    with open(os.path.join(tmp, "final.restart"), "w") as f:
+        f.write("state")
+    for step in restarts:
+        with open(os.path.join(tmp, "restart", f"state.{step}.restart"), "w") as f:
+            f.write("state")
+
+
+class CyclesDone(unittest.TestCase):
+    def test_a_finished_chunk(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            stage(tmp, 1300000, [1100000, 1200000, 1300000])
+            self.assertEqual(cycles_done(tmp), 26)
+
+    def test_an_interrupted_chunk_counts_to_its_newest_restart(self):
+        # the case of the paper scene's f = 0.2 run: chunk of 26 cycles finished, the next
+        # one stopped after its restart at step 1.7e6 (34 cycles)
+        with tempfile.TemporaryDirectory() as tmp:
+            stage(tmp, 1300000, [1500000, 1600000, 1700000])
+            self.assertEqual(cycles_done(tmp), 34)
+
+    def test_a_new_stage_holds_none(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            self.assertEqual(cycles_done(tmp), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
