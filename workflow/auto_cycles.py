@@ -25,7 +25,7 @@ from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.params import BadParameter, number
 from vibrochute.stage import collect_params, parse_args
-from vibrochute.stagedir import own_restarts
+from vibrochute.stagedir import held_steps
 
 TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
          "max_time": "vib_max_time", "block_time": "steady_block_time",
@@ -51,11 +51,10 @@ def cycles_done(stage_dir):
     restart, which an interrupted chunk leaves beyond meta.json's final_step (else the
     first steadiness check after a resume is labelled with the shorter run)."""
     meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
-    vib, final = meta.get("vibration"), meta.get("final_step")
-    if not vib or final is None:
+    vib = meta.get("vibration")
+    if not vib or meta.get("final_step") is None:
         return 0
-    newest = max([int(final)] + [step for step, _ in own_restarts(stage_dir)])
-    return newest // int(vib["period_steps"])
+    return held_steps(stage_dir) // int(vib["period_steps"])
 
 
 def main():

@@ -27,7 +27,9 @@ from vibrochute.profiles import (bulk_series, mean_ux, phase_rows, profile_diffe
                                  scalar_difference)
 from vibrochute.window_scatter import load
 
-VELOCITIES = ("u_surface", "u_mean (mass-weighted)", "ux")
+# what the window-to-window scatter widens: the velocities, as scalars and as a profile
+VELOCITY_SCALARS = ("u_surface", "u_mean (mass-weighted)")
+VELOCITY_PROFILES = ("ux",)
 
 
 def compare(a, rows, ref):
@@ -41,43 +43,47 @@ def compare(a, rows, ref):
     return scalars, profiles
 
 
-def widened_z(floor, window, name, pair):
-    """z of a scalar velocity difference with both SEs widened by the window scatter."""
-    if floor is None:
+def scatter_cells(scatter, window, name, pair):
+    """The blocking SEs relative to the values and the z of the difference with both SEs
+    widened by the window scatter: two markdown cells (empty for a quantity it leaves)."""
+    if scatter is None:
         return ""
-    if name not in VELOCITIES:
-        return " |"
+    if name not in VELOCITY_SCALARS:
+        return " | |"
     (v, sv), (r, sr) = pair
-    return f" {scalar_difference((v, floor.widen(v, sv, window)), (r, floor.widen(r, sr, window)))[1]:+.2f} |"
+    wide = scalar_difference((v, scatter.widen(v, sv, window)), (r, scatter.widen(r, sr, window)))[1]
+    return f" {sv / abs(v):.3%} / {sr / abs(r):.3%} | {wide:+.2f} |"
 
 
 def report(a, rows, ref, scalars, profiles):
-    floor = load(a.window_scatter) if a.window_scatter else None
-    window = a.window or (floor.width if floor else None)
+    scatter = load(a.window_scatter) if a.window_scatter else None
+    window = a.window or (scatter.width if scatter else None)
     command = (f"python3 workflow/compare_profiles.py {a.profiles} {a.reference} --label '{a.label}' "
                f"--ref-label '{a.ref_label}' --theta {a.theta:g}"
                + (f" --window-scatter {a.window_scatter}" if a.window_scatter else "")
                + (f" --window {a.window:g}" if a.window else ""))
-    wide = " z with the window scatter |" if floor else ""
     lines = [f"# {a.label} against {a.ref_label}", "",
              f"Command: `{command}`. Phase bin 0; u_surface, BVF and BNS from `chutepost balance`; "
              "bins inside both beds (phi > 0.3) for the profiles; z = difference / combined SE"
-             + (f"; with the window scatter: velocities' SEs widened by {floor.describe()}, in quadrature, "
-                f"for windows of {window:g} t0." if floor else "."), "",
-             f"| quantity | {a.label} | {a.ref_label} | difference | z |" + wide,
-             "|---|---|---|---|---|" + ("---|" if floor else "")]
+             + (f"; with the window scatter: velocities' SEs widened by {scatter.describe()}, in quadrature, "
+                f"for windows of {window:g} t0." if scatter else "."), "",
+             f"| quantity | {a.label} | {a.ref_label} | difference | z |"
+             + (" blocking SE / value | z with the window scatter |" if scatter else ""),
+             "|---|---|---|---|---|" + ("---|---|" if scatter else "")]
     for name, (v, r) in scalars.items():
         rel, z = scalar_difference(v, r)
         lines.append(f"| {name} | {v[0]:.5g} +/- {v[1]:.2g} | {r[0]:.5g} +/- {r[1]:.2g} | {rel:+.2%} | {z:+.2f} |"
-                     + widened_z(floor, window, name, (v, r)))
-    lines += ["", "| profile | bins | rms relative difference | rms z | largest abs z |" + wide,
-              "|---|---|---|---|---|" + ("---|" if floor else "")]
+                     + scatter_cells(scatter, window, name, (v, r)))
+    lines += ["", "| profile | bins | rms relative difference | rms z | largest abs z |"
+              + (" z with the window scatter |" if scatter else ""),
+              "|---|---|---|---|---|" + ("---|" if scatter else "")]
     for name, d in profiles.items():
         cell = ""
-        if floor and name in VELOCITIES:
-            w = profile_difference(rows, ref, name, floor.relative_for(window))
+        if scatter and name in VELOCITY_PROFILES:
+            s = scatter.relative_for(window)
+            w = profile_difference(rows, ref, name, (s, s))
             cell = f" rms {w['rms_z']:.2f}, largest {w['max_z']:.2f} |"
-        elif floor:
+        elif scatter:
             cell = " |"
         lines.append(f"| {name} | {d['bins']} | {d['rms_rel']:.2%} | {d['rms_z']:.2f} | {d['max_z']:.2f} |" + cell)
     return "\n".join(lines) + "\n"

@@ -2,7 +2,7 @@
 """The study's findings (SPEC.md 8), checked one by one against a sweep's outputs.
 
     python3 workflow/findings.py RUNS/paper-particles --thetas "19 24" --freqs "0.1 0.2 1 10" \\
-        [--gamma 0.5] [--nphase 8] [--window-scatter docs/measured/window-scatter-paper.json]
+        [--gamma 0.5] [--nphase 8] [--scene paper] [--window-scatter FILE.json|none]
     python3 workflow/findings.py RUNS/paper-particles RUNS/paper-particles-seed67867967 ... \\
         --replicas RUNS/paper-particles-replicas.md     (independent replicas side by side)
 
@@ -14,10 +14,11 @@ finding the measured numbers with their standard errors (block averages of the
 post-processor; phases taken as independent when combined), the criterion that turns the
 study's qualitative statement into a test, and the verdict: consistent, not consistent,
 or not measured (a case is missing). Every number in the report is computed here.
---window-scatter: the scene's window-to-window scatter of the velocity
+--window-scatter: a scene's window-to-window scatter of the velocity
 (workflow/window_scatter.py) widens the SEs of the cycle-mean surface velocities the
-speed findings compare (default none: the blocks' SEs, too small where the flow wanders
-more slowly than a sample window; make findings passes the scene's when it has one).
+speed findings compare; by default the scene's own (docs/measured/window-scatter-SCENE.json)
+with --scene, else none: the blocks' SEs, too small where the flow wanders more slowly
+than a sample window. make findings passes the scene's when it has one.
 """
 import argparse
 import csv
@@ -207,6 +208,15 @@ def steady_nv(rep, a, nv):
     rep.add(a, name, measured, criterion, bool(fc["steady"]))
 
 
+def rise(gain, most):
+    """True for a ratio above 1 by more than 2 SE and below `most`; WITHIN_SE when 1 or
+    `most` lies within 2 SE of it (the data neither show nor exclude the rise); False for
+    a fall by more than 2 SE or a rise beyond `most` by more than 2 SE."""
+    if gain.v - 1 > 2 * gain.se and gain.v < most:
+        return True
+    return WITHIN_SE if (abs(gain.v - 1) <= 2 * gain.se or abs(gain.v - most) <= 2 * gain.se) else False
+
+
 def case_24(rep, f, c, nv):
     """One vibrated case at 24 degrees against its NV control."""
     a = "24"
@@ -214,8 +224,8 @@ def case_24(rep, f, c, nv):
     gain = ratio(c.cycle_mean("u_surface"), u_nv)
     if f <= 0.2:
         rep.add(a, f"f = {f:g}: surface velocity rises (by up to about 15 %)",
-                f"u_surface / NV = {gain}", "above 1 by more than 2 SE, below 1.3",
-                (gain.v - 1 > 2 * gain.se and gain.v < 1.3) if math.isfinite(gain.se) else None)
+                f"u_surface / NV = {gain}", "above 1 by more than 2 SE, below 1.3 (a rise within 2 SE "
+                "of 1 or of 1.3: undecided)", rise(gain, 1.3) if math.isfinite(gain.se) else None)
     else:
         rep.add(a, f"f = {f:g}: surface velocity changes little", f"u_surface / NV = {gain}",
                 "within 0.05 of 1", near(gain, 1.0, 0.05))
@@ -288,11 +298,11 @@ def write_replicas(reports, path, command):
     write_atomic(path, "\n".join(md) + "\n")
 
 
-def findings_of(scene_dir, a, floor):
+def findings_of(scene_dir, a, scatter):
     rep = Report()
     for theta in a.thetas.split():
-        nv = Run(flow_dir(scene_dir, theta), floor)
-        cases = {float(f): Run(case_dir(scene_dir, theta, f, a.gamma, a.nphase), floor)
+        nv = Run(flow_dir(scene_dir, theta), scatter)
+        cases = {float(f): Run(case_dir(scene_dir, theta, f, a.gamma, a.nphase), scatter)
                  for f in a.freqs.split()}
         check = {19.0: findings_19, 24.0: findings_24}.get(float(theta))
         if check is None:
@@ -310,11 +320,13 @@ def main():
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")
     p.add_argument("--replicas", help="with several scene directories: the side-by-side report")
-    p.add_argument("--window-scatter", default="none",
-                   help="a scene's window-to-window scatter (workflow/window_scatter.py), or none")
+    p.add_argument("--scene", help="the scene's name: its window-to-window scatter by default")
+    p.add_argument("--window-scatter",
+                   help="a window-to-window scatter JSON (workflow/window_scatter.py), or none "
+                        "(default: the scene's own with --scene, else none)")
     a = p.parse_args()
     try:
-        floor = choose(None, a.window_scatter)
+        scatter = choose(a.scene, a.window_scatter)
     except ValueError as exc:
         sys.exit(f"findings: {exc}")
     for d in a.scene_dirs:
@@ -322,12 +334,16 @@ def main():
             sys.exit(f"findings: {d}: no such scene directory")
     if len(a.scene_dirs) > 1 and not a.replicas:
         sys.exit("findings: several scene directories need --replicas OUT.md")
-    opts = (f"--thetas \"{a.thetas}\" --freqs \"{a.freqs}\" --gamma {a.gamma} --nphase {a.nphase} "
-            f"--window-scatter {a.window_scatter}")
+    opts = (f"--thetas \"{a.thetas}\" --freqs \"{a.freqs}\" --gamma {a.gamma} --nphase {a.nphase}"
+            + (f" --scene {a.scene}" if a.scene else "")
+            + (f" --window-scatter {a.window_scatter}" if a.window_scatter else ""))
     reports = []
     for d in a.scene_dirs:
-        rep = findings_of(d, a, floor)
-        counts = write_report(rep, d, f"python3 workflow/findings.py {d} {opts}", note(floor))
+        try:
+            rep = findings_of(d, a, scatter)
+        except ValueError as exc:
+            sys.exit(f"findings: {exc}")
+        counts = write_report(rep, d, f"python3 workflow/findings.py {d} {opts}", note(scatter))
         print(f"findings: {os.path.join(d, 'findings.md')}: " + ", ".join(f"{n} {v}" for v, n in counts.items()))
         reports.append((d, rep))
     if len(reports) > 1:

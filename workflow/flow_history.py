@@ -38,7 +38,7 @@ from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, thermo_criterion
 from vibrochute.layout import ROOT
 from vibrochute.stats import fit_approach, trend
 from vibrochute.thermo import stage_thermo
-from vibrochute.window_scatter import scatter, thermo_windows, window_means, windowed
+from vibrochute.window_scatter import mean_and_sd, thermo_windows, window_means, windowed
 
 
 def compared(path, every):
@@ -146,7 +146,7 @@ def window_scatter(table, t_first, width):
     (the first passing one, or --scatter-from when later): how far a window's mean
     wanders in a flow the criterion calls steady."""
     means = window_means(table, t_first, width)
-    result = scatter(means)
+    result = mean_and_sd(means)
     if result is None:
         return ""
     mean, sd = result

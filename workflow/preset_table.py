@@ -41,7 +41,11 @@ def main(argv=None):
              "Differences relative to the reference preset's same case, with the difference in "
              "units of the combined standard error; profiles over the bins inside both beds, "
              "phase bin 0; cost from LIGGGHTS' loop lines over all of a stage's logs.", ""]
-    lines += table(a)
+    try:
+        lines += table(a)
+    except (OSError, ValueError) as exc:
+        print(f"preset_table: {exc}", file=sys.stderr)
+        return 2
     text = "\n".join(lines) + "\n"
     if a.out:
         write_atomic(a.out, text)

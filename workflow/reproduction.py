@@ -37,7 +37,12 @@ def main(argv=None):
         print(f"reproduction: {a.scene_dir}: no such scene directory", file=sys.stderr)
         return 2
     a.command = "python3 workflow/reproduction.py " + shlex.join(argv if argv is not None else sys.argv[1:])
-    print(f"reproduction: {reproduction.write(a)}", file=sys.stderr)
+    try:
+        out = reproduction.write(a)
+    except (OSError, ValueError) as exc:
+        print(f"reproduction: {exc}", file=sys.stderr)
+        return 2
+    print(f"reproduction: {out}", file=sys.stderr)
     return 0
 
 

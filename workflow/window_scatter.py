@@ -4,7 +4,7 @@ run: the standard deviation of the means of back-to-back sample windows, relativ
 their mean (vibrochute/window_scatter.py says why the profiles' SEs need it and how the
 preset table, the findings and the report use it).
 
-    python3 workflow/window_scatter.py SOURCE --scene paper --theta 24 --from 1400 [--window 200]
+    python3 workflow/window_scatter.py SOURCE --scene paper --theta 24 --from 1800 [--window 200]
         [--every 10] [--out docs/measured/window-scatter-paper.json]
 
 SOURCE: a flow stage directory (its LIGGGHTS logs) or a flow-history CSV
@@ -45,7 +45,7 @@ def measure(a):
     if not table:
         raise ValueError(f"{a.source}: no thermo rows")
     means = ws.window_means(table, a.t_from, a.window)
-    result = ws.scatter(means)
+    result = ws.mean_and_sd(means)
     if result is None:
         raise ValueError(f"{a.source}: {len(means)} window(s) of {a.window:g} t0 ending at {a.t_from:g} t0 "
                          f"or later, expected at least {ws.MIN_WINDOWS} (the run ends at {max(table):g} t0)")

@@ -53,9 +53,13 @@ class CompareProfiles(unittest.TestCase):
         res, _ = self.compare_with_scatter('{"window_t0": 200, "u_x": {"relative_scatter": 0.01}}')
         self.assertEqual(res.returncode, 0, res.stderr)
         rows = {l.split("|")[1].strip(): l.split("|") for l in res.stdout.splitlines() if l.startswith("| ")}
-        self.assertEqual(rows["u_surface"][6].strip(), "+0.70")
-        self.assertEqual(rows["u_mean (mass-weighted)"][6].strip(), "+0.70")
-        self.assertEqual(rows["BVF"][6].strip(), "")
+        self.assertEqual(rows["u_surface"][7].strip(), "+0.70")
+        self.assertEqual(rows["u_mean (mass-weighted)"][7].strip(), "+0.70")
+        self.assertEqual(rows["BVF"][7].strip(), "")
+        # the blocking SEs relative to the values, run / reference: the same relative SE
+        # of a profile scaled by 1.01
+        run_se, ref_se = rows["u_mean (mass-weighted)"][6].split("/")
+        self.assertEqual(run_se.strip(), ref_se.strip())
         # per bin at most 0.70: a bin's own blocking SE only adds to the widened one
         self.assertTrue(rows["ux"][6].strip().endswith("largest 0.70"), rows["ux"])
         self.assertIn("1.00% of the velocity per 200 t0 window", res.stdout)
@@ -67,12 +71,12 @@ class CompareProfiles(unittest.TestCase):
                                            "--window", "50")
         self.assertEqual(res.returncode, 0, res.stderr)
         rows = {l.split("|")[1].strip(): l.split("|") for l in res.stdout.splitlines() if l.startswith("| ")}
-        self.assertEqual(rows["u_mean (mass-weighted)"][6].strip(), "+0.35")
+        self.assertEqual(rows["u_mean (mass-weighted)"][7].strip(), "+0.35")
 
     def test_a_scatter_file_without_its_number_is_refused(self):
         res, floor = self.compare_with_scatter('{"window_t0": 200, "u_x": {}}')
         self.assertEqual(res.returncode, 2)
-        self.assertIn(f"{floor}: expected u_x.relative_scatter and window_t0", res.stderr)
+        self.assertIn(f"{floor}: expected u_x.relative_scatter, a number, found none", res.stderr)
 
     def test_broken_csv_names_file_and_line(self):
         with tempfile.TemporaryDirectory() as tmp:

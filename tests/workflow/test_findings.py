@@ -24,8 +24,9 @@ def write_csv(path, rows):
 
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
-          spans=1.0):
-    """A post-processed stage: functions of the phase (and depth) give every column."""
+          spans=1.0, window=200):
+    """A post-processed stage: functions of the phase (and depth) give every column; its
+    profiles average over `window` t0."""
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
         {"phase_bin": k, "phase": p, "BNS": bns(p), "BNS_se": 0.01, "BVF": bvf(p), "BVF_se": 1e-4,
@@ -39,9 +40,9 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
             bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A_over_B": ab, "A_over_B_se": ab_se})
     write_csv(os.path.join(path, "profiles.csv"), prof)
     write_csv(os.path.join(path, "balance.csv"), bal)
-    # a 200 t0 sample window: 2e6 steps of 1e-4 t0
+    # the sample window in steps of 1e-4 t0
     with open(os.path.join(path, "profiles.json"), "w") as f:
-        json.dump({"first_step": 1000000, "last_step": 3000000}, f)
+        json.dump({"first_step": 1000000, "last_step": 1000000 + round(window * 1e4)}, f)
     with open(os.path.join(path, "meta.json"), "w") as f:
         json.dump({"dt": 1e-4}, f)
     if nphase > 1:
@@ -58,6 +59,14 @@ def study_like_19(scene, break_stress=False):
             lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p) / math.cos(math.radians(19))))
         stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE, bns,
               lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
+
+
+def scatter_file(scene, relative, window):
+    """A window-scatter JSON (workflow/window_scatter.py's keys) in the scene folder."""
+    path = os.path.join(scene, "scatter.json")
+    with open(path, "w") as f:
+        json.dump({"window_t0": window, "u_x": {"relative_scatter": relative}}, f)
+    return path
 
 
 def run(scene, thetas, freqs, *extra):
@@ -164,12 +173,7 @@ class Findings(unittest.TestCase):
                 for f, u in speeds.items():
                     stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
                           lambda p: 10.0, lambda p: 0.59, lambda p, u=u: u)
-                extra = []
-                if scatter:
-                    floor = os.path.join(scene, "scatter.json")
-                    with open(floor, "w") as f:
-                        json.dump({"window_t0": scatter[1], "u_x": {"relative_scatter": scatter[0]}}, f)
-                    extra = ["--window-scatter", floor]
+                extra = ["--window-scatter", scatter_file(scene, *scatter)] if scatter else []
                 rows = run(scene, "19", "0.1 0.2", *extra)
                 return {r["finding"]: r["verdict"] for r in rows}["faster as f falls"]
         self.assertEqual(verdict({0.1: 3.0, 0.2: 2.0}), "consistent")
@@ -184,6 +188,40 @@ class Findings(unittest.TestCase):
         # windows, which scatters twice as much over the stages' 200 t0
         self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.02, 200)), "undecided (missed by less than 2 SE)")
         self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 800)), "undecided (missed by less than 2 SE)")
+
+    def test_surface_velocity_rise_against_the_window_scatter(self):
+        # NV sampled over 50 t0, the vibrated case over 200 t0, a 2 % scatter per 200 t0
+        # window: the NV mean scatters by 4 % (sqrt(200 / 50)), the ratio's SE is
+        # 1.07 sqrt(0.02^2 + 0.04^2) = 0.048, and a 7 % rise is not resolved (undecided);
+        # with the vibrated window for both (a mix-up of the stages) it would be 0.030, and
+        # the rise resolved. Blocks only: resolved.
+        def verdict(gain, scatter=None):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57,
+                      lambda p: 4.0, window=50)
+                stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                      lambda p: 10.0, lambda p: 0.57, lambda p: 4.0 * gain)
+                extra = ["--window-scatter", scatter_file(scene, *scatter)] if scatter else []
+                return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1", *extra)}[
+                    "f = 0.1: surface velocity rises (by up to about 15 %)"]
+        self.assertEqual(verdict(1.07), "consistent")
+        self.assertEqual(verdict(1.07, (0.02, 200)), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict(1.15, (0.02, 200)), "consistent")
+        # a fall, or a rise far beyond 30 %, fails
+        self.assertEqual(verdict(0.85, (0.02, 200)), "not consistent")
+        self.assertEqual(verdict(1.6, (0.02, 200)), "not consistent")
+
+    def test_a_stage_of_one_frame_has_no_window_to_widen(self):
+        with tempfile.TemporaryDirectory() as scene:
+            nv = os.path.join(scene, "theta24", "flow")
+            stage(nv, 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0, window=0)
+            stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+            res = subprocess.run([sys.executable, FINDINGS, scene, "--thetas", "24", "--freqs", "0.1",
+                                  "--window-scatter", scatter_file(scene, 0.01, 200)],
+                                 capture_output=True, text=True)
+        self.assertEqual(res.returncode, 1)
+        self.assertIn(f"findings: {nv}: a sample window of 0 t0 (a single frame)", res.stderr)
 
     def test_inertial_branch_is_the_branch_not_the_whole_curve(self):
         def verdict(branch):

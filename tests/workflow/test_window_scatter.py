@@ -10,6 +10,8 @@ import sys
 import tempfile
 import unittest
 
+from vibrochute.window_scatter import WindowScatter, load
+
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(REPO, "workflow", "window_scatter.py")
 
@@ -24,7 +26,7 @@ def history(path, speed, t_end, every=10.0):
             t += every
 
 
-class WindowScatter(unittest.TestCase):
+class MeasureScript(unittest.TestCase):
     def measure(self, speed, t_end, *extra):
         with tempfile.TemporaryDirectory() as tmp:
             csv, out = os.path.join(tmp, "history.csv"), os.path.join(tmp, "scatter.json")
@@ -75,6 +77,37 @@ class WindowScatter(unittest.TestCase):
                                  capture_output=True, text=True)
         self.assertEqual(res.returncode, 2)
         self.assertIn(f"{bad}:1: expected the header t,ux_mean,ke_pp", res.stderr)
+
+
+class Widening(unittest.TestCase):
+    """vibrochute/window_scatter.py: the SE of a window mean widened in quadrature by the
+    scene's relative scatter, scaled to the window's length."""
+
+    def test_the_measured_window_length(self):
+        s = WindowScatter(0.01, 200.0, "x.json")
+        self.assertAlmostEqual(s.widen(10.0, 0.05, 200.0), math.hypot(0.05, 0.1), places=12)
+
+    def test_a_shorter_window_scatters_more_a_longer_one_not_less(self):
+        s = WindowScatter(0.01, 200.0, "x.json")
+        self.assertAlmostEqual(s.relative_for(50.0), 0.02, places=12)
+        self.assertAlmostEqual(s.relative_for(800.0), 0.01, places=12)
+
+    def test_a_single_frame_is_refused(self):
+        with self.assertRaisesRegex(ValueError, "a sample window of 0 t0"):
+            WindowScatter(0.01, 200.0, "x.json").relative_for(0.0)
+
+    def test_a_scatter_that_is_not_a_positive_number_is_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "s.json")
+            for text, said in (('{"window_t0": 200, "u_x": {"relative_scatter": -0.01}}',
+                                "expected u_x.relative_scatter > 0, found -0.01"),
+                               ('{"window_t0": "long", "u_x": {"relative_scatter": 0.01}}',
+                                "expected window_t0, a number, found none"),
+                               ('{bad', "expected a window-scatter JSON")):
+                with open(path, "w") as f:
+                    f.write(text)
+                with self.assertRaisesRegex(ValueError, f"^{path}: {said}"):
+                    load(path)
 
 
 if __name__ == "__main__":

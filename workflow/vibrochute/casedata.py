@@ -8,7 +8,7 @@ import json
 import math
 import os
 
-from .window_scatter import widened_se
+from .window_scatter import widened
 
 
 def read_rows(path):
@@ -126,12 +126,12 @@ WINDOW_VELOCITIES = ("u_surface",)
 
 
 class Run:
-    """The post-processed outputs of one stage directory (NV flow or vibrated); `floor`,
+    """The post-processed outputs of one stage directory (NV flow or vibrated); `scatter`,
     a scene's window-to-window scatter (vibrochute.window_scatter), widens the SEs of its
     cycle-mean velocities."""
 
-    def __init__(self, path, floor=None):
-        self.path, self.floor = path, floor
+    def __init__(self, path, scatter=None):
+        self.path, self.scatter = path, scatter
         self.bulk = read_rows(os.path.join(path, "bulk.csv"))
         self.profiles = read_rows(os.path.join(path, "profiles.csv"))
         self.balance = read_rows(os.path.join(path, "balance.csv"))
@@ -156,7 +156,7 @@ class Run:
         scatter, common to every phase of a window, added for a velocity."""
         value = mean_of(self.series(name))
         if name in WINDOW_VELOCITIES:
-            value.se = widened_se(self.floor, value.v, value.se, self.path)
+            value.se = widened(self.scatter, (value.v, value.se), self.path)[1]
         return value
 
     def bulk_bins(self, phase_bin, derivative=False):

@@ -11,7 +11,8 @@ import os
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import bulk_at, stage_summary
-from .window_scatter import choose, note, sample_window, widened_se
+from .casedata import Run
+from .window_scatter import choose, note, sample_window, widened
 
 
 def stage_of(a, preset, theta, freq):
@@ -21,23 +22,9 @@ def stage_of(a, preset, theta, freq):
     return case_dir(d, theta, freq, a.gamma, a.nphase)
 
 
-def cycle_mean_surface(stage_dir):
-    """Mean u_surface over the phase bins of bulk.csv and its SE (bins independent)."""
-    path = os.path.join(stage_dir, "bulk.csv")
-    rows = read_csv(path)
-    n = len(rows)
-    return (sum(r["u_surface"] for r in rows) / n,
-            math.sqrt(sum(r["u_surface_se"] ** 2 for r in rows)) / n)
-
-
-def widened(floor, value_se, stage_dir):
-    value, se = value_se
-    return value, widened_se(floor, value, se, stage_dir)
-
-
-def measures(a, preset, theta, freq, floor=None):
+def measures(a, preset, theta, freq, scatter=None):
     """The numbers of one case of one preset, or None when it has not been run; the
-    velocities' SEs widened by the window-to-window scatter `floor` (None: blocks only)."""
+    velocities' SEs widened by the window-to-window scatter (None: blocks only)."""
     d = stage_of(a, preset, theta, freq)
     summary = stage_summary(d)
     if summary is None or not os.path.exists(os.path.join(d, "bulk.csv")):
@@ -45,16 +32,18 @@ def measures(a, preset, theta, freq, floor=None):
     b0 = bulk_at(d, 0)
     rows = phase_rows(read_csv(os.path.join(d, "profiles.csv")))
     out = {"dir": d, "rows": rows,
-           "u_surface": widened(floor, (b0["u_surface"], b0["u_surface_se"]), d),
+           "relative_scatter": scatter.relative_for(sample_window(d)) if scatter else 0.0,
+           "u_surface": widened(scatter, (b0["u_surface"], b0["u_surface_se"]), d),
            "surface": b0["surface"], "meta": summary["meta"],
-           "u_mean": widened(floor, mean_ux(rows), d), "bvf": (b0["BVF"], b0["BVF_se"]),
+           "u_mean": widened(scatter, mean_ux(rows), d), "bvf": (b0["BVF"], b0["BVF_se"]),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"]}
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
         nv0, nv_summary = bulk_at(nv, 0), stage_summary(nv)
         if nv0 is not None and nv_summary is not None:
-            v, sv = widened(floor, cycle_mean_surface(d), d)
-            u, su = widened(floor, (nv0["u_surface"], nv0["u_surface_se"]), nv)
+            vib = Run(d, scatter).cycle_mean("u_surface")
+            v, sv = vib.v, vib.se
+            u, su = widened(scatter, (nv0["u_surface"], nv0["u_surface_se"]), nv)
             out["effect"] = (v / u - 1, math.hypot(sv / u, v * su / u ** 2))
     return out
 
@@ -78,17 +67,17 @@ def table(a):
     of the runs under a.runs (scene a.scene, Gamma a.gamma, a.nphase phase bins); the
     velocities' SEs widened by the window-to-window scatter a.window_scatter chooses
     (vibrochute.window_scatter.choose)."""
-    floor = choose(a.scene, getattr(a, "window_scatter", None))
-    lines = [note(floor), "","| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
+    scatter = choose(a.scene, getattr(a, "window_scatter", None))
+    lines = [note(scatter), "","| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
              "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
              "atom-steps (x ref) | wall time h (x ref) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for case in a.cases.split():
         theta, freq = case.split(":")
-        ref = measures(a, "reference", theta, freq, floor)
+        ref = measures(a, "reference", theta, freq, scatter)
         label = f"{theta} deg, " + ("NV" if float(freq) == 0 else f"f = {freq}")
         for preset in a.presets.split():
-            m = measures(a, preset, theta, freq, floor)
+            m = measures(a, preset, theta, freq, scatter)
             if m is None or ref is None:
                 lines.append(f"| {preset} | {label} | not run ({'reference' if ref is None else preset}) "
                              "| | | | | | | | |")
@@ -97,8 +86,7 @@ def table(a):
             if "effect" in m and "effect" in ref:
                 effect = (f"{100 * m['effect'][0]:+.2f} +/- {100 * m['effect'][1]:.2f} % / "
                           f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
-            ux = profile_difference(m["rows"], ref["rows"], "ux", floor.relative_for(
-                min(sample_window(m["dir"]), sample_window(ref["dir"]))) if floor else 0.0)
+            ux = profile_difference(m["rows"], ref["rows"], "ux", (m["relative_scatter"], ref["relative_scatter"]))
             szz = profile_difference(m["rows"], ref["rows"], "s_zz")
             sound = (f"{sound_crossing(m, freq):.3g} / {sound_crossing(ref, freq):.3g}"
                      if float(freq) > 0 else "")

@@ -57,17 +57,17 @@ def mean_ux(rows):
     return mean, se
 
 
-def profile_difference(rows, ref, name, relative_scatter=0.0):
+def profile_difference(rows, ref, name, relative_scatter=(0.0, 0.0)):
     """Field `name` against the reference over the bins inside both beds: rms relative
     difference, rms and largest |difference| / combined SE, and the bins compared. Each
-    bin's SE is widened by relative_scatter of its value (the window-to-window scatter of
-    a velocity, vibrochute.window_scatter), in quadrature."""
+    bin's SE is widened by relative_scatter (of rows, of ref) of its value (the
+    window-to-window scatter of a velocity, vibrochute.window_scatter), in quadrature."""
     rel, z = [], []
     for r, q in zip(rows, ref):
         if r["phi"] > BED_PHI and q["phi"] > BED_PHI and abs(q[name]) > 0:
             rel.append((r[name] - q[name]) / abs(q[name]))
-            se = math.sqrt(r[name + "_se"] ** 2 + q[name + "_se"] ** 2 +
-                           relative_scatter ** 2 * (r[name] ** 2 + q[name] ** 2))
+            s_r, s_q = relative_scatter
+            se = math.sqrt(r[name + "_se"] ** 2 + q[name + "_se"] ** 2 + (s_r * r[name]) ** 2 + (s_q * q[name]) ** 2)
             z.append((r[name] - q[name]) / max(1e-300, se))
     if not rel:
         return {"rms_rel": math.nan, "rms_z": math.nan, "max_z": math.nan, "bins": 0}

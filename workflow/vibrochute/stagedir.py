@@ -9,6 +9,12 @@ import re
 from .files import load_json
 from .params import IDENTITY, BadParameter, number, phase_locking
 
+def held_steps(stage_dir):
+    """The steps a stage holds: up to its newest restart, which an interrupted run leaves
+    beyond meta.json's final_step (the last run that finished); 0 for a new stage."""
+    return max([0] + [step for step, _ in own_restarts(stage_dir)])
+
+
 def own_restarts(stage_dir):
     """(step, path) of this stage's restarts, newest last."""
     found = []
@@ -41,8 +47,8 @@ def check_identity(stage, stage_dir, params, extend=False):
     if stage == "vibrate" and meta.get("final_step") is not None:
         _, _, period_steps = phase_locking(params)
         wanted = number(params, "cycles", int) * period_steps
-        if wanted < int(meta["final_step"]):
-            done = int(meta["final_step"]) // period_steps
+        if wanted < held_steps(stage_dir):
+            done = held_steps(stage_dir) // period_steps
             raise BadParameter(f"{stage_dir} already holds {done} cycles; asked for cycles="
                                f"{params.get('cycles')}: ask for at least {done} (more continue it)")
     return False

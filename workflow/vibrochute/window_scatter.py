@@ -3,20 +3,26 @@ flow, and the standard errors widened by it.
 
 A profile's standard error comes from blocks inside its one sample window. When the flow
 remembers its state about as long as the window lasts (the paper scene's 24 degree flow
-relaxes over 218 t0; its windows are 200 t0), the blocks cannot see the slow wandering:
-their SEs were 7-14 times smaller than the scatter of back-to-back window means. That
-scatter is measured once per scene on a long steady run (workflow/window_scatter.py
-writes docs/measured/window-scatter-<scene>.json) and added in quadrature to the SE of
-every window-mean velocity the preset table, the findings and the report compare:
+relaxes over 218 t0; its windows are 200 t0), the blocks cannot see the slow wandering
+of the whole bed's velocity: the scatter of back-to-back window means is several times
+their SEs (docs/pipeline.md, "Window-to-window scatter"). That scatter is measured once
+per scene on a long steady run (workflow/window_scatter.py writes
+docs/measured/window-scatter-<scene>.json) and added in quadrature to the SE of every
+window-mean velocity the preset table, the findings and the report compare:
 
     se_widened = sqrt(se_blocks^2 + (s u)^2),   s = relative scatter per window
 
-(conservative: the blocks' part is counted twice, at most a factor sqrt(2)). A window
-shorter than the measured one scatters more: s grows as sqrt(measured / window), an upper
-bound (a window mean cannot scatter more than as if its blocks were independent); a
-longer one keeps s (the part of the wandering slower than any window does not average
-out). Applied to velocities (surface velocity, mean velocity, the u_x profile), whose
-scale the wandering changes together; volume fraction and stresses keep their SEs.
+(conservative: the blocks' part is counted twice, at most a factor sqrt(2)). Windows of
+another length: a shorter one scatters more, s sqrt(measured / window), an upper bound
+as long as the velocity's autocorrelation is not negative (a window mean then scatters at
+most as if its blocks were independent); a longer one keeps s, also an upper bound (the
+wandering partly averages out over it, by an amount not measured). Applied to velocities
+(surface velocity, mean velocity, the u_x profile), whose scale the wandering changes
+together: the relative scatter is that of the bed's mean velocity, taken to hold for the
+surface velocity and every bin too, and the scene's one measurement (the 24 degree NV
+flow) is applied to every case of the scene, other angles and vibrated cases included.
+Volume fraction and stresses keep their SEs (assumed not to wander: the warm-started and
+the from-rest 24 degree NV flows agree in BVF within 0.5 SE).
 """
 import json
 import math
@@ -77,7 +83,7 @@ def window_means(table, t_first, width):
     return out
 
 
-def scatter(means):
+def mean_and_sd(means):
     """(mean, standard deviation) of window means, or None for fewer than MIN_WINDOWS."""
     values = [m for _, m in means]
     if len(values) < MIN_WINDOWS:
@@ -94,15 +100,14 @@ class WindowScatter:
         self.relative, self.width, self.path = relative, width, path
 
     def relative_for(self, window):
-        """The relative scatter of a window of `window` t0 (see the module docstring); a
-        single frame (no window) has no bound."""
-        if window <= 0:
-            return math.inf
+        """The relative scatter of a window of `window` t0 (see the module docstring)."""
+        if not window > 0:
+            raise ValueError(f"a sample window of {window:g} t0 (a single frame) has no window-to-window "
+                             "scatter to widen its SE with")
         return self.relative * math.sqrt(self.width / window) if window < self.width else self.relative
 
     def widen(self, value, se, window):
-        rel = self.relative_for(window)
-        return math.inf if math.isinf(rel) else math.hypot(se, rel * abs(value))
+        return math.hypot(se, self.relative_for(window) * abs(value))
 
     def describe(self):
         return (f"{self.relative:.2%} of the velocity per {self.width:g} t0 window "
@@ -114,35 +119,52 @@ def load(path):
     try:
         with open(path) as f:
             data = json.load(f)
-        return WindowScatter(float(data["u_x"]["relative_scatter"]), float(data["window_t0"]), path)
     except (OSError, ValueError) as exc:
-        raise ValueError(f"{path}: {exc}")
-    except (KeyError, TypeError) as exc:
-        raise ValueError(f"{path}: expected u_x.relative_scatter and window_t0 (numbers), missing {exc}")
-
-
-def widened_se(floor, value, se, stage_dir):
-    """se of a window-mean velocity of the stage in stage_dir widened by the scatter, or se
-    unchanged without a measurement (floor None)."""
-    return se if floor is None else floor.widen(value, se, sample_window(stage_dir))
+        raise ValueError(f"{path}: expected a window-scatter JSON (workflow/window_scatter.py), {exc}")
+    numbers = {}
+    for key, get in (("u_x.relative_scatter", lambda d: d["u_x"]["relative_scatter"]),
+                     ("window_t0", lambda d: d["window_t0"])):
+        try:
+            numbers[key] = float(get(data))
+        except (KeyError, TypeError, ValueError):
+            raise ValueError(f"{path}: expected {key}, a number, found none")
+        if not (math.isfinite(numbers[key]) and numbers[key] > 0):
+            raise ValueError(f"{path}: expected {key} > 0, found {numbers[key]:g}")
+    return WindowScatter(numbers["u_x.relative_scatter"], numbers["window_t0"], path)
 
 
 def sample_window(stage_dir):
     """The time a stage's profiles average over, t0: first to last frame of profiles.json
     (chutepost profiles) at the stage's dt (meta.json)."""
-    prof = load_json(os.path.join(stage_dir, "profiles.json"))
-    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    found = {}
+    for name, key in (("profiles.json", "first_step"), ("profiles.json", "last_step"), ("meta.json", "dt")):
+        path = os.path.join(stage_dir, name)
+        data = load_json(path)
+        if data is None:
+            raise ValueError(f"{path}: missing or unreadable (expected {key}, a number, in it)")
+        try:
+            found[key] = float(data[key])
+        except (KeyError, TypeError, ValueError):
+            raise ValueError(f"{path}: expected {key}, a number, found none")
+    return (found["last_step"] - found["first_step"]) * found["dt"]
+
+
+def widened(scatter, value, stage_dir):
+    """A window-mean velocity of the stage in stage_dir, (value, se), with its SE widened
+    by the scene's scatter; unchanged without a measurement (scatter None)."""
+    v, se = value
+    if scatter is None:
+        return v, se
     try:
-        return (float(prof["last_step"]) - float(prof["first_step"])) * float(meta["dt"])
-    except (TypeError, KeyError, ValueError):
-        raise ValueError(f"{stage_dir}: expected profiles.json with first_step and last_step "
-                         "and meta.json with dt")
+        return v, scatter.widen(v, se, sample_window(stage_dir))
+    except ValueError as exc:
+        raise ValueError(exc if str(exc).startswith(stage_dir) else f"{stage_dir}: {exc}")
 
 
 def choose(scene, choice=None):
     """The scatter a report uses: `choice` a JSON path, "none" (the blocks' SEs only), or
-    None for the scene's own measurement when it has one."""
-    if choice == "none":
+    None for the scene's own measurement when it has one (none without a scene)."""
+    if choice == "none" or (choice is None and scene is None):
         return None
     if choice:
         return load(choice)
@@ -150,11 +172,11 @@ def choose(scene, choice=None):
     return load(path) if os.path.exists(path) else None
 
 
-def note(floor):
+def note(scatter):
     """One sentence for a report: how its velocity SEs were made."""
-    if floor is None:
+    if scatter is None:
         return ("Standard errors from blocks inside each sample window only (no window-to-window "
                 "scatter applied: they are too small where the flow wanders more slowly than a window).")
     return ("Standard errors of window-mean velocities (u_surface, u_mean, the vibration effect, "
-            "the u_x profile) include the window-to-window scatter, " + floor.describe() +
+            "the u_x profile) include the window-to-window scatter, " + scatter.describe() +
             ", in quadrature; BVF and stresses from blocks inside each window only.")
