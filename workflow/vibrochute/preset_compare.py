@@ -53,6 +53,17 @@ def fmt(rel_z):
     return f"{100 * rel:+.2f} % ({z:+.1f} SE)"
 
 
+# A softened preset is valid for a vibrated case when sound still crosses its bed well
+# within a period (at most SOUND_RULE of it), so that the bed follows the base as quickly
+# as the reference's does (its t_sound / T is smaller still); else only a preset with the
+# reference's contacts is. Checked against the measured comparisons in the table's last
+# columns: a preset agrees with the reference when every velocity (u_surface, u_mean, the
+# vibration effect) is within AGREE of it or within 2 combined SE (the reproduction's
+# target, issue "The study reproduced at its own scale").
+SOUND_RULE = 0.1
+AGREE = 0.03
+
+
 def sound_crossing(m, freq):
     """t_sound / T: the time sound needs to cross the bed, H / (d sqrt(kn / m)), over the
     period (H the bed's surface height, kn and m the stage's contacts as the deck set them)."""
@@ -62,16 +73,52 @@ def sound_crossing(m, freq):
     return t_sound * float(freq)
 
 
+def valid_by_rule(m, ref, freq):
+    """The rule's verdict for a preset's case (NV: no acoustic rule, True)."""
+    if float(freq) == 0:
+        return True
+    same_contacts = float(m["meta"]["derived"]["kn"]) == float(ref["meta"]["derived"]["kn"])
+    return same_contacts or sound_crossing(m, freq) <= SOUND_RULE
+
+
+def agreement(m, ref):
+    """(agrees, the quantities that do not): every velocity within AGREE of the
+    reference's or within 2 combined SE; the effect compared as a difference in
+    percentage points of u_surface. An SE that is not a number widens nothing."""
+    off = []
+    for name in ("u_surface", "u_mean"):
+        rel, z = scalar_difference(m[name], ref[name])
+        if abs(rel) > AGREE and not abs(z) <= 2:
+            off.append(name)
+    if "effect" in m and "effect" in ref:
+        (e, se), (r, sr) = m["effect"], ref["effect"]
+        if abs(e - r) > AGREE and not abs(e - r) <= 2 * math.hypot(se, sr):
+            off.append("effect")
+    return not off, off
+
+
+def rule_cells(m, ref, freq):
+    """Markdown cells: the rule's verdict and the measurement's."""
+    valid = valid_by_rule(m, ref, freq)
+    agrees, off = agreement(m, ref)
+    measured = "agrees" if agrees else "differs: " + ", ".join(off)
+    check = "confirmed" if valid == agrees else "CONTRADICTED"
+    return f"{'valid' if valid else 'not valid'} | {measured} ({check})"
+
+
 def table(a):
     """Markdown rows: a.presets against the reference on a.cases ("theta:f", f = 0 for NV)
     of the runs under a.runs (scene a.scene, Gamma a.gamma, a.nphase phase bins); the
     velocities' SEs widened by the window-to-window scatter a.window_scatter chooses
     (vibrochute.window_scatter.choose)."""
     scatter = choose(a.scene, getattr(a, "window_scatter", None))
-    lines = [note(scatter), "","| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
+    lines = [note(scatter) + f" Rule: a softened preset is valid for a vibrated case when t_sound / T <= "
+             f"{SOUND_RULE:g}; measured: every velocity (u_surface, u_mean, the vibration effect) within "
+             f"{AGREE:.0%} of the reference or within 2 SE.", "",
+             "| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
              "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
-             "atom-steps (x ref) | wall time h (x ref) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "atom-steps (x ref) | wall time h (x ref) | rule | measured (the rule) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case in a.cases.split():
         theta, freq = case.split(":")
         ref = measures(a, "reference", theta, freq, scatter)
@@ -80,7 +127,7 @@ def table(a):
             m = measures(a, preset, theta, freq, scatter)
             if m is None or ref is None:
                 lines.append(f"| {preset} | {label} | not run ({'reference' if ref is None else preset}) "
-                             "| | | | | | | | |")
+                             "| | | | | | | | | | |")
                 continue
             effect = ""
             if "effect" in m and "effect" in ref:
@@ -97,5 +144,5 @@ def table(a):
                 f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f}) | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({m['atom_steps'] / ref['atom_steps']:.2f}) | "
-                f"{m['wall_s'] / 3600:.3g} ({m['wall_s'] / ref['wall_s']:.2f}) |")
+                f"{m['wall_s'] / 3600:.3g} ({m['wall_s'] / ref['wall_s']:.2f}) | {rule_cells(m, ref, freq)} |")
     return lines
