@@ -7,7 +7,9 @@ THETA   ?= 24
 FREQ    ?= 0.1
 GAMMA   ?= 0.5
 NPHASE  ?= 8
-CYCLES  ?= 20
+# Vibrated cycles: the study's scene runs each case until it is steady and samples a time
+# in t0 (CYCLES=auto, docs/pipeline.md "CYCLES=auto"); the small test scenes a count.
+CYCLES  ?= $(if $(filter paper,$(SCENE)),auto,20)
 THETAS  ?= 19 24
 FREQS   ?= 0.1 0.2 1 10
 # NV angles of the inertial-branch calibration (make calibrate, workflow/mk/calibrate.mk)
