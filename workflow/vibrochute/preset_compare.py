@@ -11,6 +11,7 @@ import os
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import bulk_at, stage_summary
+from . import preset_rule
 from .casedata import Run
 from .window_scatter import choose, note, sample_window, widened
 
@@ -53,32 +54,11 @@ def fmt(rel_z):
     return f"{100 * rel:+.2f} % ({z:+.1f} SE)"
 
 
-# A softened preset is valid for a vibrated case when sound still crosses its bed well
-# within a period (at most SOUND_RULE of it), so that the bed follows the base as quickly
-# as the reference's does (its t_sound / T is smaller still); else only a preset with the
-# reference's contacts is. Checked against the measured comparisons in the table's last
-# columns: a preset agrees with the reference when every velocity (u_surface, u_mean, the
+# A preset agrees with the reference when every velocity (u_surface, u_mean, the
 # vibration effect) is within AGREE of it or within 2 combined SE (the reproduction's
-# target, issue "The study reproduced at its own scale").
-SOUND_RULE = 0.1
+# target, issue "The study reproduced at its own scale"); whether it is expected to, the
+# rule, is vibrochute.preset_rule.
 AGREE = 0.03
-
-
-def sound_crossing(m, freq):
-    """t_sound / T: the time sound needs to cross the bed, H / (d sqrt(kn / m)), over the
-    period (H the bed's surface height, kn and m the stage's contacts as the deck set them)."""
-    derived = m["meta"]["derived"]
-    t_sound = m["surface"] / (float(derived["diameter"]) * math.sqrt(float(derived["kn"]) /
-                                                                      float(derived["particle_mass"])))
-    return t_sound * float(freq)
-
-
-def valid_by_rule(m, ref, freq):
-    """The rule's verdict for a preset's case (NV: no acoustic rule, True)."""
-    if float(freq) == 0:
-        return True
-    same_contacts = float(m["meta"]["derived"]["kn"]) == float(ref["meta"]["derived"]["kn"])
-    return same_contacts or sound_crossing(m, freq) <= SOUND_RULE
 
 
 def agreement(m, ref):
@@ -97,9 +77,9 @@ def agreement(m, ref):
     return not off, off
 
 
-def rule_cells(m, ref, freq):
+def rule_cells(preset, m, ref, freq):
     """Markdown cells: the rule's verdict and the measurement's."""
-    valid = valid_by_rule(m, ref, freq)
+    valid = preset_rule.valid(preset, ref, freq)[0]
     agrees, off = agreement(m, ref)
     measured = "agrees" if agrees else "differs: " + ", ".join(off)
     check = "confirmed" if valid == agrees else "CONTRADICTED"
@@ -113,7 +93,7 @@ def table(a):
     (vibrochute.window_scatter.choose)."""
     scatter = choose(a.scene, getattr(a, "window_scatter", None))
     lines = [note(scatter) + f" Rule: a softened preset is valid for a vibrated case when t_sound / T <= "
-             f"{SOUND_RULE:g}; measured: every velocity (u_surface, u_mean, the vibration effect) within "
+             f"{preset_rule.SOUND_RULE:g}; measured: every velocity (u_surface, u_mean, the vibration effect) within "
              f"{AGREE:.0%} of the reference or within 2 SE.", "",
              "| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
              "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
@@ -135,8 +115,8 @@ def table(a):
                           f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
             ux = profile_difference(m["rows"], ref["rows"], "ux", (m["relative_scatter"], ref["relative_scatter"]))
             szz = profile_difference(m["rows"], ref["rows"], "s_zz")
-            sound = (f"{sound_crossing(m, freq):.3g} / {sound_crossing(ref, freq):.3g}"
-                     if float(freq) > 0 else "")
+            sound = (f"{preset_rule.sound_over_period(m, 1, freq):.3g} / "
+                     f"{preset_rule.sound_over_period(ref, 1, freq):.3g}" if float(freq) > 0 else "")
             lines.append(
                 f"| {preset} | {label} | {fmt(scalar_difference(m['u_surface'], ref['u_surface']))} | "
                 f"{fmt(scalar_difference(m['u_mean'], ref['u_mean']))} | "
@@ -144,5 +124,5 @@ def table(a):
                 f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f}) | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({m['atom_steps'] / ref['atom_steps']:.2f}) | "
-                f"{m['wall_s'] / 3600:.3g} ({m['wall_s'] / ref['wall_s']:.2f}) | {rule_cells(m, ref, freq)} |")
+                f"{m['wall_s'] / 3600:.3g} ({m['wall_s'] / ref['wall_s']:.2f}) | {rule_cells(preset, m, ref, freq)} |")
     return lines

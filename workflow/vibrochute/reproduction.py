@@ -14,6 +14,7 @@ import time
 from .casedata import Value, cell, ratio
 from .files import write_atomic
 from .layout import case_dir, flow_dir, scene_dir
+from . import fast_path
 from .preset_compare import table
 from .stage_report import bulk_at, nv_control, stage_summary
 from .window_scatter import choose, note, widened
@@ -200,7 +201,7 @@ def headline_section(a, scatter):
     return lines + [""]
 
 
-def presets_section(a):
+def presets_section(a, scatter):
     """Each accuracy preset's campaign against the reference, case by case, and its cost
     (the campaigns RUNS/<scene>-<mode>-<preset>/ beside the reference's scene folder)."""
     runs = os.path.dirname(os.path.abspath(a.scene_dir))
@@ -211,7 +212,7 @@ def presets_section(a):
     cases = " ".join(f"{t}:{f}" for t in a.thetas.split() for f in ["0"] + a.freqs.split())
     opts = argparse.Namespace(runs=runs, scene=a.scene, mode=a.mode, presets=a.presets, cases=cases,
                               gamma=a.gamma, nphase=a.nphase, window_scatter=a.window_scatter)
-    lines += table(opts) + [""]
+    lines += table(opts) + [""] + fast_path.lines(opts, scatter)
     for preset in a.presets.split():
         d = scene_dir(runs, a.scene, a.mode, preset)
         if os.path.isdir(d):
@@ -237,7 +238,7 @@ def write(a):
     lines += runs_section(a, a.scene_dir, "Runs and their cost (reference preset)")
     lines += statements_section(a, findings)
     lines += headline_section(a, scatter)
-    lines += presets_section(a)
+    lines += presets_section(a, scatter)
     lines += figure_section(a, findings, figdir, rel_figdir)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
