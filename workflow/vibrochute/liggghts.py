@@ -117,9 +117,9 @@ def launcher_env():
     return env
 
 
-def start(cmd):
+def start(cmd, cwd=None):
     try:
-        return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, cwd=cwd,
                                 env=launcher_env(), text=True, errors="replace",
                                 start_new_session=True)
     except FileNotFoundError as exc:
@@ -128,14 +128,14 @@ def start(cmd):
                                 "workflow/install-deps.sh)", exc.filename) from None
 
 
-def run(cmd, label, thermo=LIGGGHTS_THERMO, total_key=None, total_of=None, on_thermo=None):
-    """Run `cmd` and follow it. The progress total is the VC-META value `total_key` (or
-    total_of(meta) once it returns a number); on_thermo(step) is called after every
-    thermo row (stage.py prunes restarts there)."""
+def run(cmd, label, thermo=LIGGGHTS_THERMO, total_key=None, total_of=None, on_thermo=None, cwd=None):
+    """Run `cmd` in `cwd` and follow it. The progress total is the VC-META value
+    `total_key` (or total_of(meta) once it returns a number); on_thermo(step) is called
+    after every thermo row (stage.py prunes restarts there)."""
     progress = Progress(label)
     result = RunResult(returncode=0)
     interrupted = []
-    proc = start(cmd)
+    proc = start(cmd, cwd)
 
     def forward(signum, _frame):
         interrupted.append(signum)

@@ -114,8 +114,10 @@ def run_attempts(args, stage_dir, params, first_restart, label):
         if resume:
             print(f"[{label}] resuming from {os.path.relpath(restart_in)} (step {restarts[-1][0]})",
                   file=sys.stderr)
+        # in the stage's folder: what LIGGGHTS writes beside the named files (a forced
+        # restart after an error, restart_forced_liggghts_PID.data) stays with the stage
         result = liggghts.run(liggghts_command(args, stage_dir, params, restart_in, resume), label,
-                              total_key=total_key,
+                              total_key=total_key, cwd=stage_dir,
                               on_thermo=lambda _: prune_restarts(stage_dir, keep=RUNNING_RESTARTS,
                                                                  running=True))
         if not result.failed:
