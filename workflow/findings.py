@@ -27,7 +27,7 @@ import math
 import os
 import sys
 
-from vibrochute.casedata import (VERDICTS, WITHIN_SE, Report, Run, Value, both, cell, fundamental,
+from vibrochute.casedata import (STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value, both, cell, fundamental,
                                  mean_of, near, peak_near, phase_distance, ratio)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
@@ -61,8 +61,8 @@ def findings_19(rep, nv, cases, gamma):
         rep.missing("19", "NV static", nv.path)
         return
     u_nv = nv.cycle_mean("u_surface")
-    rep.add("19", "NV: the bed is static", f"u_surface = {u_nv}", "|u_surface| < 0.05 (g d)^1/2",
-            abs(u_nv.v) < 0.05)
+    rep.add("19", "NV: the bed is static", f"u_surface = {u_nv}", f"|u_surface| < {STATIC_SPEED:g} (g d)^1/2",
+            abs(u_nv.v) < STATIC_SPEED)
     speeds_19(rep, u_nv, {f: c.cycle_mean("u_surface") for f, c in cases.items() if c.present})
     for f, c in sorted(cases.items()):
         if c.present:
@@ -78,8 +78,9 @@ def speeds_19(rep, u_nv, speeds):
     if slow:
         text = ", ".join(f"f={f:g}: {speeds[f]}" for f in slow)
         rep.add(a, "vibrated at f <= 1 the bed flows", text,
-                "u_surface > NV + 3 SE and > 0.05 at every f <= 1",
-                all(speeds[f].v > max(u_nv.v + 3 * math.hypot(u_nv.se, speeds[f].se), 0.05) for f in slow))
+                f"u_surface > NV + 3 SE and > {STATIC_SPEED:g} at every f <= 1",
+                all(speeds[f].v > max(u_nv.v + 3 * math.hypot(u_nv.se, speeds[f].se), STATIC_SPEED)
+                    for f in slow))
     else:
         rep.missing(a, "vibrated at f <= 1 the bed flows", "cases with f <= 1")
     if len(slow) >= 2:

@@ -1,6 +1,7 @@
 """The figure targets run on a pipeline case (smoke scene) and write non-empty PNGs,
 after the case's profiles, momentum balance and bulk series; make findings reports on it."""
 import csv
+import json
 import math
 import os
 import shutil
@@ -99,10 +100,18 @@ class Plots(unittest.TestCase):
             with open(floor, "w") as f:
                 f.write('{"window_t0": 1, "u_x": {"relative_scatter": 0.01}}')
             wide = subprocess.run(table + ["--window-scatter", floor], capture_output=True, text=True)
-            # the rule: the fast preset's contacts (kn / 10) let sound cross the bed in more than
-            # a tenth of the period at f = 10 (H / sqrt(2e4) x 10 > 0.1 for H > 1.4 d): not
-            # valid, yet this copy of the reference agrees (the rule contradicted); 10 % faster
-            # instead of 1 %, it differs (the rule confirmed)
+            # the rule: the copy ran with the reference's contacts, valid at any f, and agrees;
+            # told it ran with contacts 10 times softer, sound crosses its bed in more than a
+            # tenth of the period at f = 10 (H / sqrt(2e4) x 10 > 0.1 for H > 1.4 d): not
+            # valid, yet it agrees (the rule contradicted); 10 % faster instead of 1 %, it
+            # differs (the rule confirmed)
+            meta_path = os.path.join(fast, "f10-G0.5-n8", "vibrate", "meta.json")
+            with open(meta_path) as f:
+                meta = json.load(f)
+            meta["derived"]["kn"] = float(meta["derived"]["kn"]) / 10
+            with open(meta_path, "w") as f:
+                json.dump(meta, f)
+            soft = subprocess.run(table, capture_output=True, text=True)
             path = os.path.join(fast, "f10-G0.5-n8", "vibrate", "profiles.csv")
             scaled_profiles(path, path, 1.1 / 1.01)
             subprocess.run([S.CHUTEPOST, "balance", path, "--bulk", os.path.join(os.path.dirname(path), "bulk.csv")],
@@ -110,8 +119,11 @@ class Plots(unittest.TestCase):
             soft_fast = subprocess.run(table, capture_output=True, text=True)
         self.assertEqual(res.returncode, 0, res.stderr)
         rule = {name: next(l.split("|")[12:14] for l in out.stdout.splitlines() if l.startswith("| fast | 24 deg, f = 10"))
-                for name, out in (("soft", res), ("soft, 10 % faster", soft_fast))}
+                for name, out in (("same", res), ("soft", soft), ("soft, 10 % faster", soft_fast))}
+        self.assertEqual([c.strip() for c in rule["same"]], ["valid", "agrees (confirmed)"])
         self.assertEqual([c.strip() for c in rule["soft"]], ["not valid", "agrees (CONTRADICTED)"])
+        nv_rule = next(l.split("|")[12:14] for l in res.stdout.splitlines() if l.startswith("| fast | 24 deg, NV"))
+        self.assertEqual([c.strip() for c in nv_rule], ["n/a (NV)", "agrees"])
         self.assertEqual(rule["soft, 10 % faster"][0].strip(), "not valid")
         self.assertRegex(rule["soft, 10 % faster"][1].strip(), r"^differs: u_surface, u_mean.* \(confirmed\)$")
         self.assertEqual(wide.returncode, 0, wide.stderr)
@@ -131,10 +143,10 @@ class Plots(unittest.TestCase):
             self.assertTrue(r[5].strip().startswith("+0.00 %"), r)  # BVF
             self.assertTrue(r[7].strip().startswith("1.00 %"), r)   # u_x profile
             self.assertTrue(r[8].strip().startswith("0.00 %"), r)   # sigma_zz profile
-        # sound crosses the bed (surface height H) in H / sqrt(kn / m) = H / sqrt(2e5) t0,
-        # against the period 0.1 t0 at f = 10; none for NV
+        # sound crosses the bed (H: its surface above the base's top) in H / sqrt(kn / m) =
+        # H / sqrt(2e5) t0, against the period 0.1 t0 at f = 10; none for NV
         with open(os.path.join(CASE, "bulk.csv")) as f:
-            height = float(next(csv.DictReader(f))["surface"])
+            height = float(next(csv.DictReader(f))["surface"]) - S.load_meta(CASE)["base_top"]
         crossing = f"{height / math.sqrt(2e5) * 10:.3g}"
         self.assertEqual(rows[1][9].strip(), f"{crossing} / {crossing}", rows[1])
         self.assertEqual(rows[0][9].strip(), "", rows[0])

@@ -1,13 +1,14 @@
 """vibrochute/preset_rule.py: a softened preset is valid for a vibrated case when sound
 crosses the reference's bed, with the preset's contacts, within a tenth of the period.
-On the paper bed (H = 45 d, kn = 2e5, m = 1) at kn / 10: t_sound = 45 / sqrt(2e4) =
-0.318 t0, so valid at f = 0.1 and 0.2 (0.032, 0.064), not at f = 1 (0.318) or 10; the
-reference's contacts are valid at any f, an NV flow has no period to judge by."""
+On a paper-like bed (surface at 49 d over a base top at 4 d: 45 d deep; kn = 2e5, m = 1)
+at kn / 10: t_sound = 45 / sqrt(2e4) = 0.318 t0, so valid at f = 0.1 and 0.2 (0.032,
+0.064), not at f = 1 (0.318) or 10; the reference's contacts are valid at any f; a case
+that has run is judged by the contacts it ran with; an NV flow has no period to judge by."""
 import unittest
 
 from vibrochute import preset_rule
 
-BED = {"surface": 45.0, "meta": {"derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
+BED = {"surface": 49.0, "meta": {"base_top": 4.0, "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
 
 
 class PresetRule(unittest.TestCase):
@@ -24,8 +25,17 @@ class PresetRule(unittest.TestCase):
         self.assertFalse(preset_rule.valid("balanced", BED, 1.01 * f)[0])
 
     def test_the_reference_contacts_and_nv_flows(self):
-        self.assertEqual(preset_rule.valid("reference", BED, "10"), (True, None))
-        self.assertEqual(preset_rule.valid("fast", BED, "0"), (True, None))
+        self.assertTrue(preset_rule.valid("reference", BED, "10")[0])
+        self.assertEqual(preset_rule.valid("fast", BED, "0"), (None, None))
+
+    def test_a_case_that_ran_is_judged_by_its_own_contacts(self):
+        # a "fast" case that ran with the reference's kn (VARS=soften=1, say) is valid at
+        # f = 10; one at kn / 3 is judged at kn / 3: 45 / sqrt(2e5 / 3) x 0.5 = 0.087
+        self.assertTrue(preset_rule.valid("fast", BED, "10", case=BED)[0])
+        third = {"meta": {"derived": {"kn": 2e5 / 3}}}
+        ok, ratio = preset_rule.valid("fast", BED, "0.5", case=third)
+        self.assertTrue(ok)
+        self.assertAlmostEqual(ratio, 45 / (2e5 / 3) ** 0.5 * 0.5, places=12)
 
     def test_an_unknown_preset_is_named(self):
         with self.assertRaisesRegex(Exception, "unknown accuracy preset 'quick'"):

@@ -1,12 +1,16 @@
 """The validated fast path of a campaign: for each case the fastest accuracy preset that
-the validity rule allows (vibrochute.preset_rule) and that no measured
-comparison with the reference contradicts, else the reference; what the cases so chosen
-cost in all, and whether their numbers are within AGREE of the reference's or within the
-error bar (the reproduction's target). The rule is decided before a preset's case has
-run, from the reference case's bed height and the preset's contacts, so the fast path of
-a campaign can be planned before it is run."""
+the validity rule allows (vibrochute.preset_rule) and that no measured comparison with
+the reference contradicts, else the reference; whether the numbers of the cases so
+chosen are within AGREE of the reference's or within 2 SE (the reproduction's target),
+and what the fast path costs: every stage it needs once, the chosen cases with their NV
+controls and each preset tree's base and bed. The rule is decided before a preset's
+case has run, from the reference's bed, so the fast path can be planned first."""
+import os
+
 from . import preset_rule
-from .preset_compare import AGREE, agreement, measures
+from .layout import scene_dir
+from .preset_compare import AGREE, agreement, measures, stage_of
+from .stage_report import stage_summary
 
 
 def choice(a, theta, freq, scatter):
@@ -18,51 +22,94 @@ def choice(a, theta, freq, scatter):
     bed = ref or measures(a, "reference", theta, 0, scatter)
     reasons = []
     for preset in a.presets.split():
-        if bed is None:
-            reasons.append(f"{preset}: the rule needs a reference stage of {theta} deg")
-            continue
-        ok, ratio = preset_rule.valid(preset, bed, freq)
-        if not ok:
-            reasons.append(f"{preset}: t_sound / T = {ratio:.2g} > {preset_rule.SOUND_RULE:g}")
-            continue
         m = measures(a, preset, theta, freq, scatter)
+        if float(freq) > 0:
+            if bed is None:
+                reasons.append(f"{preset}: the rule needs a reference stage of {theta} deg")
+                continue
+            ok, ratio = preset_rule.valid(preset, bed, freq, m)
+            if not ok:
+                reasons.append(f"{preset}: t_sound / T = {ratio:.2g} > {preset_rule.SOUND_RULE:g}")
+                continue
         if m is not None and ref is not None:
             agrees, off = agreement(m, ref)
             if not agrees:
                 reasons.append(f"{preset}: differs from the reference ({', '.join(off)})")
                 continue
-        why = "valid by the rule" + ("" if m is None or ref is None else ", agrees with the reference")
+        why = "NV: judged by the comparison" if float(freq) == 0 else "valid by the rule"
+        why += ", agrees with the reference" if m is not None and ref is not None else ", not compared yet"
         return preset, "; ".join(reasons + [f"{preset}: {why}"]), m, ref
     return "reference", "; ".join(reasons) or "no preset asked for", ref, ref
 
 
-def lines(a, scatter):
-    """Markdown: the fast path case by case, its cost in all, and its numbers against the
-    reference's."""
-    out = ["### The validated fast path", "",
-           f"Per case the fastest preset of `{a.presets}` valid by the rule and not contradicted by a "
-           "measured comparison, else the reference; its numbers against the reference's (within "
-           f"{AGREE:.0%} or 2 SE: the target), and its cost.", "",
-           "| case | preset | why | against the reference | wall time h | atom-steps |", "|---|---|---|---|---|---|"]
+def needed_stages(a, preset, theta, freq):
+    """The stage folders a chosen case needs in its preset's tree: its base, bed, NV
+    control and, when vibrated, the case itself."""
+    tree = scene_dir(a.runs, a.scene, a.mode, preset)
+    out = [os.path.join(tree, "base"), os.path.join(tree, "bed"), stage_of(a, preset, theta, 0)]
+    return out + ([stage_of(a, preset, theta, freq)] if float(freq) > 0 else [])
+
+
+def cost(stages):
+    """(wall seconds, atom-steps, stages not finished) of a set of stage folders."""
     wall = steps = 0.0
     missing = []
+    for d in sorted(stages):
+        s = stage_summary(d)
+        if s is None:
+            missing.append(d)
+            continue
+        wall += s["wall_s"]
+        steps += s["atom_steps"]
+    return wall, steps, missing
+
+
+def versus(preset, m, ref):
+    if m is None:
+        return "not run yet (planned)"
+    if preset == "reference":
+        return "is the reference"
+    if ref is None:
+        return "reference not run"
+    agrees, off = agreement(m, ref)
+    return "within the target" if agrees else "OUTSIDE the target: " + ", ".join(off)
+
+
+def warm_starts(a, stages):
+    """The NV flows among the stages that started from another run's profile, and that
+    profile: its cost belongs to whichever run made it."""
+    out = []
+    for d in sorted(stages):
+        s = stage_summary(d)
+        warm = (s or {}).get("meta", {}).get("warm_start") or {}
+        if warm.get("kind") == "profile":
+            out.append(f"`{os.path.relpath(d, a.runs)}` started from `{warm.get('file')}`")
+    return out
+
+
+def lines(a, scatter):
+    """Markdown: the fast path case by case, its numbers against the reference's, and its
+    cost (every stage it needs, once)."""
+    out = ["### The validated fast path", "",
+           f"Per case the fastest preset of `{a.presets}` valid by the rule and not contradicted by a "
+           f"measured comparison, else the reference; its numbers against the reference's (u_surface, u_mean, "
+           f"BVF within {AGREE:.0%} or 2 SE, the vibration effect within {100 * AGREE:.0f} percentage points "
+           "or 2 SE: the target), and the case's own cost.", "",
+           "| case | preset | why | against the reference | wall time h | atom-steps |", "|---|---|---|---|---|---|"]
+    stages = set()
     for case in a.cases.split():
         theta, freq = case.split(":")
         label = f"{theta} deg, " + ("NV" if float(freq) == 0 else f"f = {freq}")
         preset, why, m, ref = choice(a, theta, freq, scatter)
-        if m is None:
-            missing.append(label)
-            out.append(f"| {label} | {preset} | {why} | not run | | |")
-            continue
-        if preset == "reference":
-            versus = "is the reference"
-        elif ref is None:
-            versus = "reference not run"
-        else:
-            versus = "within the target" if agreement(m, ref)[0] else "OUTSIDE the target"
-        wall += m["wall_s"]
-        steps += m["atom_steps"]
-        out.append(f"| {label} | {preset} | {why} | {versus} | {m['wall_s'] / 3600:.3g} | {m['atom_steps']:.3g} |")
-    out += ["", f"The fast path's cases that have run: {wall / 3600:.3g} h of LIGGGHTS loop time, "
-            f"{steps:.3g} atom-steps" + (f"; not run yet: {', '.join(missing)}." if missing else "."), ""]
-    return out
+        stages.update(needed_stages(a, preset, theta, freq))
+        spent = f"{m['wall_s'] / 3600:.3g} | {m['atom_steps']:.3g}" if m else " | "
+        out.append(f"| {label} | {preset} | {why} | {versus(preset, m, ref)} | {spent} |")
+    wall, steps, missing = cost(stages)
+    out += ["", f"The fast path's stages (each case with its NV control, and each preset tree's base and bed, "
+            f"each once): {len(stages) - len(missing)} of {len(stages)} finished, {wall / 3600:.3g} h of "
+            f"LIGGGHTS loop time (summed over stages, whichever ran in parallel), {steps:.3g} atom-steps"
+            + (f"; not finished: {len(missing)}." if missing else ".")]
+    starts = warm_starts(a, stages)
+    if starts:
+        out.append("Warm starts, whose profile's own run is not counted: " + "; ".join(starts) + ".")
+    return out + [""]

@@ -12,7 +12,7 @@ from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import bulk_at, stage_summary
 from . import preset_rule
-from .casedata import Run
+from .casedata import STATIC_SPEED, Run
 from .window_scatter import choose, note, sample_window, widened
 
 
@@ -41,7 +41,8 @@ def measures(a, preset, theta, freq, scatter=None):
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
         nv0, nv_summary = bulk_at(nv, 0), stage_summary(nv)
-        if nv0 is not None and nv_summary is not None:
+        # a vibration effect only over a flowing NV control (a static one has none)
+        if nv0 is not None and nv_summary is not None and abs(nv0["u_surface"]) >= STATIC_SPEED:
             vib = Run(d, scatter).cycle_mean("u_surface")
             v, sv = vib.v, vib.se
             u, su = widened(scatter, (nv0["u_surface"], nv0["u_surface_se"]), nv)
@@ -54,34 +55,39 @@ def fmt(rel_z):
     return f"{100 * rel:+.2f} % ({z:+.1f} SE)"
 
 
-# A preset agrees with the reference when every velocity (u_surface, u_mean, the
-# vibration effect) is within AGREE of it or within 2 combined SE (the reproduction's
-# target, issue "The study reproduced at its own scale"); whether it is expected to, the
-# rule, is vibrochute.preset_rule.
+# A preset agrees with the reference when each headline number (u_surface, u_mean, BVF,
+# the vibration effect) is within AGREE of it or within 2 combined SE (the reproduction's
+# target, issue "The study reproduced at its own scale"); the effect, itself a relative
+# change, within AGREE as a difference (3 percentage points of u_surface); two static
+# beds agree in their velocities. Whether a preset is expected to agree is the rule,
+# vibrochute.preset_rule.
 AGREE = 0.03
 
 
 def agreement(m, ref):
-    """(agrees, the quantities that do not): every velocity within AGREE of the
-    reference's or within 2 combined SE; the effect compared as a difference in
-    percentage points of u_surface. An SE that is not a number widens nothing."""
+    """(agrees, the quantities that do not). A value or SE that is not a number agrees
+    with nothing and widens nothing."""
     off = []
-    for name in ("u_surface", "u_mean"):
+    for name in ("u_surface", "u_mean", "bvf"):
+        if name != "bvf" and abs(m[name][0]) < STATIC_SPEED and abs(ref[name][0]) < STATIC_SPEED:
+            continue  # both at rest
         rel, z = scalar_difference(m[name], ref[name])
-        if abs(rel) > AGREE and not abs(z) <= 2:
+        if not abs(rel) <= AGREE and not abs(z) <= 2:
             off.append(name)
-    if "effect" in m and "effect" in ref:
-        (e, se), (r, sr) = m["effect"], ref["effect"]
-        if abs(e - r) > AGREE and not abs(e - r) <= 2 * math.hypot(se, sr):
+    if "effect" in m or "effect" in ref:
+        (e, se), (r, sr) = m.get("effect", (math.nan, 0)), ref.get("effect", (math.nan, 0))
+        if not abs(e - r) <= AGREE and not abs(e - r) <= 2 * math.hypot(se, sr):
             off.append("effect")
     return not off, off
 
 
 def rule_cells(preset, m, ref, freq):
-    """Markdown cells: the rule's verdict and the measurement's."""
-    valid = preset_rule.valid(preset, ref, freq)[0]
+    """Markdown cells: the rule's verdict and the measurement's (NV: no rule)."""
+    valid = preset_rule.valid(preset, ref, freq, m)[0]
     agrees, off = agreement(m, ref)
     measured = "agrees" if agrees else "differs: " + ", ".join(off)
+    if valid is None:
+        return f"n/a (NV) | {measured}"
     check = "confirmed" if valid == agrees else "CONTRADICTED"
     return f"{'valid' if valid else 'not valid'} | {measured} ({check})"
 
@@ -93,8 +99,9 @@ def table(a):
     (vibrochute.window_scatter.choose)."""
     scatter = choose(a.scene, getattr(a, "window_scatter", None))
     lines = [note(scatter) + f" Rule: a softened preset is valid for a vibrated case when t_sound / T <= "
-             f"{preset_rule.SOUND_RULE:g}; measured: every velocity (u_surface, u_mean, the vibration effect) within "
-             f"{AGREE:.0%} of the reference or within 2 SE.", "",
+             f"{preset_rule.SOUND_RULE:g} (H the reference bed's depth above the base); measured: u_surface, "
+             f"u_mean and BVF each within {AGREE:.0%} of the reference or within 2 SE, the vibration effect "
+             f"within {100 * AGREE:.0f} percentage points or 2 SE (two static beds agree).", "",
              "| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
              "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
              "atom-steps (x ref) | wall time h (x ref) | rule | measured (the rule) |",
@@ -115,8 +122,9 @@ def table(a):
                           f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
             ux = profile_difference(m["rows"], ref["rows"], "ux", (m["relative_scatter"], ref["relative_scatter"]))
             szz = profile_difference(m["rows"], ref["rows"], "s_zz")
-            sound = (f"{preset_rule.sound_over_period(m, 1, freq):.3g} / "
-                     f"{preset_rule.sound_over_period(ref, 1, freq):.3g}" if float(freq) > 0 else "")
+            sound = (f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(m), freq):.3g} / "
+                     f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(ref), freq):.3g}"
+                     if float(freq) > 0 else "")
             lines.append(
                 f"| {preset} | {label} | {fmt(scalar_difference(m['u_surface'], ref['u_surface']))} | "
                 f"{fmt(scalar_difference(m['u_mean'], ref['u_mean']))} | "

@@ -1,0 +1,77 @@
+"""vibrochute/fast_path.py on stubbed comparisons: per case the fastest preset the rule
+allows and no measurement contradicts, else the reference; a preset that differs gives
+way to the next even when that one has not run (planned); the cost counts every stage
+the chosen cases need, each once (base and bed of every tree used, NV controls)."""
+import argparse
+import unittest
+from unittest import mock
+
+from vibrochute import fast_path
+
+BED = {"surface": 49.0, "meta": {"base_top": 4.0, "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
+
+
+def stage(kn, u_surface, wall_h=1.0):
+    """A stage's measures: a bed like BED with contacts kn, its velocities and BVF."""
+    meta = {"base_top": 4.0, "derived": dict(BED["meta"]["derived"], kn=kn)}
+    return {"surface": 49.0, "meta": meta, "u_surface": (u_surface, 0.01), "u_mean": (u_surface / 2, 0.01),
+            "bvf": (0.57, 1e-4), "wall_s": wall_h * 3600, "atom_steps": 1e9}
+
+
+# preset -> (theta, f) -> measures; reference everywhere, fast 10 % off at NV, on at f = 0.2
+RUNS = {"reference": {("24", "0"): stage(2e5, 19.0), ("24", "0.2"): stage(2e5, 21.0), ("24", "1"): stage(2e5, 19.2)},
+        "fast": {("24", "0"): stage(2e4, 20.9), ("24", "0.2"): stage(2e4, 21.1)},
+        "balanced": {}}
+
+
+def measures(a, preset, theta, freq, scatter=None):
+    return RUNS[preset].get((theta, freq))
+
+
+def summary(d):
+    # every stage folder of the stubbed runs has finished, one hour each
+    return {"wall_s": 3600.0, "atom_steps": 1e9, "meta": {}}
+
+
+class FastPath(unittest.TestCase):
+    def setUp(self):
+        self.a = argparse.Namespace(runs="/runs", scene="paper", mode="particles", presets="fast balanced",
+                                    gamma="0.5", nphase="8", cases="24:0 24:0.2 24:1")
+        patches = [mock.patch.object(fast_path, "measures", measures),
+                   mock.patch.object(fast_path, "stage_summary", summary)]
+        for p in patches:
+            p.start()
+            self.addCleanup(p.stop)
+
+    def test_choices(self):
+        picks = {case: fast_path.choice(self.a, *case.split(":"), None)[:2] for case in self.a.cases.split()}
+        # f = 0.2: fast valid (t_sound / T = 0.064) and within 3 % of the reference
+        self.assertEqual(picks["24:0.2"][0], "fast")
+        self.assertIn("fast: valid by the rule, agrees with the reference", picks["24:0.2"][1])
+        # f = 1: 45 / sqrt(2e4) = 0.32 > 0.1 for both softened presets: the reference
+        self.assertEqual(picks["24:1"][0], "reference")
+        self.assertIn("fast: t_sound / T = 0.32 > 0.1", picks["24:1"][1])
+        # NV: fast 10 % off gives way to balanced, not run yet
+        self.assertEqual(picks["24:0"][0], "balanced")
+        self.assertIn("fast: differs from the reference (u_surface, u_mean)", picks["24:0"][1])
+
+    def test_cost_counts_every_needed_stage_once(self):
+        text = "\n".join(fast_path.lines(self.a, None))
+        # fast: base, bed, NV, f = 0.2; reference: base, bed, NV, f = 1; balanced: base, bed, NV
+        self.assertIn("11 of 11 finished, 11 h of LIGGGHTS loop time", text)
+        self.assertIn("| 24 deg, NV | balanced |", text)
+        self.assertIn("not run yet (planned)", text)
+        self.assertIn("| 24 deg, f = 0.2 | fast |", text)
+        self.assertIn("within the target", text)
+        self.assertIn("| 24 deg, f = 1 | reference |", text)
+        self.assertIn("is the reference", text)
+
+    def test_a_missing_reference_bed_leaves_the_case_to_the_reference(self):
+        with mock.patch.dict(RUNS, {"reference": {}}):
+            preset, why, _, _ = fast_path.choice(self.a, "24", "0.2", None)
+        self.assertEqual(preset, "reference")
+        self.assertIn("fast: the rule needs a reference stage of 24 deg", why)
+
+
+if __name__ == "__main__":
+    unittest.main()
