@@ -33,9 +33,10 @@ TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
 
 
 def scene_times(stage_args, given):
-    """The durations in t0: given on the command line, else the scene's; and f."""
+    """The durations in t0: given on the command line, else the scene's; f; and the
+    scene's drift tolerance of the steady test (steady_rel_tol, 0 when it has none)."""
     params = collect_params(parse_args(["vibrate", "--dir", ".", *stage_args]))
-    out = {}
+    out = {"rel_tol": float(params.get("steady_rel_tol", 0))}
     for key, scene_key in TIMES.items():
         value = given[key] if given[key] is not None else params.get(scene_key)
         if value is None:
@@ -44,6 +45,23 @@ def scene_times(stage_args, given):
         if not out[key] > 0:
             raise BadParameter(f"--{key.replace('_', '-')}={value} must be > 0 (t0)")
     return out, number(params, "freq")
+
+
+def steady_command(a, t):
+    """chutepost steady on the stage: blocks of block_time, a window of at least min_time
+    t0 and no smaller fraction of the run (the run starts with the transient, so a share
+    of it is no criterion: --min-fraction 0), the scene's drift tolerance (as the NV flow
+    check's dump criterion: a drift over the window below rel_tol of the mean is steady
+    too); an option --steady-args gives replaces the default (chutepost takes each once)."""
+    extra = shlex.split(a.steady_args)
+    defaults = {"--block-time": repr(t["block_time"]), "--min-time": repr(t["min_time"]),
+                "--min-fraction": "0", "--rel-tol": repr(t["rel_tol"])}
+    given = {x.split("=")[0] for x in extra if x.startswith("--")}
+    cmd = [a.chutepost, "steady", "--run", a.dir]
+    for option, value in defaults.items():
+        if option not in given:
+            cmd += [option, value]
+    return cmd + extra
 
 
 def cycles_done(stage_dir):
@@ -82,9 +100,7 @@ def main():
         rc = subprocess.run(cmd).returncode
         if rc != 0:
             return rc
-        res = subprocess.run([a.chutepost, "steady", "--run", a.dir, "--block-time", repr(t["block_time"]),
-                              "--min-time", repr(t["min_time"]), *shlex.split(a.steady_args)],
-                             capture_output=True, text=True)
+        res = subprocess.run(steady_command(a, t), capture_output=True, text=True)
         if res.returncode != 0:
             sys.stderr.write(res.stderr)
             return res.returncode

@@ -1,12 +1,15 @@
-"""workflow/auto_cycles.py's count of the cycles a vibrate stage holds: after an
-interrupted chunk the newest restart is beyond meta.json's final_step (the last chunk
-that finished), and the count is that restart's, not the finished chunk's."""
+"""workflow/auto_cycles.py: the count of the cycles a vibrate stage holds (after an
+interrupted chunk the newest restart is beyond meta.json's final_step, the last chunk
+that finished, and the count is that restart's); and the steady test it asks for (the
+scene's times and drift tolerance, no share of the run as a minimum, an option of
+--steady-args in place of the default: chutepost takes each option once)."""
+import argparse
 import json
 import os
 import tempfile
 import unittest
 
-from auto_cycles import cycles_done
+from auto_cycles import cycles_done, steady_command
 
 
 def stage(tmp, final_step, restarts):
@@ -36,6 +39,25 @@ class CyclesDone(unittest.TestCase):
     def test_a_new_stage_holds_none(self):
         with tempfile.TemporaryDirectory() as tmp:
             self.assertEqual(cycles_done(tmp), 0)
+
+
+class SteadyCommand(unittest.TestCase):
+    TIMES = {"block_time": 20.0, "min_time": 200.0, "rel_tol": 0.005}
+
+    def command(self, steady_args):
+        a = argparse.Namespace(chutepost="chutepost", dir="D", steady_args=steady_args)
+        return steady_command(a, self.TIMES)
+
+    def test_the_scene_criterion(self):
+        self.assertEqual(self.command(""), ["chutepost", "steady", "--run", "D", "--block-time", "20.0",
+                                            "--min-time", "200.0", "--min-fraction", "0", "--rel-tol", "0.005"])
+
+    def test_steady_args_replace_a_default(self):
+        cmd = self.command("--rel-tol 0.1 --t-max 3")
+        self.assertEqual(cmd.count("--rel-tol"), 1)
+        self.assertEqual(cmd[-4:], ["--rel-tol", "0.1", "--t-max", "3"])
+        cmd = self.command("--min-fraction=0.5")
+        self.assertEqual([x for x in cmd if x.startswith("--min-fraction")], ["--min-fraction=0.5"])
 
 
 if __name__ == "__main__":

@@ -13,7 +13,8 @@ DEFAULTS = decks.all_defaults()
 # Settings of the workflow's own steps, not deck variables (warm starts, softening,
 # CYCLES=auto durations): --var accepts them too.
 WORKFLOW_KNOBS = ("soften", "flow_init", "flow_init_us", "flow_init_I", "flow_init_phi",
-                  "vib_chunk_time", "vib_max_time", "steady_block_time", "steady_min_time")
+                  "vib_chunk_time", "vib_max_time", "steady_block_time", "steady_min_time",
+                  "steady_rel_tol")
 
 # Parameters that define what a stage directory holds: a second run of the same
 # directory with other values would mix two cases, so it is refused.
