@@ -128,5 +128,32 @@ class PhaseOrigin(unittest.TestCase):
         self.check_profiles_agree(d)
 
 
+class NeighbourStart(unittest.TestCase):
+    """VIB_FROM=4: the f = 5 case starts from the f = 4 case's final state (a whole number
+    of f = 4 cycles, so its base is back at rest), and its base follows its own sine from
+    its own step 0; the start is part of its identity."""
+
+    def test_a_case_from_the_neighbouring_frequency(self):
+        S.make("simulate", extra=["THETA=24", "FREQ=5", "CYCLES=2", "VIB_FROM=4"])
+        scene = os.path.join(S.scene_dir(), "theta24")
+        first, d = (os.path.join(scene, f"f{f}-G0.5-n8", "vibrate") for f in (4, 5))
+        meta, vib = S.load_meta(d), S.load_meta(d)["vibration"]
+        self.assertEqual(meta["upstream"], first)
+        self.assertEqual(meta["params"]["vib_from"], "4")
+        self.assertEqual(S.load_meta(first)["params"]["vib_from"], "nv")
+        # rest heights: the base in the f = 4 case's last frame, two whole cycles in
+        rest = base_heights(first, S.dump_steps(first)[-1], S.load_meta(first))
+        self.assertLess(abs(vib["base_check"]["error_d"]), 1e-9)
+        for step in S.dump_steps(d):
+            want = vib["amplitude"] * math.sin(2 * math.pi * 5 * step * vib["dt"])
+            worst = max(abs(z - rest[i] - want) for i, z in base_heights(d, step, meta).items())
+            self.assertLess(worst, 1e-9, f"step {step}: base off z_rest + A sin by {worst:.3g} d")
+        # the same folder asked to start from the NV flow: refused, nothing changed
+        res = S.stage("vibrate", "--dir", d, "--upstream", os.path.join(scene, "flow"), "--var", "theta=24",
+                      "--var", "freq=5", "--var", "cycles=3", "--var", "vib_from=nv", *S.TEXT_DUMPS)
+        self.assertEqual(res.returncode, 2, res.stderr)
+        self.assertIn("was run with vib_from=4, now asked for vib_from=nv", res.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()

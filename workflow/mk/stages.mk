@@ -87,14 +87,23 @@ VIB_RUNNER = $(if $(filter auto,$(CYCLES)),$(PYTHON) workflow/auto_cycles.py --c
   $(AUTO_TIMES) --steady-args="$(STEADY_ARGS)",$(STAGE) vibrate)
 VIB_CYCLES = $(if $(filter auto,$(CYCLES)),,--var cycles=$(CYCLES))
 
+# VIB_FROM=F: the cases of other frequencies start from the final state of the case at
+# frequency F (same angle, same CYCLES) instead of the NV flow, for a shorter transient
+# where no hysteresis is expected (docs/pipeline.md "Warm starts"); part of a case's
+# identity (vib_from; nv when it starts from the NV flow).
+VIB_FROM ?=
+from_neighbour = $(and $(VIB_FROM),$(filter-out $(VIB_FROM),$(2)))
+vib_upstream   = $(if $(call from_neighbour,$(1),$(2)),$(call case_dir,$(1),$(VIB_FROM))/vibrate,$(call flow_dir,$(1)))
+vib_upstream_done = $(if $(call from_neighbour,$(1),$(2)),$(call vib_stamp,$(1),$(VIB_FROM)),$(call flow_dir,$(1))/done)
+
 define vibrate_rule
-$(call vib_stamp,$(1),$(2)): $(call flow_dir,$(1))/done $(if $(filter auto,$(CYCLES)),$$(CHUTEPOST)) | deps case-check
-	$$(VIB_RUNNER) --dir $$(@D) --upstream $(call flow_dir,$(1)) $$(STAGE_ARGS) \
+$(call vib_stamp,$(1),$(2)): $(call vib_upstream_done,$(1),$(2)) $(if $(filter auto,$(CYCLES)),$$(CHUTEPOST)) | deps case-check
+	$$(VIB_RUNNER) --dir $$(@D) --upstream $(call vib_upstream,$(1),$(2)) $$(STAGE_ARGS) \
 	  --var theta=$(1) --var freq=$(2) --var Gamma=$(GAMMA) --var nphase=$(NPHASE) \
-	  $$(VIB_CYCLES) --stamp $$@
+	  --var vib_from=$(if $(call from_neighbour,$(1),$(2)),$(VIB_FROM),nv) $$(VIB_CYCLES) --stamp $$@
 endef
 
 ALL_THETAS := $(sort $(THETA) $(THETAS) $(CAL_THETAS))
-ALL_FREQS  := $(sort $(FREQ) $(FREQS))
+ALL_FREQS  := $(sort $(FREQ) $(FREQS) $(VIB_FROM))
 $(foreach t,$(ALL_THETAS),$(eval $(call flow_rule,$(t))))
 $(foreach t,$(ALL_THETAS),$(foreach f,$(ALL_FREQS),$(eval $(call vibrate_rule,$(t),$(f)))))

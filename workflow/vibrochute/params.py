@@ -14,7 +14,7 @@ DEFAULTS = decks.all_defaults()
 # CYCLES=auto durations): --var accepts them too.
 WORKFLOW_KNOBS = ("soften", "flow_init", "flow_init_us", "flow_init_I", "flow_init_phi",
                   "vib_chunk_time", "vib_max_time", "steady_block_time", "steady_min_time",
-                  "steady_rel_tol")
+                  "steady_rel_tol", "vib_from")
 
 # Parameters that define what a stage directory holds: a second run of the same
 # directory with other values would mix two cases, so it is refused.
@@ -25,7 +25,7 @@ IDENTITY = {
     "flow": ["theta", "nv_sample_time", "nv_dump_every", "atom_format",
              "contact_dumps", "kn", "dt_max", "flow_init", "flow_init_us"],
     "vibrate": ["theta", "freq", "Gamma", "nphase", "mode", "atom_format",
-                "contact_dumps", "kn", "dt_max", "vib_sample_time", "frame_budget"],
+                "contact_dumps", "kn", "dt_max", "vib_sample_time", "frame_budget", "vib_from"],
 }
 
 # Seeds of the particle templates and distributions in decks/in.base and in.bed: LIGGGHTS
