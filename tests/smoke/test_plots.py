@@ -67,6 +67,8 @@ class Plots(unittest.TestCase):
         # figure 9 is of f = 0.1, not run here
         self.assertIn("Ours: not run yet (no `theta24/f0.1-G0.5-n8/vibrate/plots/velocity_phi.png`)", text)
         self.assertIn("| f = 10: surface velocity changes little |", text)
+        # the approach to the steady state: this case ran a fixed number of cycles
+        self.assertRegex(text, r"\| 24 deg, f = 10 \| [^|]+ \| no steady test \(a fixed number of cycles\) \|")
         # the study's headline beside our finding; how the NV control ended; each preset
         # against the reference, case by case (presets not run said to be)
         self.assertIn("| 24 deg: u_surface little changed at f = 10 | f = 10: surface velocity changes little |",

@@ -12,11 +12,11 @@ import shutil
 import time
 
 from .casedata import Value, cell, ratio
-from .files import write_atomic
+from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
 from .preset_compare import table
-from .stage_report import bulk_at, nv_control, stage_summary
+from .stage_report import approach, bulk_at, nv_control, stage_summary
 from .window_scatter import choose, note, widened
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
@@ -112,6 +112,34 @@ def findings_section(findings):
         verdicts[r["verdict"]] = verdicts.get(r["verdict"], 0) + 1
     lines += ["", ", ".join(f"{n} {v}" for v, n in sorted(verdicts.items())) + ".", ""]
     return lines
+
+
+def approach_section(a):
+    """How each vibrated case of the reference campaign approached its steady state:
+    the mean velocity of chutepost steady's blocks against its NV control's."""
+    lines = ["## Approach to the steady state", "",
+             "Mean velocity of the flow particles, (g d)^1/2, per block of the vibrated run (chutepost "
+             "steady's series, steady.csv) about every 100 t0, beside the NV control's (the thermo mean "
+             "of its checked window, flow-check.json); the drift of the last window tested, and the verdict.", "",
+             "| case | NV u_mean | u_mean at t (t0) | drift over the tested window | verdict |",
+             "|---|---|---|---|---|"]
+    for theta in a.thetas.split():
+        check = load_json(os.path.join(flow_dir(a.scene_dir, theta), "flow-check.json")) or {}
+        u_nv = check.get("thermo", {}).get("u_x", {}).get("mean")
+        for f in a.freqs.split():
+            d = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
+            got = approach(d)
+            nv = f"{u_nv:.4g}" if u_nv is not None else "not checked"
+            if got is None:
+                ran = stage_summary(d) is not None
+                lines.append(f"| {theta} deg, f = {f} | {nv} | "
+                             + ("no steady test (a fixed number of cycles)" if ran else "not run") + " | | |")
+                continue
+            series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u in got["series"])
+            drift = f"{got['drift']:+.2%}" if got["drift"] is not None else ""
+            verdict = f"steady from {got['window_from']:.4g} t0" if got["steady"] else "not steady yet"
+            lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {drift} | {verdict} |")
+    return lines + [""]
 
 
 def runs_section(a, scene_dir, title):
@@ -236,6 +264,7 @@ def write(a):
              "inclined surfaces under vibration - implications for earthquake-induced landslides\". "
              "Where our result differs from the study's statement the verdict says so.", ""]
     lines += runs_section(a, a.scene_dir, "Runs and their cost (reference preset)")
+    lines += approach_section(a)
     lines += statements_section(a, findings)
     lines += headline_section(a, scatter)
     lines += presets_section(a, scatter)

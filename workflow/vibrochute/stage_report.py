@@ -30,6 +30,27 @@ def stage_summary(stage_dir):
     return out
 
 
+def approach(stage_dir, every=100.0):
+    """How a vibrated stage approached its steady state, from chutepost steady's block
+    series (steady.csv: mean velocity per block) and verdict (steady.json): [(block
+    time, u_mean)] about every `every` t0 and the last block, the window's relative drift
+    of u_mean and the verdict; None without them."""
+    path, verdict = os.path.join(stage_dir, "steady.csv"), load_json(os.path.join(stage_dir, "steady.json"))
+    if not os.path.exists(path) or not verdict:
+        return None
+    rows = read_csv(path)
+    picked, t_next = [], 0.0
+    for r in rows:
+        if r["time"] >= t_next - 1e-9:
+            picked.append((r["time"], r["u_mean"]))
+            t_next = r["time"] + every
+    if rows and picked[-1][0] != rows[-1]["time"]:
+        picked.append((rows[-1]["time"], rows[-1]["u_mean"]))
+    drift = verdict.get("tests", {}).get("u_mean", {}).get("relative_drift")
+    return {"series": picked, "drift": drift, "steady": bool(verdict.get("steady")),
+            "window_from": verdict.get("from_first_time")}
+
+
 def bulk_at(stage_dir, phase_bin):
     path = os.path.join(stage_dir, "bulk.csv")
     if not os.path.exists(path):
