@@ -14,7 +14,7 @@ BED_UPSTREAM = $(if $(filter mesh,$(MODE)),,$(SCENE_DIR)/base/done)
 SWEEP_GOALS  = sweep campaign findings reproduction replicas flow flow-check
 VIB_GOALS    = simulate run plots sweep campaign findings reproduction replicas
 CHECK_THETAS = $(sort $(THETA) $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(THETAS)))
-CHECK_FREQS  = $(if $(filter $(VIB_GOALS),$(MAKECMDGOALS)),$(sort $(FREQ) \
+CHECK_FREQS  = $(if $(filter $(VIB_GOALS),$(MAKECMDGOALS)),$(sort $(FREQ) $(VIB_FROM) \
                  $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(FREQS))))
 CHECK_ARGS = $(if $(wildcard $(SCENE_DIR)/base/done)$(filter mesh,$(MODE)),,--stage base) \
   $(if $(wildcard $(SCENE_DIR)/bed/done),,--stage bed) \
@@ -70,7 +70,8 @@ extend-flow: | deps
 flow-check: $(foreach t,$(THETAS),$(call flow_dir,$(t))/done) $(CHUTEPOST)
 	$(foreach t,$(THETAS),$(PYTHON) workflow/flow_check.py $(call flow_dir,$(t)) --chutepost $(CHUTEPOST) &&) true
 
-# CYCLES=auto: chunks until steady, then SAMPLE_TIME more (workflow/auto_cycles.py); all
+# CYCLES=auto: chunks until SAMPLE_TIME t0 have run since the steady window began (the
+# window counts; workflow/auto_cycles.py); all
 # durations in t0 (empty: the scene's vib_chunk_time, vib_sample_time, vib_max_time,
 # steady_block_time, steady_min_time; docs/pipeline.md "Durations in t0").
 CHUNK_TIME  ?=

@@ -28,6 +28,10 @@ IDENTITY = {
                 "contact_dumps", "kn", "dt_max", "vib_sample_time", "frame_budget", "vib_from"],
 }
 
+# What an identity parameter recorded before it existed stands for: a stage without it
+# was run the one way there was then.
+IDENTITY_UNSET = {"vib_from": "nv"}
+
 # Seeds of the particle templates and distributions in decks/in.base and in.bed: LIGGGHTS
 # refuses an insertion seed equal to one of them.
 TEMPLATE_SEEDS = (15485867, 32452843, 49979687, 86028121)

@@ -7,7 +7,7 @@ import os
 import re
 
 from .files import load_json
-from .params import IDENTITY, BadParameter, number, phase_locking
+from .params import IDENTITY, IDENTITY_UNSET, BadParameter, number, phase_locking
 
 def held_steps(stage_dir):
     """The steps a stage holds: up to its newest restart, which an interrupted run leaves
@@ -37,7 +37,7 @@ def check_identity(stage, stage_dir, params, extend=False):
         return
     old = meta.get("params", {})
     for name in IDENTITY[stage]:
-        a, b = old.get(name), params.get(name)
+        a, b = old.get(name, IDENTITY_UNSET.get(name)), params.get(name)
         if a is not None and b is not None and a != b:
             raise BadParameter(f"{stage_dir} was run with {name}={a}, now asked for {name}={b}; "
                                "use another RUNS directory or remove that one")
