@@ -34,12 +34,21 @@ SETTLE_SECONDS = 10
 
 def upstream_of(stage_dir):
     """The previous stage's directory: by the layout of workflow/mk/config.mk (thetaT/flow
-    <- bed <- base, case/vibrate <- thetaT/flow), which holds in a moved tree too; else
-    the one meta.json recorded (a stage run by hand elsewhere)."""
+    <- bed <- base, case/vibrate <- thetaT/flow, or <- the neighbouring case's vibrate
+    when it started from one: VIB_FROM, vib_from in its params), which holds in a moved
+    tree too; else the one meta.json recorded (a stage run by hand elsewhere)."""
     meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
     stage = meta.get("stage") or os.path.basename(stage_dir)
     parent = os.path.dirname(stage_dir)
-    layout = {"vibrate": os.path.join(os.path.dirname(parent), "flow"),
+    case_parent = os.path.dirname(parent)
+    vib_from = meta.get("params", {}).get("vib_from", "nv")
+    if stage == "vibrate" and vib_from != "nv":
+        # the neighbour's folder: this case's name with the neighbour's frequency
+        rest = os.path.basename(parent).split("-", 1)[1]
+        vib_upstream = os.path.join(case_parent, f"f{vib_from}-{rest}", "vibrate")
+    else:
+        vib_upstream = os.path.join(case_parent, "flow")
+    layout = {"vibrate": vib_upstream,
               "flow": os.path.join(os.path.dirname(parent), "bed"),
               "bed": os.path.join(parent, "base")}.get(stage)
     if layout and os.path.exists(os.path.join(layout, "meta.json")):

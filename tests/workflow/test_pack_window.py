@@ -98,5 +98,25 @@ class PackWindow(unittest.TestCase):
         self.assertEqual(st.restart_steps(), [900, 1000])
 
 
+class Upstream(unittest.TestCase):
+    """pack_state's upstream of a vibrated case: the NV flow, or the neighbouring case it
+    started from (vib_from), by the layout."""
+
+    def test_the_nv_flow_or_the_neighbour(self):
+        upstream_of = pack_state.upstream_of
+        with tempfile.TemporaryDirectory() as tmp:
+            dirs = {}
+            for name, params in (("flow", {}), ("f0.2-G0.5-n8/vibrate", {"vib_from": "nv"}),
+                                 ("f0.1-G0.5-n8/vibrate", {"vib_from": "0.2"}), ("f1-G0.5-n8/vibrate", {})):
+                d = dirs[name] = os.path.join(tmp, "theta24", name)
+                os.makedirs(d)
+                stage = "flow" if name == "flow" else "vibrate"
+                with open(os.path.join(d, "meta.json"), "w") as f:
+                    json.dump({"stage": stage, "params": params}, f)
+            self.assertEqual(upstream_of(dirs["f0.2-G0.5-n8/vibrate"]), dirs["flow"])
+            self.assertEqual(upstream_of(dirs["f1-G0.5-n8/vibrate"]), dirs["flow"])
+            self.assertEqual(upstream_of(dirs["f0.1-G0.5-n8/vibrate"]), dirs["f0.2-G0.5-n8/vibrate"])
+
+
 if __name__ == "__main__":
     unittest.main()
