@@ -144,6 +144,38 @@ class Cli(unittest.TestCase):
         self.assertEqual(res.returncode, 2, res.stderr)
         self.assertIn("give --mu", res.stderr)
 
+    def test_profiles_and_network_start_at_the_steady_start(self):
+        # --from-steady (what make passes a CYCLES=auto case) leaves out the frames before
+        # the steady start in the networks as in the profiles: a transient must not enter
+        steps = S.dump_steps(FLOW, "contacts")
+        self.assertGreaterEqual(len(steps), 3)
+        mid = steps[len(steps) // 2]
+        steady = os.path.join(self.tmp, "steady.json")
+        with open(steady, "w") as fh:
+            json.dump({"steady": True, "from_first_time": mid * S.load_meta(FLOW)["dt"]}, fh)
+        prof = os.path.join(self.tmp, "p.csv")
+        res = chutepost("profiles", "--run", FLOW, "-o", prof, "--from-steady", steady)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.tmp, "p.json")) as fh:
+            summary = json.load(fh)
+        kept = len([s for s in steps if s >= mid])
+        self.assertEqual((summary["first_step"], summary["frames_used"]), (mid, kept))
+        net = os.path.join(self.tmp, "net.csv")
+        res = chutepost("network", "--run", FLOW, "-o", net, "--from-steady", steady)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(net) as fh:
+            self.assertEqual(sum(int(row["frames"]) for row in csv.DictReader(fh)), kept)
+        # a run found not steady, or a file that is not chutepost steady's, is refused
+        for content, message in (({"steady": False, "from_first_time": 0}, "not steady"),
+                                 ({"steady": True}, "expected a number from_first_time")):
+            with open(steady, "w") as fh:
+                json.dump(content, fh)
+            for command in ("profiles", "network"):
+                res = chutepost(command, "--run", FLOW, "-o", net, "--from-steady", steady)
+                self.assertEqual(res.returncode, 3, res.stderr)
+                self.assertIn(message, res.stderr)
+                self.assertIn(steady, res.stderr)
+
     def test_truncated_last_frame_is_skipped_with_a_warning(self):
         cut = os.path.join(self.tmp, "cut")
         os.makedirs(cut)

@@ -2,7 +2,8 @@
 # profiles.csv (+ profiles.json), then balance.csv, bulk.csv and flowcurve.csv (+
 # _master.csv, .json) from the profiles;
 # network.csv (+ _depth, _hist, _segments) from the contact dumps.
-# With CYCLES=auto a vibrated case averages only its steady cycles (steady.json).
+# With CYCLES=auto a vibrated case averages only its steady cycles (steady.json), in its
+# profiles and its networks alike.
 FROM_STEADY = $(if $(filter auto,$(CYCLES)),--from-steady $(1)/steady.json)
 # A stage whose dumps were pruned (make prune-dumps) keeps its profiles and networks
 # when chutepost changes: there is nothing left to post-process.
@@ -15,7 +16,7 @@ $(1)/balance.csv: $(1)/profiles.csv $$(CHUTEPOST)
 $(1)/flowcurve.csv: $(1)/profiles.csv $$(CHUTEPOST)
 	$$(CHUTEPOST) flowcurve $$< -o $$@ $$(FLOWCURVE_ARGS)
 $(1)/network.csv: $(2) $(call post_tool,$(1))
-	$$(CHUTEPOST) network --run $(1) -o $$@
+	$$(CHUTEPOST) network --run $(1) -o $$@ $(3)
 endef
 
 $(foreach t,$(ALL_THETAS),$(eval $(call post_rules,$(call flow_dir,$(t)),$(call flow_dir,$(t))/done)))

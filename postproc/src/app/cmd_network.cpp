@@ -45,14 +45,16 @@ int run_network(const NetworkOptions &o) {
   }
   NetworkAccumulator acc(s, clock);
   const PairingReport report =
-      for_each_paired_frame(r, clock, o.frame.from, "network",
+      for_each_paired_frame(r, clock, o.frame.first_time(), "network",
                             [&](const AtomFrame &af, const ContactFrame *cf,
                                 const ContactFrame *wf) { acc.add(af, cf, wf); });
   for (const auto &w : report.warnings) {
     std::cerr << "chutepost network: warning: " << w << '\n';
   }
   if (report.used == 0) {
-    throw InputError(r.atoms.front(), "no frame with contacts to analyse");
+    throw InputError(
+        r.atoms.front(),
+        "no frame with contacts to analyse (all before --from / the steady start, or unpaired)");
   }
   const std::string out = o.in.output_path(o.output, "network.csv");
   const fs::path base = fs::path(out).replace_extension("");

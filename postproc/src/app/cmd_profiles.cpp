@@ -1,7 +1,6 @@
 // chutepost profiles: phase-averaged depth profiles of one run (SPEC.md 3-4).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -28,31 +27,12 @@ struct ProfileOptions {
   FrameOptions frame{1}; // NV blocking units of one frame
   std::string output, summary;
   double zmax = std::numeric_limits<double>::infinity();
-  std::string from_steady; // steady.json of chutepost steady: --from its from_time
 };
 
 int run_profiles(const ProfileOptions &o) {
   const ResolvedInputs r = resolve_inputs(o.in);
   const PhaseClock clock = o.frame.clock(r);
-  double from = o.frame.from;
-  if (!o.from_steady.empty()) {
-    std::ifstream in(o.from_steady);
-    if (!in) {
-      throw IoError(o.from_steady + ": cannot open");
-    }
-    nlohmann::json sj;
-    try {
-      sj = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error &e) {
-      throw InputError(o.from_steady, std::string("not valid JSON: ") + e.what());
-    }
-    if (!sj.value("steady", false)) {
-      throw InputError(o.from_steady,
-                       "the run is not steady (chutepost steady): nothing to average");
-    }
-    from = std::max(from,
-                    sj.at("from_first_time").get<double>()); // the first steady cycle's first frame
-  }
+  const double from = o.frame.first_time();
   ProfileAccumulator acc(o.frame.settings(r), clock);
   std::vector<std::string> mass_warnings;
   bool masses_checked = false;
@@ -155,8 +135,6 @@ Action add_profiles_command(CLI::App &app) {
                   "profiles CSV (default: RUN/profiles.csv or ./profiles.csv)");
   cmd->add_option("--summary", o->summary, "summary JSON (default: the CSV's name with .json)");
   cmd->add_option("--zmax", o->zmax, "leave out bins starting at or above this depth, d");
-  cmd->add_option("--from-steady", o->from_steady,
-                  "steady.json of chutepost steady: skip the frames before the steady start");
   o->frame.add_to(*cmd);
   return [o] { return run_profiles(*o); };
 }

@@ -1,7 +1,11 @@
 #include "app/frame_options.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
+
+#include <nlohmann/json.hpp>
 
 #include "io/errors.hpp"
 
@@ -12,6 +16,8 @@ void FrameOptions::add_to(CLI::App &cmd) {
   cmd.add_option("--dz", dz, "depth bin thickness, d")->capture_default_str();
   cmd.add_option("--zmin", zmin, "depth of the lowest bin's floor, d")->capture_default_str();
   cmd.add_option("--from", from, "skip frames before this time (t0, since the vibration start)");
+  cmd.add_option("--from-steady", from_steady,
+                 "steady.json of chutepost steady: skip the frames before the steady start");
   cmd.add_option("--freq", freq, "vibration frequency, 1/t0 (foreign dumps; default: meta.json)");
   cmd.add_option("--dt", dt, "time step, t0 (default: meta.json)");
   cmd.add_option("--start-step", start_step, "step of the vibration start t_v (with --freq)");
@@ -30,6 +36,30 @@ void FrameOptions::add_to(CLI::App &cmd) {
                  "frames per block without vibration (profiles: per blocking unit)")
       ->capture_default_str()
       ->check(whole_number_at_least_one());
+}
+
+double FrameOptions::first_time() const {
+  if (from_steady.empty()) {
+    return from;
+  }
+  std::ifstream in(from_steady);
+  if (!in) {
+    throw IoError(from_steady + ": cannot open");
+  }
+  nlohmann::json sj;
+  try {
+    sj = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error &e) {
+    throw InputError(from_steady, std::string("not valid JSON: ") + e.what());
+  }
+  if (!sj.value("steady", false)) {
+    throw InputError(from_steady, "the run is not steady (chutepost steady): nothing to average");
+  }
+  if (!sj.contains("from_first_time") || !sj["from_first_time"].is_number()) {
+    throw InputError(from_steady, "expected a number from_first_time (chutepost steady's output)");
+  }
+  // the first steady cycle's first frame
+  return std::max(from, sj["from_first_time"].get<double>());
 }
 
 PhaseClock FrameOptions::clock(const ResolvedInputs &r) const {
