@@ -8,6 +8,7 @@ add_library(chutepost_core STATIC
   src/io/dump_series.cpp
   src/io/run_meta.cpp
   src/io/profile_table.cpp
+  src/io/bulk_series.cpp
   src/cg/phase.cpp
   src/cg/profile_sums.cpp
   src/cg/profile_fields.cpp

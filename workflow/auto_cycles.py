@@ -25,7 +25,7 @@ from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.params import BadParameter, number
 from vibrochute.stage import collect_params, parse_args
-from vibrochute.stagedir import held_steps
+from vibrochute.stagedir import BULK_SERIES, held_steps
 
 TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
          "max_time": "vib_max_time", "block_time": "steady_block_time",
@@ -48,7 +48,9 @@ def scene_times(stage_args, given):
 
 
 def steady_command(a, t):
-    """chutepost steady on the stage: blocks of block_time, a window of at least min_time
+    """chutepost steady on the stage, its per-frame series kept in the stage's folder
+    (BULK_SERIES: a case packed to cross machines without its early dumps is still judged
+    on its whole history, workflow/pack_state.py): blocks of block_time, a window of at least min_time
     t0 and no smaller fraction of the run (the run starts with the transient, so a share
     of it is no criterion: --min-fraction 0), the scene's drift tolerance (as the NV flow
     check's dump criterion: a drift over the window below rel_tol of the mean is steady
@@ -57,22 +59,38 @@ def steady_command(a, t):
     defaults = {"--block-time": repr(t["block_time"]), "--min-time": repr(t["min_time"]),
                 "--min-fraction": "0", "--rel-tol": repr(t["rel_tol"])}
     given = {x.split("=")[0] for x in extra if x.startswith("--")}
-    cmd = [a.chutepost, "steady", "--run", a.dir]
+    cmd = [a.chutepost, "steady", "--run", a.dir, "--bulk-series", os.path.join(a.dir, BULK_SERIES)]
     for option, value in defaults.items():
         if option not in given:
             cmd += [option, value]
     return cmd + extra
 
 
+def sampled_time(steady, ran):
+    """t0 of the sample a steady run holds: from the steady start, or from the first frame
+    still dumped when the frames before it are gone (the run came from a packed state),
+    to the end of the run ran t0; 0 when not steady."""
+    if not steady["steady"]:
+        return 0.0
+    if "first_dumped_time" not in steady:  # written before chutepost kept bulk series
+        return max(0.0, ran - steady["from_first_time"])
+    first = steady["first_dumped_time"]
+    if first is None:  # no frame dumped since the resume (null: chutepost's NaN)
+        return 0.0
+    return max(0.0, ran - max(steady["from_first_time"], first))
+
+
 def cycles_done(stage_dir):
-    """Whole cycles a vibrate stage already holds (0 for a new one): up to its newest
+    """Cycles a vibrate stage already holds or has begun (0 for a new one): up to its newest
     restart, which an interrupted chunk leaves beyond meta.json's final_step (else the
     first steadiness check after a resume is labelled with the shorter run)."""
     meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
     vib = meta.get("vibration")
     if not vib or meta.get("final_step") is None:
         return 0
-    return held_steps(stage_dir) // int(vib["period_steps"])
+    # a restart inside a cycle (restart_every is not a whole number of periods) holds
+    # that cycle begun: the stage must be asked to finish it
+    return -(-held_steps(stage_dir) // int(vib["period_steps"]))
 
 
 def main():
@@ -108,7 +126,7 @@ def main():
         if steady is None:
             sys.exit(f"auto_cycles: {a.dir}/steady.json: not written by chutepost steady")
         ran = cycles / freq
-        after = ran - steady["from_first_time"] if steady["steady"] else 0.0
+        after = sampled_time(steady, ran)
         print(f"{label} {ran:g} t0 ({cycles} cycles): "
               + (f"steady from t = {steady['from_first_time']:g} t0, {after:g} t0 sampled"
                  if steady["steady"] else "not steady yet"), file=sys.stderr)

@@ -15,18 +15,29 @@ stage has dumped frames before its newest restart (a flow inside its NV sample w
 a vibrated case), the state packed is the newest restart at or before its first frame
 (stage.py keeps that one while running), and the steps after it are run again; with
 --with-dumps the newest restart is packed with the frames before it instead (large:
-atoms and contacts of every frame). Post-processed files are never packed: make
-rebuilds them.
+atoms and contacts of every frame). A vibrated case run with CYCLES=auto is the
+exception: its steadiness is judged on chutepost steady's per-frame series
+(bulk_series.csv), which is brought up to date from the dumps and packed with the
+newest restart; the resumed case samples its SAMPLE_TIME from the frames it dumps
+itself (workflow/auto_cycles.py counts only what is dumped). The stage's own
+post-processed files are not packed (make rebuilds them); those of an upstream stage
+that dumped (the NV control's profiles, balance and flow curves, which the case's make
+target needs) are, with the marker make prune-dumps leaves (dumps/PRUNED.txt), as its
+dumps stay behind.
 """
 import argparse
 import glob
+import io
 import os
+import subprocess
 import sys
 import tarfile
+import tempfile
 import time
 
 from vibrochute.files import atomic_path, load_json
-from vibrochute.stagedir import dump_frames, own_restarts, window_start
+from vibrochute.layout import ROOT
+from vibrochute.stagedir import BULK_SERIES, dump_frames, own_restarts, window_start
 
 
 SETTLE_SECONDS = 10
@@ -57,7 +68,22 @@ def upstream_of(stage_dir):
     return recorded if recorded and os.path.isdir(recorded) else None
 
 
-def restart_and_frames(stage_dir, with_dumps):
+def refresh_bulk_series(stage_dir, chutepost):
+    """Bring a CYCLES=auto case's per-frame series up to date with its dumps (chutepost
+    steady, its verdict written to a scratch folder: the run's own steady.json is left as
+    the run wrote it); the steps it holds."""
+    series = os.path.join(stage_dir, BULK_SERIES)
+    with tempfile.TemporaryDirectory(prefix="pack-steady-") as tmp:
+        res = subprocess.run([chutepost, "steady", "--run", stage_dir, "--bulk-series", series,
+                              "-o", os.path.join(tmp, "steady.csv")], capture_output=True, text=True)
+    if res.returncode != 0:
+        raise SystemExit(f"pack_state: {series}: could not be brought up to date by "
+                         f"{chutepost} steady:\n{res.stderr}")
+    with open(series) as fh:
+        return {int(line.split(",", 1)[0]) for line in fh.read().splitlines()[2:]}
+
+
+def restart_and_frames(stage_dir, with_dumps, chutepost=None):
     """The restart to pack and the dump frames to pack with it (see the module doc)."""
     restarts = own_restarts(stage_dir)
     if not restarts:
@@ -68,6 +94,21 @@ def restart_and_frames(stage_dir, with_dumps):
     frames = dump_frames(stage_dir)
     step, path = settled[-1]
     before = sorted(f for f in frames if f < step)
+    # a CYCLES=auto case between or inside its chunks (its stamp, done.cauto, not yet
+    # written: a chunk that finished leaves the stage's status done)
+    auto_running = (os.path.exists(os.path.join(stage_dir, BULK_SERIES))
+                    and not glob.glob(os.path.join(stage_dir, "done*")))
+    if auto_running and before and not with_dumps:
+        missing = sorted(set(before) - refresh_bulk_series(stage_dir, chutepost))
+        if missing:
+            raise SystemExit(f"pack_state: {stage_dir}/{BULK_SERIES}: the frame of step "
+                             f"{missing[0]} is not in it after chutepost steady read the dumps "
+                             "(unreadable?); pass --with-dumps to pack the frames themselves")
+        print(f"pack_state: packing the newest restart (step {step}) and {BULK_SERIES}, the "
+              f"bulk series of its {len(before)} frames dumped before it (a CYCLES=auto case: "
+              "judged steady on its whole history, sampled from the frames it dumps after "
+              "the resume)", file=sys.stderr)
+        return path, [os.path.join(stage_dir, BULK_SERIES)]
     finished = (load_json(os.path.join(stage_dir, "meta.json")) or {}).get("status") == "done"
     if finished and before and not with_dumps:
         print(f"pack_state: {stage_dir} is finished: packing its final state without its "
@@ -88,7 +129,7 @@ def restart_and_frames(stage_dir, with_dumps):
     return dict(settled)[start], []
 
 
-def files_to_pack(stage_dir, with_dumps=False):
+def files_to_pack(stage_dir, with_dumps=False, chutepost=None):
     meta = load_json(os.path.join(stage_dir, "meta.json"))
     if meta is None:
         raise SystemExit(f"pack_state: {stage_dir}/meta.json: expected a stage directory "
@@ -98,9 +139,9 @@ def files_to_pack(stage_dir, with_dumps=False):
     files += glob.glob(os.path.join(stage_dir, "energy.txt*"))
     files += [os.path.join(stage_dir, n) for n in ("done",) if os.path.exists(os.path.join(stage_dir, n))]
     files += glob.glob(os.path.join(stage_dir, "done.*"))
-    restart, frames = restart_and_frames(stage_dir, with_dumps)
+    restart, frames = restart_and_frames(stage_dir, with_dumps, chutepost)
     files += ([restart] if restart else []) + frames
-    up, direct = upstream_of(stage_dir), True
+    up, direct, markers = upstream_of(stage_dir), True, {}
     while up:
         for name in ["meta.json"] + (["final.restart"] if direct else []):
             path = os.path.join(up, name)
@@ -109,8 +150,36 @@ def files_to_pack(stage_dir, with_dumps=False):
                                  f"{name}, not found")
             files.append(path)
         files += glob.glob(os.path.join(up, "done*"))
+        results, marker = upstream_results(up)
+        files += results
+        markers.update(marker)
         up, direct = upstream_of(up), False
-    return files
+    return files, markers
+
+
+# What make builds from a stage's dumps and a case needs of its upstream (the NV control's
+# profiles, balance and flow curves; a neighbour's, for VIB_FROM): they travel in place
+# of the dumps, with the marker (dumps/PRUNED.txt, as make prune-dumps leaves) that tells
+# make they cannot be rebuilt.
+RESULTS = ("profiles.*", "balance.csv", "bulk.csv", "flowcurve*", "network*", "flow-check*",
+           "steady.*", BULK_SERIES)
+
+
+def upstream_results(up):
+    """The result files of an upstream stage that dumped, and {marker path: text}."""
+    if not dump_frames(up) and not os.path.exists(os.path.join(up, "dumps", "PRUNED.txt")):
+        return [], {}
+    if not os.path.exists(os.path.join(up, "profiles.csv")):
+        raise SystemExit(f"pack_state: {up}/profiles.csv: expected the upstream stage's "
+                         "profiles (its dumps do not travel): run its make target (e.g. make "
+                         "flow ...) first, then pack")
+    results = sorted({f for pattern in RESULTS for f in glob.glob(os.path.join(up, pattern))})
+    marker = os.path.join(up, "dumps", "PRUNED.txt")
+    if os.path.exists(marker):
+        return results + [marker], {}
+    text = (f"{len(dump_frames(up))} frames not packed by workflow/pack_state.py on "
+            f"{time.strftime('%Y-%m-%d %H:%M')}; the stage's outputs travelled instead\n")
+    return results, {marker: text}
 
 
 def main(argv=None):
@@ -120,17 +189,25 @@ def main(argv=None):
     p.add_argument("-o", "--output", required=True, help="STATE.tar.xz")
     p.add_argument("--with-dumps", action="store_true",
                    help="pack the newest restart and the frames dumped before it")
+    p.add_argument("--chutepost", default=os.path.join(ROOT, "build", "postproc", "chutepost"),
+                   help="for a CYCLES=auto case's bulk series (default: this checkout's build)")
     a = p.parse_args(argv)
     runs = os.path.abspath(a.runs)
-    files = [os.path.abspath(f) for f in files_to_pack(os.path.abspath(a.stage_dir), a.with_dumps)]
-    outside = [f for f in files if not f.startswith(runs + os.sep)]
+    files, markers = files_to_pack(os.path.abspath(a.stage_dir), a.with_dumps, a.chutepost)
+    files = [os.path.abspath(f) for f in files]
+    outside = [f for f in files + list(markers) if not os.path.abspath(f).startswith(runs + os.sep)]
     if outside:
         raise SystemExit(f"pack_state: {outside[0]} is not under --runs {runs}")
     with atomic_path(a.output) as tmp, tarfile.open(tmp, "w:xz") as tar:
         for f in files:
             tar.add(f, arcname=os.path.relpath(f, runs))
+        for path, text in markers.items():
+            info = tarfile.TarInfo(os.path.relpath(os.path.abspath(path), runs))
+            data = text.encode()
+            info.size, info.mtime, info.mode = len(data), time.time(), 0o644
+            tar.addfile(info, io.BytesIO(data))
     size = os.path.getsize(a.output)
-    print(f"pack_state: {len(files)} files, {size / 1e6:.1f} MB -> {a.output} "
+    print(f"pack_state: {len(files) + len(markers)} files, {size / 1e6:.1f} MB -> {a.output} "
           f"(restore: tar -xJf {a.output} -C RUNS)", file=sys.stderr)
     return 0
 

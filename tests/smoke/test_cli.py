@@ -176,6 +176,66 @@ class Cli(unittest.TestCase):
                 self.assertIn(message, res.stderr)
                 self.assertIn(steady, res.stderr)
 
+    def test_a_kept_bulk_series_stands_in_for_dumps_that_are_gone(self):
+        # CYCLES=auto keeps chutepost steady's per-frame series beside the run, so that a
+        # run carried to another machine with its restart but not its early dumps is
+        # judged on its whole history
+        series = os.path.join(self.tmp, "series.csv")
+        opts = ["--frames-per-block", "2", "--min-window", "2", "--bulk-series", series]
+        res = chutepost("steady", "--run", FLOW, "-o", os.path.join(self.tmp, "full.csv"), *opts)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        steps = S.dump_steps(FLOW)
+        with open(series) as fh:
+            lines = fh.read().splitlines()
+        self.assertEqual([int(x.split(",")[0]) for x in lines[2:]], steps)
+        # the same run with its first half of dumps gone
+        run = os.path.join(self.tmp, "run")
+        os.makedirs(os.path.join(run, "dumps"))
+        shutil.copy(self.meta, run)
+        kept = steps[len(steps) // 2:]
+        for step in kept:
+            for prefix in ("atoms", "contacts"):
+                src = S.dump_path(FLOW, step, prefix)
+                os.symlink(src, os.path.join(run, "dumps", os.path.basename(src)))
+        res = chutepost("steady", "--run", run, "-o", os.path.join(self.tmp, "trim.csv"), *opts)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.tmp, "full.csv")) as a, open(os.path.join(self.tmp, "trim.csv")) as b:
+            self.assertEqual(a.read(), b.read())
+        with open(os.path.join(self.tmp, "trim.json")) as fh:
+            trim = json.load(fh)
+        dt = S.load_meta(FLOW)["dt"]
+        self.assertAlmostEqual(trim["first_dumped_time"], kept[0] * dt, places=9)
+        self.assertEqual(trim["frames"], len(steps))
+        # without the series the trimmed run is judged on what is left
+        res = chutepost("steady", "--run", run, "-o", os.path.join(self.tmp, "bare.csv"),
+                        *opts[:4])
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.tmp, "bare.json")) as fh:
+            self.assertEqual(json.load(fh)["frames"], len(kept))
+        # a run resumed from its restart that has not dumped yet: the series alone
+        empty = os.path.join(self.tmp, "empty")
+        os.makedirs(empty)
+        shutil.copy(self.meta, empty)
+        res = chutepost("steady", "--run", empty, "-o", os.path.join(self.tmp, "none.csv"), *opts)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.tmp, "none.json")) as fh:
+            none = json.load(fh)
+        self.assertEqual((none["frames"], none["first_dumped_time"]), (len(steps), None))
+        res = chutepost("steady", "--run", empty, "-o", os.path.join(self.tmp, "none.csv"), *opts[:4])
+        self.assertEqual(res.returncode, 2, res.stderr)
+        self.assertIn("no atom dumps", res.stderr)
+        # a series written under other settings, or malformed, is refused with file and line
+        for line, edit, message in ((1, lambda x: x.replace("flow_types=", "flow_types=9/"), ":1: expected the settings of this run"),
+                                    (3, lambda x: x.replace(",", ";", 1), ":3: expected 6 fields"),
+                                    (4, lambda x: "1," + x.split(",", 1)[1], ":4: expected a step above")):
+            bad = list(lines)
+            bad[line - 1] = edit(bad[line - 1])
+            with open(series, "w") as fh:
+                fh.write("\n".join(bad) + "\n")
+            res = chutepost("steady", "--run", run, "-o", os.path.join(self.tmp, "x.csv"), *opts)
+            self.assertEqual(res.returncode, 3, res.stderr)
+            self.assertIn(series + message, res.stderr)
+
     def test_truncated_last_frame_is_skipped_with_a_warning(self):
         cut = os.path.join(self.tmp, "cut")
         os.makedirs(cut)

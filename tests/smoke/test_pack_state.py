@@ -1,7 +1,10 @@
 """A flow stage killed mid-run, packed by workflow/pack_state.py and unpacked into an
 empty RUNS directory (another machine), resumes there with the same make command:
 the upstream stages are not run again and the dumps are those of an uninterrupted run,
-also when it is killed inside its NV sample window (frames already dumped)."""
+also when it is killed inside its NV sample window (frames already dumped); a CYCLES=auto
+case travels without its dumps, with the per-frame bulk series its steady test needs, and
+samples its full SAMPLE_TIME from the frames it dumps after the resume."""
+import json
 import os
 import shutil
 import subprocess
@@ -31,6 +34,18 @@ def pack(flow, runs, state, *extra):
                     "--runs", runs, "-o", state, *extra], check=True)
     with tarfile.open(state) as tar:
         return set(tar.getnames())
+
+
+# CYCLES=auto on the static 10 degree bed at f = 2 (blocks of one cycle); a tolerance that
+# calls any window steady once it spans MIN_TIME, so that the chunks are known in advance:
+# 1 t0 each, steady at 3 t0
+AUTO = ["SCENE=smoke", "NP=1", "THETA=10", "FREQ=2", "CYCLES=auto", "CHUNK_TIME=1", "MIN_TIME=3",
+        "SAMPLE_TIME=3", "BLOCK_TIME=0.5", "STEADY_ARGS=--rel-tol 1000 --min-window 4",
+        "VARS=atom_format=text atom_ext=txt restart_every=1000"]
+
+
+def make_case(runs):
+    return ["make", "-C", S.REPO, "--no-print-directory", f"RUNS={runs}", *AUTO, "run"]
 
 
 class PackState(unittest.TestCase):
@@ -73,6 +88,58 @@ class PackState(unittest.TestCase):
             moved = os.path.join(there, "smoke-particles", "theta24", "flow")
             self.assertEqual(S.dump_steps(moved), list(range(30000, 60001, 2000)), name)
             self.assertEqual(S.dump_steps(moved, "contacts"), list(range(30000, 60001, 2000)), name)
+
+    def test_a_cycles_auto_case_travels_with_its_bulk_series(self):
+        here = os.path.join(self.tmp, "here")
+        self.upstream_copy(here)
+        shutil.copytree(os.path.join(S.scene_dir(), "theta10", "flow"),
+                        os.path.join(here, "smoke-particles", "theta10", "flow"),
+                        ignore=shutil.ignore_patterns("restart"))
+        case = os.path.join(here, "smoke-particles", "theta10", "f2-G0.5-n8", "vibrate")
+        # killed in its third chunk, after two steady tests wrote the series
+        self.assertTrue(S.kill_when(make_case(here), os.path.join(case, "restart", "state.25000.restart")))
+        self.assertTrue(os.path.exists(os.path.join(case, "bulk_series.csv")))
+        names = pack(case, here, os.path.join(self.tmp, "case.tar.xz"))
+        rel = "smoke-particles/theta10/f2-G0.5-n8/vibrate/"
+        self.assertIn(rel + "bulk_series.csv", names)
+        self.assertFalse(any("/dumps/atoms." in n or "/dumps/contacts." in n for n in names))
+        # the NV control's results travel in place of its dumps, which make would need
+        for name in ("profiles.csv", "profiles.json", "balance.csv", "flowcurve.csv", "dumps/PRUNED.txt"):
+            self.assertIn("smoke-particles/theta10/flow/" + name, names)
+        restart = max(int(n.split(".")[-2]) for n in names if n.startswith(rel + "restart/state."))
+        self.assertGreaterEqual(restart, 25000)
+        with tarfile.open(os.path.join(self.tmp, "case.tar.xz")) as tar:
+            series = tar.extractfile(rel + "bulk_series.csv").read().decode().splitlines()[2:]
+        packed = [int(x.split(",")[0]) for x in series]
+        self.assertEqual(packed[0], 0)
+        self.assertGreater(max(packed), 20000)  # brought up to date by pack_state, not the 2 t0 check
+        self.assertTrue(set(s for s in S.dump_steps(case) if s < restart) <= set(packed))
+
+        there = os.path.join(self.tmp, "there")
+        with tarfile.open(os.path.join(self.tmp, "case.tar.xz")) as tar:
+            tar.extractall(there)
+        res = subprocess.run(make_case(there), capture_output=True, text=True)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        moved = os.path.join(there, rel)
+        with open(os.path.join(moved, "steady.json")) as fh:
+            steady = json.load(fh)
+        dt = S.load_meta(moved)["dt"]
+        end = S.load_meta(moved)["final_step"] * dt
+        dumped = S.dump_steps(moved)
+        # judged on the whole history: a frame every 1/16 t0 from step 0
+        self.assertTrue(steady["steady"])
+        self.assertEqual(steady["frames"], len(range(0, S.load_meta(moved)["final_step"] + 1, 625)))
+        self.assertEqual(steady["from_first_time"], 0.0)
+        # ... and sampled over SAMPLE_TIME of frames it dumped itself, not over the 3 t0
+        # an uninterrupted run would have stopped at
+        first = min(dumped)  # the first frame after the restart's step (dumped before it)
+        self.assertTrue(restart < first <= restart + 625, (restart, first))
+        self.assertAlmostEqual(steady["first_dumped_time"], first * dt, places=9)
+        self.assertGreaterEqual(end - first * dt, 3 - 1e-9)
+        with open(os.path.join(moved, "profiles.json")) as fh:
+            prof = json.load(fh)
+        self.assertEqual(prof["first_step"], first)
+        self.assertEqual(prof["frames_used"], len(dumped))
 
     def test_packed_state_resumes_elsewhere(self):
         here, there = os.path.join(self.tmp, "here"), os.path.join(self.tmp, "there")

@@ -9,7 +9,7 @@ import os
 import tempfile
 import unittest
 
-from auto_cycles import cycles_done, steady_command
+from auto_cycles import cycles_done, sampled_time, steady_command
 
 
 def stage(tmp, final_step, restarts):
@@ -36,9 +36,34 @@ class CyclesDone(unittest.TestCase):
             stage(tmp, 1300000, [1500000, 1600000, 1700000])
             self.assertEqual(cycles_done(tmp), 34)
 
+    def test_a_cycle_begun_counts(self):
+        # restart_every not a whole number of periods (the fast preset's time step): the
+        # stage must be asked to finish the cycle its newest restart is in
+        with tempfile.TemporaryDirectory() as tmp:
+            stage(tmp, 1300000, [1325000])
+            self.assertEqual(cycles_done(tmp), 27)
+
     def test_a_new_stage_holds_none(self):
         with tempfile.TemporaryDirectory() as tmp:
             self.assertEqual(cycles_done(tmp), 0)
+
+
+class SampledTime(unittest.TestCase):
+    def test_from_the_steady_start(self):
+        steady = {"steady": True, "from_first_time": 300.0, "first_dumped_time": 0.0}
+        self.assertEqual(sampled_time(steady, 500.0), 200.0)
+
+    def test_only_what_is_still_dumped_counts(self):
+        # restored at 400 t0 without its dumps: the profiles can start only there
+        steady = {"steady": True, "from_first_time": 300.0, "first_dumped_time": 400.0}
+        self.assertEqual(sampled_time(steady, 500.0), 100.0)
+
+    def test_no_frame_dumped_since_the_resume_holds_no_sample(self):
+        steady = {"steady": True, "from_first_time": 0.0, "first_dumped_time": None}
+        self.assertEqual(sampled_time(steady, 500.0), 0.0)
+
+    def test_not_steady_holds_no_sample(self):
+        self.assertEqual(sampled_time({"steady": False, "from_first_time": 0.0}, 500.0), 0.0)
 
 
 class SteadyCommand(unittest.TestCase):
@@ -49,7 +74,8 @@ class SteadyCommand(unittest.TestCase):
         return steady_command(a, self.TIMES)
 
     def test_the_scene_criterion(self):
-        self.assertEqual(self.command(""), ["chutepost", "steady", "--run", "D", "--block-time", "20.0",
+        self.assertEqual(self.command(""), ["chutepost", "steady", "--run", "D", "--bulk-series",
+                                            os.path.join("D", "bulk_series.csv"), "--block-time", "20.0",
                                             "--min-time", "200.0", "--min-fraction", "0", "--rel-tol", "0.005"])
 
     def test_steady_args_replace_a_default(self):

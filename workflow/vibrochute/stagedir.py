@@ -48,9 +48,11 @@ def check_identity(stage, stage_dir, params, extend=False):
         _, _, period_steps = phase_locking(params)
         wanted = number(params, "cycles", int) * period_steps
         if wanted < held_steps(stage_dir):
-            done = held_steps(stage_dir) // period_steps
-            raise BadParameter(f"{stage_dir} already holds {done} cycles; asked for cycles="
-                               f"{params.get('cycles')}: ask for at least {done} (more continue it)")
+            held = held_steps(stage_dir)
+            done = -(-held // period_steps)  # a cycle begun must be finished
+            raise BadParameter(f"{stage_dir} already holds {held / period_steps:g} cycles; asked "
+                               f"for cycles={params.get('cycles')}: ask for at least {done} (more "
+                               "continue it)")
     return False
 
 
@@ -114,6 +116,9 @@ def keep_attempt(path):
 
 
 RUNNING_RESTARTS = 3
+# chutepost steady's per-frame series of a CYCLES=auto case (workflow/auto_cycles.py): its
+# history once early dumps are gone (pruned, or left behind by workflow/pack_state.py)
+BULK_SERIES = "bulk_series.csv"
 
 
 def dump_frames(stage_dir):

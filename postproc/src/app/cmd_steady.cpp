@@ -2,9 +2,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -12,6 +15,7 @@
 #include "app/inputs.hpp"
 #include "app/paired_frames.hpp"
 #include "cg/steady.hpp"
+#include "io/bulk_series.hpp"
 #include "io/errors.hpp"
 #include "out/atomic_file.hpp"
 #include "out/csv_table.hpp"
@@ -26,8 +30,9 @@ struct SteadyOptions {
   std::string output;
   SteadyCriteria criteria;
   std::int64_t frames_per_block = 10;
-  double block_time = 0; // t0; > 0: blocks of this duration (whole cycles when vibrated)
-  double min_time = 0;   // t0; a window shorter than this is never steady
+  double block_time = 0;   // t0; > 0: blocks of this duration (whole cycles when vibrated)
+  double min_time = 0;     // t0; a window shorter than this is never steady
+  std::string bulk_series; // per-frame series kept beside the run (frames whose dumps are gone)
 };
 
 // Block of a frame: whole cycles (vibrated) or frames (NV) grouped into blocks of
@@ -66,9 +71,24 @@ std::size_t window_blocks(const SteadyOptions &o, const std::vector<double> &tim
   return need;
 }
 
+// What a frame's bulk values depend on besides the frame: a kept series written under
+// other settings is refused rather than mixed with new values.
+std::string bulk_settings(const RunMeta &m, const PhaseClock &clock, const ProfileSettings &ps) {
+  std::ostringstream k;
+  k << std::setprecision(17) << "dt=" << m.dt << " freq=" << (m.vibration ? m.vibration->freq : 0.0)
+    << " nphase=" << clock.nphase() << " base_top=" << ps.base_top << " amplitude=" << ps.amplitude
+    << " base_motion=" << static_cast<int>(ps.motion) << " flow_types=";
+  for (std::size_t i = 0; i < ps.flow_types.size(); ++i) {
+    k << (i ? "/" : "") << ps.flow_types[i];
+  }
+  return k.str();
+}
+
 int run_steady(const SteadyOptions &o) {
   InputOptions in = o.in;
   in.no_contacts = true; // bulk series need atoms only
+  // a kept series may hold every frame (a resumed run that has not dumped yet)
+  in.atoms_optional = !o.bulk_series.empty();
   const ResolvedInputs r = resolve_inputs(in);
   if (!r.meta) {
     throw UsageError("steady needs the run's meta.json (--run or --meta)");
@@ -76,35 +96,44 @@ int run_steady(const SteadyOptions &o) {
   const RunMeta &m = *r.meta;
   const PhaseClock clock = run_clock(m);
   const ProfileSettings ps = run_profile_settings(m);
+  const std::string key = bulk_settings(m, clock, ps);
+  BulkSeries frames = o.bulk_series.empty() ? BulkSeries{} : read_bulk_series(o.bulk_series, key);
+  // a frame's dump, where it still exists, is the data: it replaces a kept value
+  std::optional<double> first_dumped;
+  auto add_dumped = [&](const AtomFrame &af, const ContactFrame *, const ContactFrame *) {
+    const double t = clock.time(af.header.step);
+    first_dumped = first_dumped ? std::min(*first_dumped, t) : t;
+    const FrameBulk b = frame_bulk(af, ps, depth_origin(ps, clock, af));
+    frames[af.header.step] = {t, b.u_surface, b.u_mean, b.bvf, b.ke};
+  };
+  if (!r.atoms.empty()) {
+    for_each_paired_frame(r, clock, -std::numeric_limits<double>::infinity(), "steady", add_dumped);
+  }
+  if (!o.bulk_series.empty()) {
+    write_bulk_series(o.bulk_series, key, frames);
+  }
   // per cycle (or block of frames): sums of the frame values and the time
   // n, sum t, u_surface, u_mean, bvf, ke, first t
   std::map<std::int64_t, std::array<double, 7>> blocks;
   std::uint64_t frame = 0;
   const double freq = m.vibration ? m.vibration->freq : 0.0;
-  double t_first = std::numeric_limits<double>::quiet_NaN();
-  for_each_paired_frame(r, clock, -std::numeric_limits<double>::infinity(), "steady",
-                        [&](const AtomFrame &af, const ContactFrame *, const ContactFrame *) {
-                          if (std::isnan(t_first)) {
-                            t_first = clock.time(af.header.step);
-                          }
-                          const std::int64_t key =
-                              block_key(o, clock, freq, af.header.step, frame, t_first);
-                          ++frame;
-                          const FrameBulk b = frame_bulk(af, ps, depth_origin(ps, clock, af));
-                          auto [it, fresh] = blocks.try_emplace(key);
-                          auto &s = it->second;
-                          if (fresh) {
-                            s[6] = clock.time(af.header.step);
-                          }
-                          s[0] += 1;
-                          s[1] += clock.time(af.header.step);
-                          s[2] += b.u_surface;
-                          s[3] += b.u_mean;
-                          s[4] += b.bvf;
-                          s[5] += b.ke;
-                        });
+  const double t_first = frames.empty() ? 0.0 : frames.begin()->second.time;
+  for (const auto &[step, f] : frames) {
+    const std::int64_t block = block_key(o, clock, freq, step, frame++, t_first);
+    auto [it, fresh] = blocks.try_emplace(block);
+    auto &s = it->second;
+    if (fresh) {
+      s[6] = f.time;
+    }
+    s[0] += 1;
+    s[1] += f.time;
+    s[2] += f.u_surface;
+    s[3] += f.u_mean;
+    s[4] += f.bvf;
+    s[5] += f.ke;
+  }
   if (blocks.empty()) {
-    throw InputError(r.atoms.front(), "no frames");
+    throw InputError(r.atoms.empty() ? o.bulk_series : r.atoms.front(), "no frames");
   }
   const char *names[4] = {"u_surface", "u_mean", "bvf", "ke"};
   std::vector<Series> series(4);
@@ -161,6 +190,9 @@ int run_steady(const SteadyOptions &o) {
   j["from_time"] = times.empty() ? 0.0 : times[res.from];
   j["from_first_time"] = first_times.empty() ? 0.0 : first_times[res.from];
   j["units_total"] = keys.size();
+  // profiles can start no earlier than the first frame still dumped
+  j["first_dumped_time"] = first_dumped ? *first_dumped : std::numeric_limits<double>::quiet_NaN();
+  j["frames"] = frames.size();
   j["criteria"] = {
       {"t_max", o.criteria.t_max},
       {"min_window", criteria.min_window},
@@ -223,6 +255,9 @@ Action add_steady_command(CLI::App &app) {
                   "a window shorter than this many t0 is never steady (0: --min-window alone)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--bulk-series", o->bulk_series,
+                  "per-frame bulk series kept beside the run: read (frames whose dumps are gone "
+                  "still count), completed from the dumps and written back");
   return [o] { return run_steady(*o); };
 }
 

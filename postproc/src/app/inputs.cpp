@@ -106,7 +106,7 @@ ResolvedInputs resolve_inputs(const InputOptions &opt) {
     r.contacts.clear();
     r.walls.clear();
   }
-  if (r.atoms.empty()) {
+  if (r.atoms.empty() && !opt.atoms_optional) {
     throw UsageError("no atom dumps: give dump files, or --run DIR with DIR/dumps/atoms.*");
   }
   r.atom_options.binary_columns = !opt.columns.empty() ? opt.columns

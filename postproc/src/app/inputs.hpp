@@ -35,6 +35,7 @@ struct InputOptions {
   std::optional<double> radius, density, gravity;
   std::string units = "lj"; // lj (d, m, t0; g = 1) or si (m, kg, s; g = 9.80665)
   bool no_contacts = false;
+  bool atoms_optional = false; // the caller has the frames' values from elsewhere
 
   void add_to(CLI::App &cmd);
   // Where an output goes: the path given, else NAME in the run folder (--run), else NAME
