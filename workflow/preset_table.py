@@ -6,7 +6,7 @@ u_surface over the NV control's, minus 1), the u_x and sigma_zz profile differen
 each against the reference preset's same case with the combined standard error, and the
 case's atom-steps and wall time. Runs nothing: it reads RUNS/<scene>-<mode>[-<preset>]/.
 
-    preset_table.py RUNS --scene paper --presets "fast balanced" --cases "24:0 24:0.2 24:10"
+    preset_table.py RUNS --scene paper --presets "fast balanced stiff" --cases "24:0 24:0.2 24:10"
                     [--gamma 0.5] [--nphase 8] [--window-scatter FILE.json|none]
                     [--out docs/measured/presets-paper.md]
 
@@ -21,6 +21,7 @@ import sys
 
 from vibrochute.files import write_atomic
 from vibrochute.preset_compare import table
+from vibrochute.preset_rule import FASTEST_FIRST
 
 
 def main(argv=None):
@@ -28,7 +29,7 @@ def main(argv=None):
     p.add_argument("runs")
     p.add_argument("--scene", default="paper")
     p.add_argument("--mode", default="particles")
-    p.add_argument("--presets", default="fast balanced")
+    p.add_argument("--presets", default=FASTEST_FIRST)
     p.add_argument("--cases", default="24:0 24:0.2 24:10")
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")

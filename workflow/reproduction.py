@@ -17,6 +17,7 @@ import shlex
 import sys
 
 from vibrochute import reproduction
+from vibrochute.preset_rule import FASTEST_FIRST
 
 
 def main(argv=None):
@@ -28,7 +29,7 @@ def main(argv=None):
     p.add_argument("--nphase", default="8")
     p.add_argument("--scene", required=True, help="the scene's name (SCENE_DIR is RUNS/<scene>-<mode>)")
     p.add_argument("--mode", default="particles")
-    p.add_argument("--presets", default="fast balanced",
+    p.add_argument("--presets", default=FASTEST_FIRST,
                    help="accuracy presets whose campaigns (beside SCENE_DIR) are compared with it, "
                         "fastest first (the fast path takes the first one valid for a case)")
     p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")

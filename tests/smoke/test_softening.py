@@ -49,7 +49,7 @@ class Softening(unittest.TestCase):
         res = S.stage("flow", "--dir", "/tmp/vc-no-such", "--accuracy", "fastest")
         self.assertEqual(res.returncode, 2)
         self.assertIn("unknown accuracy preset 'fastest'", res.stderr)
-        self.assertIn("balanced, fast, reference", res.stderr)
+        self.assertIn("balanced, fast, reference, stiff", res.stderr)
         # the pipeline keeps each preset's runs apart and passes the preset on
         out = subprocess.run(["make", "-n", "-C", S.REPO, "--no-print-directory", "run", "SCENE=smoke",
                               "ACCURACY=fast", "RUNS=/tmp/vc-presets"], capture_output=True, text=True).stdout

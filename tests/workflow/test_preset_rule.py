@@ -26,6 +26,8 @@ class PresetRule(unittest.TestCase):
 
     def test_the_reference_contacts_and_nv_flows(self):
         self.assertTrue(preset_rule.valid("reference", BED, "10")[0])
+        # the stiff preset keeps the study's contacts (only its time step is longer)
+        self.assertTrue(preset_rule.valid("stiff", BED, "10")[0])
         self.assertEqual(preset_rule.valid("fast", BED, "0"), (None, None))
 
     def test_a_case_that_ran_is_judged_by_its_own_contacts(self):
