@@ -106,6 +106,11 @@ def main():
         t, freq = scene_times(stage_args, vars(a))
     except BadParameter as exc:
         sys.exit(f"auto_cycles: {exc}")
+    if os.path.exists(os.path.join(a.dir, "dumps", "PRUNED.txt")):
+        # its results stand; with no dumps left a steady test would count no sample and
+        # extend a finished case
+        sys.exit(f"auto_cycles: {a.dir}: its dumps were pruned (dumps/PRUNED.txt): a finished "
+                 "case, not run again (to run it anew, remove the folder)")
     to_cycles = lambda time: max(1, math.ceil(time * freq - 1e-9))  # noqa: E731
     chunk, most = to_cycles(t["chunk_time"]), to_cycles(t["max_time"])
     # a case run before (an earlier auto run that stopped, or CYCLES=N) continues from

@@ -17,13 +17,13 @@ a vibrated case), the state packed is the newest restart at or before its first 
 --with-dumps the newest restart is packed with the frames before it instead (large:
 atoms and contacts of every frame). A vibrated case run with CYCLES=auto is the
 exception: its steadiness is judged on chutepost steady's per-frame series
-(bulk_series.csv), which is brought up to date from the dumps and packed with the
-newest restart; the resumed case samples its SAMPLE_TIME from the frames it dumps
-itself (workflow/auto_cycles.py counts only what is dumped). The stage's own
-post-processed files are not packed (make rebuilds them); those of an upstream stage
-that dumped (the NV control's profiles, balance and flow curves, which the case's make
-target needs) are, with the marker make prune-dumps leaves (dumps/PRUNED.txt), as its
-dumps stay behind.
+(bulk_series.csv), which is brought up to date from the dumps, cut at the newest
+restart and packed with it; the resumed case samples its SAMPLE_TIME from the frames
+it dumps itself (workflow/auto_cycles.py counts only what is dumped). A finished stage
+that dumped (the NV control a case needs, a finished case) travels with its results
+(profiles, balance, flow curves, networks) in place of its dumps, and the marker make
+prune-dumps leaves (dumps/PRUNED.txt), so that make does not try to rebuild them; a
+running stage's own post-processed files are not packed (make rebuilds them).
 """
 import argparse
 import glob
@@ -68,10 +68,23 @@ def upstream_of(stage_dir):
     return recorded if recorded and os.path.isdir(recorded) else None
 
 
-def refresh_bulk_series(stage_dir, chutepost):
-    """Bring a CYCLES=auto case's per-frame series up to date with its dumps (chutepost
-    steady, its verdict written to a scratch folder: the run's own steady.json is left as
-    the run wrote it); the steps it holds."""
+def auto_in_progress(stage_dir):
+    """A CYCLES=auto case not finished: it keeps a bulk series and has no stamp done.cauto
+    yet (between chunks its status is done; a stamp of an earlier fixed CYCLES may stay)."""
+    return (os.path.exists(os.path.join(stage_dir, BULK_SERIES))
+            and not os.path.exists(os.path.join(stage_dir, "done.cauto")))
+
+
+def auto_case_state(stage_dir, chutepost):
+    """The newest restart of a CYCLES=auto case in progress and {series path: text}: its
+    bulk series brought up to date from the dumps (chutepost steady, its verdict written
+    to a scratch folder: the run's own steady.json stays as the run wrote it), cut at the
+    restart's step (the frames after it belong to a trajectory the resume does not
+    follow; it dumps them again)."""
+    settled = settled_restarts(stage_dir)
+    if not settled:
+        raise SystemExit(f"pack_state: {stage_dir}: a CYCLES=auto case without a restart")
+    step, path = settled[-1]
     series = os.path.join(stage_dir, BULK_SERIES)
     with tempfile.TemporaryDirectory(prefix="pack-steady-") as tmp:
         res = subprocess.run([chutepost, "steady", "--run", stage_dir, "--bulk-series", series,
@@ -80,39 +93,40 @@ def refresh_bulk_series(stage_dir, chutepost):
         raise SystemExit(f"pack_state: {series}: could not be brought up to date by "
                          f"{chutepost} steady:\n{res.stderr}")
     with open(series) as fh:
-        return {int(line.split(",", 1)[0]) for line in fh.read().splitlines()[2:]}
+        lines = fh.read().splitlines()
+    head, rows = lines[:2], [r for r in lines[2:] if int(r.split(",", 1)[0]) <= step]
+    missing = sorted(set(f for f in dump_frames(stage_dir) if f <= step)
+                     - {int(r.split(",", 1)[0]) for r in rows})
+    if missing:
+        raise SystemExit(f"pack_state: {series}: the frame of step {missing[0]} is not in it "
+                         "after chutepost steady read the dumps (unreadable?); pass --with-dumps "
+                         "to pack the frames themselves")
+    print(f"pack_state: packing the newest restart (step {step}) and {BULK_SERIES}, the bulk "
+          f"series of its {len(rows)} frames up to it (a CYCLES=auto case: judged steady on "
+          "its whole history, sampled from the frames it dumps after the resume)", file=sys.stderr)
+    return path, {series: "\n".join(head + rows) + "\n"}
 
 
-def restart_and_frames(stage_dir, with_dumps, chutepost=None):
-    """The restart to pack and the dump frames to pack with it (see the module doc)."""
+def settled_restarts(stage_dir):
+    """(step, path) of the stage's restarts, newest last, leaving out one touched in the
+    last SETTLE_SECONDS (a running stage may be writing it) unless it is the only one."""
     restarts = own_restarts(stage_dir)
-    if not restarts:
-        return None, []
-    # a running stage may be writing its newest restart right now: skip one touched lately
     settled = [(s, r) for s, r in restarts if time.time() - os.path.getmtime(r) > SETTLE_SECONDS]
-    settled = settled or restarts
+    return settled or restarts
+
+
+def restart_and_frames(stage_dir, with_dumps):
+    """The restart to pack and the dump frames to pack with it (see the module doc)."""
+    settled = settled_restarts(stage_dir)
+    if not settled:
+        return None, []
     frames = dump_frames(stage_dir)
     step, path = settled[-1]
     before = sorted(f for f in frames if f < step)
-    # a CYCLES=auto case between or inside its chunks (its stamp, done.cauto, not yet
-    # written: a chunk that finished leaves the stage's status done)
-    auto_running = (os.path.exists(os.path.join(stage_dir, BULK_SERIES))
-                    and not glob.glob(os.path.join(stage_dir, "done*")))
-    if auto_running and before and not with_dumps:
-        missing = sorted(set(before) - refresh_bulk_series(stage_dir, chutepost))
-        if missing:
-            raise SystemExit(f"pack_state: {stage_dir}/{BULK_SERIES}: the frame of step "
-                             f"{missing[0]} is not in it after chutepost steady read the dumps "
-                             "(unreadable?); pass --with-dumps to pack the frames themselves")
-        print(f"pack_state: packing the newest restart (step {step}) and {BULK_SERIES}, the "
-              f"bulk series of its {len(before)} frames dumped before it (a CYCLES=auto case: "
-              "judged steady on its whole history, sampled from the frames it dumps after "
-              "the resume)", file=sys.stderr)
-        return path, [os.path.join(stage_dir, BULK_SERIES)]
     finished = (load_json(os.path.join(stage_dir, "meta.json")) or {}).get("status") == "done"
     if finished and before and not with_dumps:
-        print(f"pack_state: {stage_dir} is finished: packing its final state without its "
-              f"{len(before)} dumped frames (results, not state; --with-dumps packs them)",
+        print(f"pack_state: {stage_dir} is finished: packing its final state and results "
+              f"without its {len(before)} dumped frames (--with-dumps packs them)",
               file=sys.stderr)
     if with_dumps or finished or not before:
         return path, [p for f in before for p in frames[f]] if with_dumps else []
@@ -139,9 +153,18 @@ def files_to_pack(stage_dir, with_dumps=False, chutepost=None):
     files += glob.glob(os.path.join(stage_dir, "energy.txt*"))
     files += [os.path.join(stage_dir, n) for n in ("done",) if os.path.exists(os.path.join(stage_dir, n))]
     files += glob.glob(os.path.join(stage_dir, "done.*"))
-    restart, frames = restart_and_frames(stage_dir, with_dumps, chutepost)
-    files += ([restart] if restart else []) + frames
-    up, direct, markers = upstream_of(stage_dir), True, {}
+    generated = {}
+    if auto_in_progress(stage_dir) and not with_dumps:
+        restart, generated = auto_case_state(stage_dir, chutepost)
+        files.append(restart)
+    else:
+        restart, frames = restart_and_frames(stage_dir, with_dumps)
+        files += ([restart] if restart else []) + frames
+        if stage_finished(stage_dir, meta) and not with_dumps:
+            results, marker = stage_results(stage_dir)
+            files += results
+            generated.update(marker)
+    up, direct = upstream_of(stage_dir), True
     while up:
         for name in ["meta.json"] + (["final.restart"] if direct else []):
             path = os.path.join(up, name)
@@ -150,29 +173,35 @@ def files_to_pack(stage_dir, with_dumps=False, chutepost=None):
                                  f"{name}, not found")
             files.append(path)
         files += glob.glob(os.path.join(up, "done*"))
-        results, marker = upstream_results(up)
+        results, marker = stage_results(up)
         files += results
-        markers.update(marker)
+        generated.update(marker)
         up, direct = upstream_of(up), False
-    return files, markers
+    return files, generated
 
 
-# What make builds from a stage's dumps and a case needs of its upstream (the NV control's
-# profiles, balance and flow curves; a neighbour's, for VIB_FROM): they travel in place
-# of the dumps, with the marker (dumps/PRUNED.txt, as make prune-dumps leaves) that tells
-# make they cannot be rebuilt.
+def stage_finished(stage_dir, meta):
+    """Done and stamped by make (done, done.c<N>, done.cauto)."""
+    return meta.get("status") == "done" and bool(glob.glob(os.path.join(stage_dir, "done*")))
+
+
+# What make builds from a finished stage's dumps, which a case needs of its upstream (the
+# NV control's profiles, balance and flow curves; a neighbour's, for VIB_FROM) and a
+# report of a finished case: they travel in place of the dumps, with the marker
+# (dumps/PRUNED.txt, as make prune-dumps leaves) that tells make they cannot be rebuilt.
 RESULTS = ("profiles.*", "balance.csv", "bulk.csv", "flowcurve*", "network*", "flow-check*",
            "steady.*", BULK_SERIES)
 
 
-def upstream_results(up):
-    """The result files of an upstream stage that dumped, and {marker path: text}."""
+def stage_results(up):
+    """The result files of a finished stage that dumped, and {marker path: text}."""
     if not dump_frames(up) and not os.path.exists(os.path.join(up, "dumps", "PRUNED.txt")):
         return [], {}
     if not os.path.exists(os.path.join(up, "profiles.csv")):
-        raise SystemExit(f"pack_state: {up}/profiles.csv: expected the upstream stage's "
-                         "profiles (its dumps do not travel): run its make target (e.g. make "
-                         "flow ...) first, then pack")
+        raise SystemExit(f"pack_state: {up}/profiles.csv: expected the finished stage's "
+                         "profiles (its dumps do not travel): post-process it first (the make "
+                         "command of its case, or make RUNS=.. SCENE=.. "
+                         f"{os.path.join(up, 'balance.csv')}), then pack")
     results = sorted({f for pattern in RESULTS for f in glob.glob(os.path.join(up, pattern))})
     marker = os.path.join(up, "dumps", "PRUNED.txt")
     if os.path.exists(marker):
@@ -193,21 +222,21 @@ def main(argv=None):
                    help="for a CYCLES=auto case's bulk series (default: this checkout's build)")
     a = p.parse_args(argv)
     runs = os.path.abspath(a.runs)
-    files, markers = files_to_pack(os.path.abspath(a.stage_dir), a.with_dumps, a.chutepost)
+    files, generated = files_to_pack(os.path.abspath(a.stage_dir), a.with_dumps, a.chutepost)
     files = [os.path.abspath(f) for f in files]
-    outside = [f for f in files + list(markers) if not os.path.abspath(f).startswith(runs + os.sep)]
+    outside = [f for f in files + list(generated) if not os.path.abspath(f).startswith(runs + os.sep)]
     if outside:
         raise SystemExit(f"pack_state: {outside[0]} is not under --runs {runs}")
     with atomic_path(a.output) as tmp, tarfile.open(tmp, "w:xz") as tar:
         for f in files:
             tar.add(f, arcname=os.path.relpath(f, runs))
-        for path, text in markers.items():
+        for path, text in generated.items():
             info = tarfile.TarInfo(os.path.relpath(os.path.abspath(path), runs))
             data = text.encode()
             info.size, info.mtime, info.mode = len(data), time.time(), 0o644
             tar.addfile(info, io.BytesIO(data))
     size = os.path.getsize(a.output)
-    print(f"pack_state: {len(files) + len(markers)} files, {size / 1e6:.1f} MB -> {a.output} "
+    print(f"pack_state: {len(files) + len(generated)} files, {size / 1e6:.1f} MB -> {a.output} "
           f"(restore: tar -xJf {a.output} -C RUNS)", file=sys.stderr)
     return 0
 

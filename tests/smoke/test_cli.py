@@ -224,6 +224,18 @@ class Cli(unittest.TestCase):
         res = chutepost("steady", "--run", empty, "-o", os.path.join(self.tmp, "none.csv"), *opts[:4])
         self.assertEqual(res.returncode, 2, res.stderr)
         self.assertIn("no atom dumps", res.stderr)
+        # a time step that differs in its last digits (another build's printout) is the same
+        with open(series, "w") as fh:
+            fh.write("\n".join([lines[0].replace("dt=0.0001 ", "dt=0.00010000000000000003 ")] + lines[1:]) + "\n")
+        self.assertIn("dt=0.0001 ", lines[0])
+        res = chutepost("steady", "--run", run, "-o", os.path.join(self.tmp, "x.csv"), *opts)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        # one written before the definition's version was recorded is of version 1
+        with open(series, "w") as fh:
+            fh.write("\n".join([lines[0].replace("bulk=1 ", "")] + lines[1:]) + "\n")
+        self.assertIn("bulk=1 ", lines[0])
+        res = chutepost("steady", "--run", run, "-o", os.path.join(self.tmp, "x.csv"), *opts)
+        self.assertEqual(res.returncode, 0, res.stderr)
         # a series written under other settings, or malformed, is refused with file and line
         for line, edit, message in ((1, lambda x: x.replace("flow_types=", "flow_types=9/"), ":1: expected the settings of this run"),
                                     (3, lambda x: x.replace(",", ";", 1), ":3: expected 6 fields"),

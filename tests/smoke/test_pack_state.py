@@ -113,7 +113,8 @@ class PackState(unittest.TestCase):
         packed = [int(x.split(",")[0]) for x in series]
         self.assertEqual(packed[0], 0)
         self.assertGreater(max(packed), 20000)  # brought up to date by pack_state, not the 2 t0 check
-        self.assertTrue(set(s for s in S.dump_steps(case) if s < restart) <= set(packed))
+        self.assertLessEqual(max(packed), restart)  # frames after it are dumped again
+        self.assertTrue(set(s for s in S.dump_steps(case) if s <= restart) <= set(packed))
 
         there = os.path.join(self.tmp, "there")
         with tarfile.open(os.path.join(self.tmp, "case.tar.xz")) as tar:
@@ -140,6 +141,25 @@ class PackState(unittest.TestCase):
             prof = json.load(fh)
         self.assertEqual(prof["first_step"], first)
         self.assertEqual(prof["frames_used"], len(dumped))
+
+        # finished, it travels with its results in place of its dumps
+        done = pack(moved, there, os.path.join(self.tmp, "done.tar.xz"))
+        for name in ("profiles.csv", "network.csv", "steady.json", "done.cauto", "dumps/PRUNED.txt"):
+            self.assertIn(rel + name, done)
+        self.assertFalse(any("/dumps/atoms." in n for n in done))
+
+        # once pruned, a finished case is not judged again when chutepost changes (with no
+        # dumps left its steady test would count no sample and extend it)
+        what_if = make_case(there)[:-1] + ["-n", "-W", "build/postproc/chutepost", "run"]  # as make names it
+        self.assertIn("auto_cycles.py", subprocess.run(what_if, capture_output=True, text=True).stdout)
+        subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "prune_dumps.py"), moved],
+                       check=True, capture_output=True)
+        self.assertNotIn("auto_cycles.py", subprocess.run(what_if, capture_output=True, text=True).stdout)
+        res = subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "auto_cycles.py"),
+                              "--dir", moved, "--chutepost", S.CHUTEPOST, "--scene", "smoke",
+                              "--var", "theta=10", "--var", "freq=2"], capture_output=True, text=True)
+        self.assertNotEqual(res.returncode, 0)
+        self.assertIn("its dumps were pruned", res.stderr)
 
     def test_packed_state_resumes_elsewhere(self):
         here, there = os.path.join(self.tmp, "here"), os.path.join(self.tmp, "there")

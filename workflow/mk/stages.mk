@@ -97,8 +97,13 @@ from_neighbour = $(and $(VIB_FROM),$(filter-out $(VIB_FROM),$(2)))
 vib_upstream   = $(if $(call from_neighbour,$(1),$(2)),$(call case_dir,$(1),$(VIB_FROM))/vibrate,$(call flow_dir,$(1)))
 vib_upstream_done = $(if $(call from_neighbour,$(1),$(2)),$(call vib_stamp,$(1),$(VIB_FROM)),$(call flow_dir,$(1))/done)
 
+# A CYCLES=auto case is judged again when chutepost changes, but not once its dumps are
+# pruned (make prune-dumps, or an upstream that travelled without them: pack_state.py):
+# nothing is left to judge, and its results stand.
+auto_tool = $(if $(filter auto,$(CYCLES)),$(if $(wildcard $(1)/dumps/PRUNED.txt),,$$(CHUTEPOST)))
+
 define vibrate_rule
-$(call vib_stamp,$(1),$(2)): $(call vib_upstream_done,$(1),$(2)) $(if $(filter auto,$(CYCLES)),$$(CHUTEPOST)) | deps case-check
+$(call vib_stamp,$(1),$(2)): $(call vib_upstream_done,$(1),$(2)) $(call auto_tool,$(call case_dir,$(1),$(2))/vibrate) | deps case-check
 	$$(VIB_RUNNER) --dir $$(@D) --upstream $(call vib_upstream,$(1),$(2)) $$(STAGE_ARGS) \
 	  --var theta=$(1) --var freq=$(2) --var Gamma=$(GAMMA) --var nphase=$(NPHASE) \
 	  --var vib_from=$(if $(call from_neighbour,$(1),$(2)),$(VIB_FROM),nv) $$(VIB_CYCLES) --stamp $$@

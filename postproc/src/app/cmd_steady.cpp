@@ -72,11 +72,14 @@ std::size_t window_blocks(const SteadyOptions &o, const std::vector<double> &tim
 }
 
 // What a frame's bulk values depend on besides the frame: a kept series written under
-// other settings is refused rather than mixed with new values.
+// other settings is refused rather than mixed with new values. kBulkDefinition counts
+// the versions of frame_bulk's definitions: raise it when they change.
+constexpr int kBulkDefinition = 1;
 std::string bulk_settings(const RunMeta &m, const PhaseClock &clock, const ProfileSettings &ps) {
   std::ostringstream k;
-  k << std::setprecision(17) << "dt=" << m.dt << " freq=" << (m.vibration ? m.vibration->freq : 0.0)
-    << " nphase=" << clock.nphase() << " base_top=" << ps.base_top << " amplitude=" << ps.amplitude
+  k << std::setprecision(17) << "bulk=" << kBulkDefinition << " dt=" << m.dt
+    << " freq=" << (m.vibration ? m.vibration->freq : 0.0) << " nphase=" << clock.nphase()
+    << " base_top=" << ps.base_top << " amplitude=" << ps.amplitude
     << " base_motion=" << static_cast<int>(ps.motion) << " flow_types=";
   for (std::size_t i = 0; i < ps.flow_types.size(); ++i) {
     k << (i ? "/" : "") << ps.flow_types[i];

@@ -1,6 +1,8 @@
 #include "io/bulk_series.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -37,6 +39,36 @@ T parse(const std::string &field, const std::string &path, std::size_t line, con
   return v;
 }
 
+// Settings "k=v k=v ...": equal when the keys are and every value is, numbers to a relative
+// 1e-12 (meta.json's dt and amplitude are what LIGGGHTS printed, rewritten after every
+// chunk: another build may differ in the last digit).
+bool same_settings(const std::string &a, const std::string &b) {
+  std::istringstream sa(a), sb(b);
+  std::string ta, tb;
+  while (true) {
+    const bool more_a = static_cast<bool>(sa >> ta), more_b = static_cast<bool>(sb >> tb);
+    if (more_a != more_b) {
+      return false;
+    }
+    if (!more_a) {
+      return true;
+    }
+    const auto ea = ta.find('='), eb = tb.find('=');
+    if (ta.substr(0, ea) != tb.substr(0, eb)) {
+      return false;
+    }
+    const std::string va = ta.substr(ea + 1), vb = tb.substr(eb + 1);
+    double x = 0, y = 0;
+    const auto rx = std::from_chars(va.data(), va.data() + va.size(), x);
+    const auto ry = std::from_chars(vb.data(), vb.data() + vb.size(), y);
+    const bool numbers = rx.ec == std::errc() && rx.ptr == va.data() + va.size() &&
+                         ry.ec == std::errc() && ry.ptr == vb.data() + vb.size();
+    if (numbers ? std::abs(x - y) > 1e-12 * std::max(std::abs(x), std::abs(y)) : va != vb) {
+      return false;
+    }
+  }
+}
+
 } // namespace
 
 BulkSeries read_bulk_series(const std::string &path, const std::string &settings) {
@@ -52,11 +84,15 @@ BulkSeries read_bulk_series(const std::string &path, const std::string &settings
   if (!std::getline(in, line) || line.rfind(kTitle, 0) != 0) {
     throw InputError(path, 1, false, "'" + kTitle + "...'", "'" + line + "'");
   }
-  if (line.substr(kTitle.size()) != settings) {
+  std::string kept = line.substr(kTitle.size());
+  if (kept.rfind("bulk=", 0) != 0) {
+    kept = "bulk=1 " + kept; // written before the definition's version was recorded: 1
+  }
+  if (!same_settings(kept, settings)) {
     throw InputError(path, 1, false, "the settings of this run, '" + settings + "'",
                      "'" + line.substr(kTitle.size()) +
-                         "' (written for other settings: delete the file to start the "
-                         "series from the dumps alone)");
+                         "' (written for other settings: its values cannot be judged with "
+                         "this run's; move it away to judge the dumps alone)");
   }
   if (!std::getline(in, line) || line != kHeader) {
     throw InputError(path, 2, false, "the header '" + kHeader + "'", "'" + line + "'");
