@@ -18,9 +18,13 @@ def stage(kn, u_surface, wall_h=1.0):
             "bvf": (0.57, 1e-4), "wall_s": wall_h * 3600, "atom_steps": 1e9}
 
 
-# preset -> (theta, f) -> measures; reference everywhere, fast 10 % off at NV, on at f = 0.2
-RUNS = {"reference": {("24", "0"): stage(2e5, 19.0), ("24", "0.2"): stage(2e5, 21.0), ("24", "1"): stage(2e5, 19.2)},
-        "fast": {("24", "0"): stage(2e4, 20.9), ("24", "0.2"): stage(2e4, 21.1)},
+# preset -> (theta, f) -> measures; reference everywhere; at 24 degrees fast 10 % off at
+# NV (and on at f = 0.2, which starts from that NV flow); at 20 degrees fast on at NV and
+# at f = 0.2
+RUNS = {"reference": {("24", "0"): stage(2e5, 19.0), ("24", "0.2"): stage(2e5, 21.0), ("24", "1"): stage(2e5, 19.2),
+                      ("20", "0"): stage(2e5, 10.0), ("20", "0.2"): stage(2e5, 11.0)},
+        "fast": {("24", "0"): stage(2e4, 20.9), ("24", "0.2"): stage(2e4, 21.1),
+                 ("20", "0"): stage(2e4, 10.1), ("20", "0.2"): stage(2e4, 11.1)},
         "balanced": {}}
 
 
@@ -45,9 +49,14 @@ class FastPath(unittest.TestCase):
 
     def test_choices(self):
         picks = {case: fast_path.choice(self.a, *case.split(":"), None)[:2] for case in self.a.cases.split()}
-        # f = 0.2: fast valid (t_sound / T = 0.064) and within 3 % of the reference
-        self.assertEqual(picks["24:0.2"][0], "fast")
-        self.assertIn("fast: valid by the rule, agrees with the reference", picks["24:0.2"][1])
+        # f = 0.2: fast valid (t_sound / T = 0.064) and within 3 % of the reference, but
+        # started from its NV flow, 10 % off: balanced (not run yet) instead
+        self.assertEqual(picks["24:0.2"][0], "balanced")
+        self.assertIn("fast: its NV control differs from the reference's", picks["24:0.2"][1])
+        # where the NV flow agrees too, fast it is
+        preset, why, _, _ = fast_path.choice(self.a, "20", "0.2", None)
+        self.assertEqual(preset, "fast")
+        self.assertIn("fast: valid by the rule, agrees with the reference", why)
         # f = 1: 45 / sqrt(2e4) = 0.32 > 0.1 for both softened presets: the reference
         self.assertEqual(picks["24:1"][0], "reference")
         self.assertIn("fast: t_sound / T = 0.32 > 0.1", picks["24:1"][1])
@@ -57,12 +66,12 @@ class FastPath(unittest.TestCase):
 
     def test_cost_counts_every_needed_stage_once(self):
         text = "\n".join(fast_path.lines(self.a, None))
-        # fast: base, bed, NV, f = 0.2; reference: base, bed, NV, f = 1; balanced: base, bed, NV
-        self.assertIn("11 of 11 finished, 11 h of LIGGGHTS loop time", text)
+        # reference: base, bed, NV, f = 1; balanced: base, bed, NV, f = 0.2 (its stages
+        # stubbed as finished, its measures not yet there)
+        self.assertIn("8 of 8 finished, 8 h of LIGGGHTS loop time", text)
         self.assertIn("| 24 deg, NV | balanced |", text)
         self.assertIn("not run yet (planned)", text)
-        self.assertIn("| 24 deg, f = 0.2 | fast |", text)
-        self.assertIn("within the target", text)
+        self.assertIn("| 24 deg, f = 0.2 | balanced |", text)
         self.assertIn("| 24 deg, f = 1 | reference |", text)
         self.assertIn("is the reference", text)
 

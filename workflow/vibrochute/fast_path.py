@@ -1,6 +1,7 @@
 """The validated fast path of a campaign: for each case the fastest accuracy preset that
 the validity rule allows (vibrochute.preset_rule) and that no measured comparison with
-the reference contradicts, else the reference; whether the numbers of the cases so
+the reference contradicts, the case's own or, for a vibrated case, its NV control's
+(the case starts from that flow), else the reference; whether the numbers of the cases so
 chosen are within AGREE of the reference's or within 2 SE (the reproduction's target),
 and what the fast path costs: every stage it needs once, the chosen cases with their NV
 controls and each preset tree's base and bed. The rule is decided before a preset's
@@ -36,10 +37,21 @@ def choice(a, theta, freq, scatter):
             if not agrees:
                 reasons.append(f"{preset}: differs from the reference ({', '.join(off)})")
                 continue
+        if float(freq) > 0 and not nv_agrees(a, preset, theta, scatter):
+            # its vibrated case starts from that flow and inherits its error
+            reasons.append(f"{preset}: its NV control differs from the reference's")
+            continue
         why = "NV: judged by the comparison" if float(freq) == 0 else "valid by the rule"
         why += ", agrees with the reference" if m is not None and ref is not None else ", not compared yet"
         return preset, "; ".join(reasons + [f"{preset}: {why}"]), m, ref
     return "reference", "; ".join(reasons) or "no preset asked for", ref, ref
+
+
+def nv_agrees(a, preset, theta, scatter):
+    """False when the preset's NV control of this angle has been compared with the
+    reference's and differs; True when it agrees or has not been compared yet."""
+    m, ref = measures(a, preset, theta, "0", scatter), measures(a, "reference", theta, "0", scatter)
+    return m is None or ref is None or agreement(m, ref)[0]
 
 
 def needed_stages(a, preset, theta, freq):
@@ -92,7 +104,8 @@ def lines(a, scatter):
     cost (every stage it needs, once)."""
     out = ["### The validated fast path", "",
            f"Per case the fastest preset of `{a.presets}` valid by the rule and not contradicted by a "
-           f"measured comparison, else the reference; its numbers against the reference's (u_surface, u_mean, "
+           "measured comparison (the case's own, or its NV control's: the case starts from that flow), "
+           f"else the reference; its numbers against the reference's (u_surface, u_mean, "
            f"BVF within {AGREE:.0%} or 2 SE, the vibration effect within {100 * AGREE:.0f} percentage points "
            "or 2 SE: the target), and the case's own cost.", "",
            "| case | preset | why | against the reference | wall time h | atom-steps |", "|---|---|---|---|---|---|"]
