@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Pack what a stage needs to resume on another machine (or after its scratch space is
 wiped) into one compressed tar: its meta.json, logs and newest restart, and of every
-stage upstream the stamp and meta.json (and the direct upstream's final.restart, which
-stage.py checks). Paths are relative to RUNS, modification times kept, so that
+stage upstream the stamp, meta.json and logs (and the direct upstream's final.restart,
+which stage.py checks). Paths are relative to RUNS, modification times kept, so that
 
     tar -xJf STATE.tar.xz -C RUNS      # then the same make command as before
 
@@ -173,6 +173,8 @@ def files_to_pack(stage_dir, with_dumps=False, chutepost=None):
                                  f"{name}, not found")
             files.append(path)
         files += glob.glob(os.path.join(up, "done*"))
+        # its logs: the reports' costs and histories are read from them
+        files += glob.glob(os.path.join(up, "log.lammps*"))
         results, marker = stage_results(up)
         files += results
         generated.update(marker)

@@ -104,7 +104,7 @@ class PackState(unittest.TestCase):
         self.assertIn(rel + "bulk_series.csv", names)
         self.assertFalse(any("/dumps/atoms." in n or "/dumps/contacts." in n for n in names))
         # the NV control's results travel in place of its dumps, which make would need
-        for name in ("profiles.csv", "profiles.json", "balance.csv", "flowcurve.csv", "dumps/PRUNED.txt"):
+        for name in ("profiles.csv", "profiles.json", "balance.csv", "flowcurve.csv", "dumps/PRUNED.txt", "log.lammps"):
             self.assertIn("smoke-particles/theta10/flow/" + name, names)
         restart = max(int(n.split(".")[-2]) for n in names if n.startswith(rel + "restart/state."))
         self.assertGreaterEqual(restart, 25000)
