@@ -31,19 +31,22 @@ $(SCENE_DIR)/base/done: | deps case-check
 $(SCENE_DIR)/bed/done: $(BED_UPSTREAM) | deps case-check
 	$(STAGE) bed --dir $(@D) $(if $(BED_UPSTREAM),--upstream $(SCENE_DIR)/base) $(STAGE_ARGS) --stamp $@
 
-# FLOW_TIME: NV flow duration in t0 (default: the scene's flow_time); FLOW_TIME=auto runs
-# each NV flow until workflow/flow_check.py calls it steady, adding FLOW_CHUNK t0 at a
-# time up to FLOW_MAX (workflow/auto_flow.py), before any case is vibrated from it.
-FLOW_TIME  ?=
-FLOW_CHUNK ?= 500
+# FLOW_TIME: NV flow duration in t0 (default: the scene's flow_time); FLOW_TIME=auto (the
+# paper scene's default) runs each NV flow until workflow/flow_check.py calls it steady,
+# from the scene's flow_time on, adding FLOW_CHUNK t0 at a time up to FLOW_MAX
+# (workflow/auto_flow.py), before any case is vibrated from it.
+FLOW_TIME  ?= $(if $(filter paper,$(SCENE)),auto)
+FLOW_CHUNK ?= $(if $(filter paper,$(SCENE)),250,500)
 FLOW_MAX   ?= 6000
 FLOW_AUTO   = $(filter auto,$(FLOW_TIME))
 FLOW_RUNNER = $(if $(FLOW_AUTO),$(PYTHON) workflow/auto_flow.py --chutepost $(CHUTEPOST) \
   --chunk $(FLOW_CHUNK) --max $(FLOW_MAX),$(STAGE) flow)
 FLOW_TIME_ARG = $(if $(FLOW_AUTO),,$(if $(FLOW_TIME),--var flow_time=$(FLOW_TIME)))
-# FLOW_INIT: how an NV flow starts: rest (default), bagnold (u_x = u_s (1 - (1 - z/H)^1.5),
-# u_s = FLOW_US or estimated from the scene's measured rheology) or the profiles.csv of an
-# earlier run at the same angle (workflow/vibrochute/warm_start.py). Part of the flow's identity.
+# FLOW_INIT: how an NV flow starts: rest, bagnold (u_x = u_s (1 - (1 - z/H)^1.5), u_s =
+# FLOW_US or estimated from the scene's measured rheology) or the profiles.csv of an
+# earlier run at the same angle (workflow/vibrochute/warm_start.py); default the scene's
+# (flow_init@THETA: the paper scene's 24 degree flow starts from its steady profile),
+# else rest. Part of the flow's identity.
 FLOW_INIT ?=
 FLOW_US   ?=
 FLOW_INIT_ARG = $(if $(FLOW_INIT),--var flow_init=$(FLOW_INIT)) $(if $(FLOW_US),--var flow_init_us=$(FLOW_US))

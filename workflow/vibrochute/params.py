@@ -185,9 +185,24 @@ def resolve_params(scene, accuracy="reference", overrides=None):
     contact and time-step knobs, then the overrides, with the softening rule applied."""
     params = read_vars(SCENES, "scene", scene)
     params.update(read_vars(PRESETS, "accuracy preset", accuracy))
+    per_angle(params, (overrides or {}).get("theta", params.get("theta")))
     params.update({k: str(v) for k, v in (overrides or {}).items()})
     soften(params)
     return params
+
+
+def per_angle(params, theta):
+    """Apply a scene's per-angle defaults, NAME@THETA VALUE lines (the paper scene's warm
+    start at 24 degrees), for this theta; drop the others. Overrides still win."""
+    for key in [k for k in params if "@" in k]:
+        name, at = key.split("@", 1)
+        value = params.pop(key)
+        try:
+            matches = theta is not None and float(at) == float(theta)
+        except ValueError:
+            raise BadParameter(f"scene key {key}: expected NAME@THETA with THETA an angle in degrees")
+        if matches:
+            params[name] = value
 
 
 def overrides_of(items):

@@ -17,6 +17,9 @@ a piecewise-linear profile as a sum of ramps r(x) = (x + |x|) / 2.
 """
 import csv
 import math
+import os
+
+from .layout import ROOT
 
 
 class WarmStartError(ValueError):
@@ -103,7 +106,10 @@ def profile_surface(rows):
 
 def profile_formula(path, params, scene_info):
     """(formula, record) of a start from an earlier run's u_x(z), depth rescaled."""
-    rows = read_profile(path)
+    found = path
+    if not os.path.isabs(path) and not os.path.exists(path):
+        found = os.path.join(ROOT, path)  # a scene's default names a file of the checkout
+    rows = read_profile(found)
     H, H_from = bed_height(params, scene_info), profile_surface(rows)
     scale = H / H_from
     base = float(params.get("base_top", 4.0))
