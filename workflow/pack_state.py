@@ -197,7 +197,8 @@ RESULTS = ("profiles.*", "balance.csv", "bulk.csv", "flowcurve*", "network*", "f
 
 def stage_results(up):
     """The result files of a finished stage that dumped, and {marker path: text}."""
-    if not dump_frames(up) and not os.path.exists(os.path.join(up, "dumps", "PRUNED.txt")):
+    frames = dump_frames(up)
+    if not frames and not os.path.exists(os.path.join(up, "dumps", "PRUNED.txt")):
         return [], {}
     if not os.path.exists(os.path.join(up, "profiles.csv")):
         raise SystemExit(f"pack_state: {up}/profiles.csv: expected the finished stage's "
@@ -208,7 +209,7 @@ def stage_results(up):
     marker = os.path.join(up, "dumps", "PRUNED.txt")
     if os.path.exists(marker):
         return results + [marker], {}
-    text = (f"{len(dump_frames(up))} frames not packed by workflow/pack_state.py on "
+    text = (f"{len(frames)} frames not packed by workflow/pack_state.py on "
             f"{time.strftime('%Y-%m-%d %H:%M')}; the stage's outputs travelled instead\n")
     return results, {marker: text}
 
