@@ -133,8 +133,10 @@ class PackState(unittest.TestCase):
         self.assertEqual(steady["from_first_time"], 0.0)
         # ... and sampled over SAMPLE_TIME of frames it dumped itself, not over the 3 t0
         # an uninterrupted run would have stopped at
-        first = min(dumped)  # the first frame after the restart's step (dumped before it)
-        self.assertTrue(restart < first <= restart + 625, (restart, first))
+        # the first frame from the restart on (at its step too when the restart is a
+        # finished chunk's final state, whose frame the next chunk dumps again)
+        first = min(dumped)
+        self.assertTrue(restart <= first <= restart + 625, (restart, first))
         self.assertAlmostEqual(steady["first_dumped_time"], first * dt, places=9)
         self.assertGreaterEqual(end - first * dt, 3 - 1e-9)
         with open(os.path.join(moved, "profiles.json")) as fh:
