@@ -8,6 +8,7 @@ import re
 
 from .files import load_json
 from .params import IDENTITY, IDENTITY_UNSET, BadParameter, number, phase_locking
+from .warm_start import same_start
 
 def held_steps(stage_dir):
     """The steps a stage holds: up to its newest restart, which an interrupted run leaves
@@ -38,7 +39,8 @@ def check_identity(stage, stage_dir, params, extend=False):
     old = meta.get("params", {})
     for name in IDENTITY[stage]:
         a, b = old.get(name, IDENTITY_UNSET.get(name)), params.get(name)
-        if a is not None and b is not None and a != b:
+        same = same_start(a, b) if name == "flow_init" else a == b
+        if a is not None and b is not None and not same:
             raise BadParameter(f"{stage_dir} was run with {name}={a}, now asked for {name}={b}; "
                                "use another RUNS directory or remove that one")
     if (stage == "flow" and old.get("flow_time") is not None and "flow_time" in params

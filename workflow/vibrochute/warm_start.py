@@ -16,6 +16,7 @@ LIGGGHTS' variables have no min(), max() or tables: a clip is written with abs()
 a piecewise-linear profile as a sum of ramps r(x) = (x + |x|) / 2.
 """
 import csv
+import hashlib
 import math
 import os
 
@@ -104,11 +105,37 @@ def profile_surface(rows):
     return top + 0.5
 
 
+def profile_path(path):
+    """Where a FLOW_INIT profile is: as given, else (a scene's default names a file of
+    the checkout) relative to the checkout."""
+    if not os.path.isabs(path) and not os.path.exists(path):
+        return os.path.join(ROOT, path)
+    return path
+
+
+def is_profile_start(kind):
+    return kind not in (None, "", "rest", "bagnold")
+
+
+def same_start(a, b):
+    """Whether two flow_init values start a flow the same way. Two profile starts are the
+    same when their files hold the same bytes: a copy of the scene's default profile
+    elsewhere is the same start, an edited file of the same name is not."""
+    if a == b or not (is_profile_start(a) and is_profile_start(b)):
+        return a == b
+    try:
+        digests = []
+        for path in (a, b):
+            with open(profile_path(path), "rb") as fh:
+                digests.append(hashlib.sha256(fh.read()).hexdigest())
+    except OSError:
+        return False  # one of them is gone: nothing shows they are the same
+    return digests[0] == digests[1]
+
+
 def profile_formula(path, params, scene_info):
     """(formula, record) of a start from an earlier run's u_x(z), depth rescaled."""
-    found = path
-    if not os.path.isabs(path) and not os.path.exists(path):
-        found = os.path.join(ROOT, path)  # a scene's default names a file of the checkout
+    found = profile_path(path)
     rows = read_profile(found)
     H, H_from = bed_height(params, scene_info), profile_surface(rows)
     scale = H / H_from
