@@ -25,7 +25,7 @@ from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.params import BadParameter, number
 from vibrochute.stage import collect_params, parse_args
-from vibrochute.stagedir import BULK_SERIES, held_steps
+from vibrochute.stagedir import BULK_SERIES, dumps_pruned, held_steps
 
 TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
          "max_time": "vib_max_time", "block_time": "steady_block_time",
@@ -106,7 +106,7 @@ def main():
         t, freq = scene_times(stage_args, vars(a))
     except BadParameter as exc:
         sys.exit(f"auto_cycles: {exc}")
-    if os.path.exists(os.path.join(a.dir, "dumps", "PRUNED.txt")):
+    if dumps_pruned(a.dir):
         # its results stand; with no dumps left a steady test would count no sample and
         # extend a finished case
         sys.exit(f"auto_cycles: {a.dir}: its dumps were pruned (dumps/PRUNED.txt): a finished "

@@ -21,6 +21,7 @@ import sys
 
 from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
+from vibrochute.stagedir import dumps_pruned
 
 
 def stage(a, stage_args, flow_time=None, extend=False):
@@ -52,6 +53,10 @@ def main():
     a, stage_args = p.parse_known_args()
     if a.chunk <= 0 or a.max <= 0:
         sys.exit("auto_flow: --chunk and --max must be > 0")
+    if dumps_pruned(a.dir):
+        # its NV dumps are gone: a flow check would find no window and extend a finished flow
+        sys.exit(f"auto_flow: {a.dir}: its dumps were pruned (dumps/PRUNED.txt): a finished "
+                 "flow, not run again (to run it anew, remove the folder)")
     label = f"[auto {os.path.relpath(a.dir)}]"
     # the flow_time asked last (an interrupted extension continues to it), else the
     # scene's or the user's

@@ -162,6 +162,15 @@ class PackState(unittest.TestCase):
                               "--var", "theta=10", "--var", "freq=2"], capture_output=True, text=True)
         self.assertNotEqual(res.returncode, 0)
         self.assertIn("its dumps were pruned", res.stderr)
+        # nor is its NV control, which travelled pruned, when flows run until steady
+        auto_flow = what_if[:-1] + ["FLOW_TIME=auto", "run"]
+        self.assertNotIn("auto_flow.py", subprocess.run(auto_flow, capture_output=True, text=True).stdout)
+        res = subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "auto_flow.py"),
+                              "--dir", os.path.join(there, "smoke-particles", "theta10", "flow"),
+                              "--chutepost", S.CHUTEPOST, "--scene", "smoke", "--var", "theta=10"],
+                             capture_output=True, text=True)
+        self.assertNotEqual(res.returncode, 0)
+        self.assertIn("its dumps were pruned", res.stderr)
 
     def test_packed_state_resumes_elsewhere(self):
         here, there = os.path.join(self.tmp, "here"), os.path.join(self.tmp, "there")

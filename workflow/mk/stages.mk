@@ -51,8 +51,13 @@ FLOW_INIT ?=
 FLOW_US   ?=
 FLOW_INIT_ARG = $(if $(FLOW_INIT),--var flow_init=$(FLOW_INIT)) $(if $(FLOW_US),--var flow_init_us=$(FLOW_US))
 
+# A FLOW_TIME=auto flow (a CYCLES=auto case) is judged again when chutepost changes, but
+# not once its dumps are pruned (make prune-dumps, or a stage that travelled without them:
+# pack_state.py): nothing is left to judge, and its results stand.
+judged_by_tool = $(if $(wildcard $(1)/dumps/PRUNED.txt),,$$(CHUTEPOST))
+
 define flow_rule
-$(call flow_dir,$(1))/done: $(SCENE_DIR)/bed/done $(if $(FLOW_AUTO),$$(CHUTEPOST)) | deps case-check
+$(call flow_dir,$(1))/done: $(SCENE_DIR)/bed/done $(if $(FLOW_AUTO),$(call judged_by_tool,$(call flow_dir,$(1)))) | deps case-check
 	$$(FLOW_RUNNER) --dir $$(@D) --upstream $(SCENE_DIR)/bed $$(STAGE_ARGS) $$(FLOW_TIME_ARG) $$(FLOW_INIT_ARG) \
 	  --var theta=$(1) --stamp $$@
 endef
@@ -100,10 +105,7 @@ from_neighbour = $(and $(VIB_FROM),$(filter-out $(VIB_FROM),$(2)))
 vib_upstream   = $(if $(call from_neighbour,$(1),$(2)),$(call case_dir,$(1),$(VIB_FROM))/vibrate,$(call flow_dir,$(1)))
 vib_upstream_done = $(if $(call from_neighbour,$(1),$(2)),$(call vib_stamp,$(1),$(VIB_FROM)),$(call flow_dir,$(1))/done)
 
-# A CYCLES=auto case is judged again when chutepost changes, but not once its dumps are
-# pruned (make prune-dumps, or an upstream that travelled without them: pack_state.py):
-# nothing is left to judge, and its results stand.
-auto_tool = $(if $(filter auto,$(CYCLES)),$(if $(wildcard $(1)/dumps/PRUNED.txt),,$$(CHUTEPOST)))
+auto_tool = $(if $(filter auto,$(CYCLES)),$(call judged_by_tool,$(1)))
 
 define vibrate_rule
 $(call vib_stamp,$(1),$(2)): $(call vib_upstream_done,$(1),$(2)) $(call auto_tool,$(call case_dir,$(1),$(2))/vibrate) | deps case-check

@@ -16,6 +16,12 @@ def held_steps(stage_dir):
     return max([0] + [step for step, _ in own_restarts(stage_dir)])
 
 
+def dumps_pruned(stage_dir):
+    """Whether a stage's dumps were pruned (make prune-dumps, or it travelled without
+    them: pack_state.py): its results stand and nothing is left to judge them again."""
+    return os.path.exists(os.path.join(stage_dir, "dumps", "PRUNED.txt"))
+
+
 def own_restarts(stage_dir):
     """(step, path) of this stage's restarts, newest last."""
     found = []
