@@ -152,7 +152,7 @@ class Plots(unittest.TestCase):
         crossing = f"{height / math.sqrt(2e5) * 10:.3g}"
         self.assertEqual(rows[1][9].strip(), f"{crossing} / {crossing}", rows[1])
         self.assertEqual(rows[0][9].strip(), "", rows[0])
-        self.assertIn("| balanced | 24 deg, NV | not run (balanced)", res.stdout)
+        self.assertIn("| balanced | 24 deg, NV | balanced: not run |", res.stdout)
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ import os
 
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
-from .stage_report import bulk_at, stage_summary
+from .stage_report import bulk_at, not_finished, stage_summary
 from . import preset_rule
 from .casedata import STATIC_SPEED, Run
 from .window_scatter import choose, note, sample_window, widened
@@ -113,7 +113,8 @@ def table(a):
         for preset in a.presets.split():
             m = measures(a, preset, theta, freq, scatter)
             if m is None or ref is None:
-                lines.append(f"| {preset} | {label} | not run ({'reference' if ref is None else preset}) "
+                missing = "reference" if ref is None else preset
+                lines.append(f"| {preset} | {label} | {missing}: {not_finished(stage_of(a, missing, theta, freq))} "
                              "| | | | | | | | | | |")
                 continue
             effect = ""

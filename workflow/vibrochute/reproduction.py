@@ -16,7 +16,7 @@ from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
 from .preset_compare import table
-from .stage_report import approach, bulk_at, nv_control, stage_summary
+from .stage_report import approach, bulk_at, not_finished, nv_control, stage_summary
 from .window_scatter import choose, note, widened
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
@@ -133,7 +133,7 @@ def approach_section(a):
             if got is None:
                 ran = stage_summary(d) is not None
                 lines.append(f"| {theta} deg, f = {f} | {nv} | "
-                             + ("no steady test (a fixed number of cycles)" if ran else "not run") + " | | |")
+                             + ("no steady test (a fixed number of cycles)" if ran else not_finished(d)) + " | | |")
                 continue
             series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u in got["series"])
             drift = f"{got['drift']:+.2%}" if got["drift"] is not None else ""
@@ -157,7 +157,7 @@ def runs_section(a, scene_dir, title):
         for label, d in stages:
             s = stage_summary(d)
             if s is None:
-                lines.append(f"| {theta} deg, {label} | {os.path.basename(d)} | not run | | | | |")
+                lines.append(f"| {theta} deg, {label} | {os.path.basename(d)} | {not_finished(d)} | | | | |")
                 continue
             meta = s["meta"]
             start = s.get("start") if meta["stage"] == "flow" else (

@@ -4,7 +4,9 @@ bulk series (bulk.csv of chutepost balance). Read by the report and the preset t
 import os
 
 from .files import load_json
+from .params import number, phase_locking
 from .profiles import phase_rows, read_csv
+from .stagedir import held_steps
 from .thermo import loop_totals
 
 
@@ -28,6 +30,20 @@ def stage_summary(stage_dir):
         else:
             out["steady"] = "not steady" if steady else "not checked"
     return out
+
+
+def not_finished(stage_dir):
+    """Why a stage has no results: "not run", or how far it got ("unfinished at T t0":
+    running, stopped, or given up; its newest restart times its step)."""
+    meta = load_json(os.path.join(stage_dir, "meta.json"))
+    if not meta:
+        return "not run"
+    params = meta.get("params", {})
+    try:
+        dt = number(params, "dt_max") if meta.get("stage") == "flow" else phase_locking(params)[0]
+    except (KeyError, ValueError):
+        return "unfinished"
+    return f"unfinished at {held_steps(stage_dir) * dt:.4g} t0"
 
 
 def approach(stage_dir, every=100.0):
