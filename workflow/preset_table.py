@@ -13,7 +13,8 @@ case's atom-steps and wall time. Runs nothing: it reads RUNS/<scene>-<mode>[-<pr
 The velocities' standard errors include the scene's window-to-window scatter
 (docs/measured/window-scatter-SCENE.json when it exists, or --window-scatter FILE; none:
 blocks inside each window only; vibrochute/window_scatter.py). A case missing in a
-preset or the reference is listed as not run.
+preset or the reference is listed with how far it got (not run, unfinished at T t0, or
+finished but not post-processed).
 """
 import argparse
 import shlex

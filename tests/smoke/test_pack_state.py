@@ -95,6 +95,9 @@ class PackState(unittest.TestCase):
         shutil.copytree(os.path.join(S.scene_dir(), "theta10", "flow"),
                         os.path.join(here, "smoke-particles", "theta10", "flow"),
                         ignore=shutil.ignore_patterns("restart"))
+        flow = os.path.join("smoke-particles", "theta10", "flow")
+        subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "flow_check.py"), os.path.join(here, flow),
+                        "--chutepost", S.CHUTEPOST, "--no-fail"], check=True, capture_output=True)
         case = os.path.join(here, "smoke-particles", "theta10", "f2-G0.5-n8", "vibrate")
         # killed in its third chunk, after two steady tests wrote the series
         self.assertTrue(S.kill_when(make_case(here), os.path.join(case, "restart", "state.25000.restart")))
@@ -162,11 +165,18 @@ class PackState(unittest.TestCase):
                               "--var", "theta=10", "--var", "freq=2"], capture_output=True, text=True)
         self.assertNotEqual(res.returncode, 0)
         self.assertIn("its dumps were pruned", res.stderr)
-        # nor is its NV control, which travelled pruned, when flows run until steady
-        auto_flow = what_if[:-1] + ["FLOW_TIME=auto", "run"]
-        self.assertNotIn("auto_flow.py", subprocess.run(auto_flow, capture_output=True, text=True).stdout)
+        # nor is its NV control, which travelled pruned, when flows run until steady, nor
+        # its flow check (with no dumps there a check fails); the tree it came from, with
+        # its dumps, is
+        for runs, pruned in ((here, False), (there, True)):
+            auto_flow = make_case(runs)[:-1] + ["-n", "-W", "build/postproc/chutepost", "FLOW_TIME=auto",
+                                                "run", os.path.join(runs, flow, "flow-check.json")]
+            res = subprocess.run(auto_flow, capture_output=True, text=True)
+            self.assertEqual(res.returncode, 0, res.stderr)
+            for script in ("auto_flow.py", "flow_check.py"):
+                self.assertEqual(script not in res.stdout, pruned, (runs, script, res.stdout))
         res = subprocess.run([sys.executable, os.path.join(S.REPO, "workflow", "auto_flow.py"),
-                              "--dir", os.path.join(there, "smoke-particles", "theta10", "flow"),
+                              "--dir", os.path.join(there, flow),
                               "--chutepost", S.CHUTEPOST, "--scene", "smoke", "--var", "theta=10"],
                              capture_output=True, text=True)
         self.assertNotEqual(res.returncode, 0)

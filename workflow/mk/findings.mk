@@ -7,8 +7,12 @@ CAMPAIGN_PLOTS = $(foreach t,$(THETAS),$(foreach f,$(FREQS),$(call plots_of,$(t)
 
 # The 24 degree findings start from a steady NV control: flow_check.py says whether it is.
 FLOW_CHECKS = $(foreach t,$(filter 24,$(THETAS)),$(call flow_dir,$(t))/flow-check.json)
-$(foreach t,$(ALL_THETAS),$(call flow_dir,$(t))/flow-check.json): %/flow-check.json: %/done $(CHUTEPOST)
-	$(PYTHON) workflow/flow_check.py $* --chutepost $(CHUTEPOST) --no-fail
+# (a flow whose dumps were pruned keeps its check, like its profiles: workflow/mk/post.mk)
+define flow_check_rule
+$(1)/flow-check.json: $(1)/done $(call post_tool,$(1))
+	$$(PYTHON) workflow/flow_check.py $(1) --chutepost $$(CHUTEPOST) --no-fail
+endef
+$(foreach t,$(ALL_THETAS),$(eval $(call flow_check_rule,$(call flow_dir,$(t)))))
 
 .PHONY: findings campaign
 findings: $(SWEEP_TARGETS) $(FLOW_CHECKS)

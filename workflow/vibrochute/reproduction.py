@@ -200,7 +200,7 @@ def statements_section(a, findings):
     lines.append("")
     for theta in a.thetas.split():
         state = nv_control(flow_dir(a.scene_dir, theta))
-        lines.append(f"- {theta} deg NV control: " + (state or "not run") + ".")
+        lines.append(f"- {theta} deg NV control: " + (state or not_finished(flow_dir(a.scene_dir, theta))) + ".")
     return lines + [""]
 
 
@@ -219,7 +219,8 @@ def headline_section(a, scatter):
             d = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
             b, b0 = bulk_at(d, half), bulk_at(d, 0)
             if b is None or nv is None:
-                lines.append(f"| {theta} | {f} | not run | | | |")
+                missing = d if b is None else nv_dir
+                lines.append(f"| {theta} | {f} | {'' if b is None else 'NV control: '}{not_finished(missing)} | | | |")
                 continue
             u = Value(*widened(scatter, (b["u_surface"], b["u_surface_se"]), d))
             u_nv = Value(*widened(scatter, (nv["u_surface"], nv["u_surface_se"]), nv_dir))

@@ -64,9 +64,20 @@ def upstream_restart(args, params):
     return path
 
 
+def set_warm_start(args, params):
+    """The flow stage's warm start: the u_x(z) formula the deck applies (params warm_ux,
+    by which a flow's identity knows its start) and its meta.json record (or None)."""
+    if args.stage != "flow":
+        return None
+    bed_meta = load_json(os.path.join(os.path.abspath(args.upstream), "meta.json")) or {}
+    formula, record = warm_start(params, bed_meta.get("scene_info", {}))
+    if formula:
+        params["warm_start"], params["warm_ux"] = "1", formula
+    return record
+
+
 def prepare_folder(args, stage_dir, params):
-    """restart/ and dumps/, the mesh base's STL, the new-box flag and the flow stage's
-    warm start; returns the warm start's meta.json record (or None)."""
+    """restart/ and dumps/, the mesh base's STL and the new-box flag."""
     for sub in ("restart", "dumps"):
         os.makedirs(os.path.join(stage_dir, sub), exist_ok=True)
     mode = params.get("mode", DEFAULTS["mode"])
@@ -76,13 +87,6 @@ def prepare_folder(args, stage_dir, params):
         params["mesh_file"] = stl
     if args.stage == "bed" and mode == "mesh":
         params["new_box"] = "1"
-    if args.stage != "flow":
-        return None
-    bed_meta = load_json(os.path.join(os.path.abspath(args.upstream), "meta.json")) or {}
-    formula, record = warm_start(params, bed_meta.get("scene_info", {}))
-    if formula:
-        params["warm_start"], params["warm_ux"] = "1", formula
-    return record
 
 
 def liggghts_command(args, stage_dir, params, restart_in, resume):
@@ -158,9 +162,10 @@ def main(argv=None):
     try:
         params = collect_params(args)
         validate(args.stage, params)
+        warm_record = set_warm_start(args, params)
         extending = check_identity(args.stage, stage_dir, params, args.extend)
         first_restart = upstream_restart(args, params)
-        warm_record = prepare_folder(args, stage_dir, params)
+        prepare_folder(args, stage_dir, params)
     except (BadParameter, WarmStartError) as exc:
         print(f"stage.py {args.stage}: error: {exc}", file=sys.stderr)
         return 2

@@ -4,7 +4,7 @@ bulk series (bulk.csv of chutepost balance). Read by the report and the preset t
 import os
 
 from .files import load_json
-from .params import number, phase_locking
+from .params import BadParameter, number, phase_locking
 from .profiles import phase_rows, read_csv
 from .stagedir import held_steps
 from .thermo import loop_totals
@@ -33,15 +33,18 @@ def stage_summary(stage_dir):
 
 
 def not_finished(stage_dir):
-    """Why a stage has no results: "not run", or how far it got ("unfinished at T t0":
-    running, stopped, or given up; its newest restart times its step)."""
+    """Why a stage has no results: "not run", how far it got ("unfinished at T t0":
+    running, stopped, or given up; its newest restart times its step), or that it
+    finished but was not post-processed."""
     meta = load_json(os.path.join(stage_dir, "meta.json"))
     if not meta:
         return "not run"
+    if meta.get("status") == "done":
+        return "finished, not post-processed"
     params = meta.get("params", {})
     try:
         dt = number(params, "dt_max") if meta.get("stage") == "flow" else phase_locking(params)[0]
-    except (KeyError, ValueError):
+    except (BadParameter, ZeroDivisionError):
         return "unfinished"
     return f"unfinished at {held_steps(stage_dir) * dt:.4g} t0"
 

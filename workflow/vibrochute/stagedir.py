@@ -8,7 +8,7 @@ import re
 
 from .files import load_json
 from .params import IDENTITY, IDENTITY_UNSET, BadParameter, number, phase_locking
-from .warm_start import same_start
+from .warm_start import is_profile_start
 
 def held_steps(stage_dir):
     """The steps a stage holds: up to its newest restart, which an interrupted run leaves
@@ -44,9 +44,11 @@ def check_identity(stage, stage_dir, params, extend=False):
         return
     old = meta.get("params", {})
     for name in IDENTITY[stage]:
+        if name == "flow_init":
+            check_flow_start(stage_dir, old, params)
+            continue
         a, b = old.get(name, IDENTITY_UNSET.get(name)), params.get(name)
-        same = same_start(a, b) if name == "flow_init" else a == b
-        if a is not None and b is not None and not same:
+        if a is not None and b is not None and a != b:
             raise BadParameter(f"{stage_dir} was run with {name}={a}, now asked for {name}={b}; "
                                "use another RUNS directory or remove that one")
     if (stage == "flow" and old.get("flow_time") is not None and "flow_time" in params
@@ -62,6 +64,22 @@ def check_identity(stage, stage_dir, params, extend=False):
                                f"for cycles={params.get('cycles')}: ask for at least {done} (more "
                                "continue it)")
     return False
+
+
+def check_flow_start(stage_dir, old, params):
+    """A flow's start (flow_init: rest when not given, bagnold, or a profile file) must be
+    the one it was run with. A profile start is the u_x(z) it gave the bed (params
+    warm_ux): the same file elsewhere (a copy, another machine) is the same start, an
+    edited one is not."""
+    a, b = old.get("flow_init") or "rest", params.get("flow_init") or "rest"
+    if is_profile_start(a) and is_profile_start(b):
+        if old.get("warm_ux") != params.get("warm_ux"):
+            raise BadParameter(f"{stage_dir} was run with flow_init={a}, now asked for "
+                               f"flow_init={b}, whose u_x(z) differs from the one the run "
+                               "started with; use another RUNS directory or remove that one")
+    elif a != b:
+        raise BadParameter(f"{stage_dir} was run with flow_init={a}, now asked for flow_init={b}; "
+                           "use another RUNS directory or remove that one")
 
 
 def flow_steps(params):
@@ -85,6 +103,10 @@ def check_flow_extension(stage_dir, meta, params, extend):
     if flow_steps(params)[1] < int(final):
         raise BadParameter(f"{stage_dir} already holds flow_time={old_time} (step {final}); asked "
                            f"for flow_time={asked}: ask for at least {old_time} (more continue it)")
+    if dumps_pruned(stage_dir) and flow_steps(params)[0] < int(final):
+        raise BadParameter(f"{stage_dir}: its dumps were pruned (dumps/PRUNED.txt), and the sample "
+                           f"window of flow_time={asked} would begin before its final step {final}: "
+                           f"ask for at least {old_time} + nv_sample_time, whose window it dumps anew")
     if not extend:
         raise BadParameter(f"{stage_dir} was run with flow_time={old_time}, now asked for "
                            f"flow_time={asked}; to continue it to {asked}, pass --extend "
@@ -99,8 +121,9 @@ def check_flow_extension(stage_dir, meta, params, extend):
 
 def prepare_flow_extension(stage_dir, params, stamp):
     """Before a flow stage continues: its stamp goes (make must not see a finished stage
-    while it runs), and the NV dumps before the new sample window move to
-    dumps.before<step>/ (kept: nothing a user ran is lost)."""
+    while it runs), the NV dumps before the new sample window move to
+    dumps.before<step>/ (kept: nothing a user ran is lost), and a pruned stage's marker
+    goes (its new window is dumped whole: check_flow_extension)."""
     if stamp and os.path.exists(stamp):
         os.remove(stamp)
     sample_from, _ = flow_steps(params)
@@ -111,6 +134,8 @@ def prepare_flow_extension(stage_dir, params, stamp):
         if m and int(m.group(1)) < sample_from:
             os.makedirs(aside, exist_ok=True)
             os.replace(os.path.join(dumps, name), os.path.join(aside, name))
+    if dumps_pruned(stage_dir):  # the new window is dumped anew: its results can be made again
+        os.remove(os.path.join(dumps, "PRUNED.txt"))
 
 
 def keep_attempt(path):

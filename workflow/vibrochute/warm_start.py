@@ -16,7 +16,6 @@ LIGGGHTS' variables have no min(), max() or tables: a clip is written with abs()
 a piecewise-linear profile as a sum of ramps r(x) = (x + |x|) / 2.
 """
 import csv
-import hashlib
 import math
 import os
 
@@ -114,23 +113,8 @@ def profile_path(path):
 
 
 def is_profile_start(kind):
+    """Whether a flow_init value names a profile file (not rest or bagnold)."""
     return kind not in (None, "", "rest", "bagnold")
-
-
-def same_start(a, b):
-    """Whether two flow_init values start a flow the same way. Two profile starts are the
-    same when their files hold the same bytes: a copy of the scene's default profile
-    elsewhere is the same start, an edited file of the same name is not."""
-    if a == b or not (is_profile_start(a) and is_profile_start(b)):
-        return a == b
-    try:
-        digests = []
-        for path in (a, b):
-            with open(profile_path(path), "rb") as fh:
-                digests.append(hashlib.sha256(fh.read()).hexdigest())
-    except OSError:
-        return False  # one of them is gone: nothing shows they are the same
-    return digests[0] == digests[1]
 
 
 def profile_formula(path, params, scene_info):
