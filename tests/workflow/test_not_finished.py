@@ -45,6 +45,15 @@ class NotFinished(unittest.TestCase):
             stage(tmp, "vibrate", {"dt_max": "1e-4", "freq": "x", "nphase": "8"}, [1000])
             self.assertEqual(not_finished(tmp), "unfinished")
 
+    def test_a_cycles_auto_case_between_chunks_is_not_steady_yet(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            # a chunk finished (status done) and its steady test said no; the next chunk runs
+            stage(tmp, "vibrate", {"dt_max": "1e-4", "freq": "0.2", "nphase": "8"}, [4300000, 4400000],
+                  status="done")
+            with open(os.path.join(tmp, "steady.json"), "w") as f:
+                json.dump({"steady": False}, f)
+            self.assertEqual(not_finished(tmp), "not steady yet at 440 t0")
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -34,19 +34,22 @@ def stage_summary(stage_dir):
 
 def not_finished(stage_dir):
     """Why a stage has no results: "not run", how far it got ("unfinished at T t0":
-    running, stopped, or given up; its newest restart times its step), or that it
-    finished but was not post-processed."""
+    running, stopped, or given up; its newest restart times its step; "not steady yet at
+    T t0": a CYCLES=auto case between chunks), or that it finished but was not
+    post-processed."""
     meta = load_json(os.path.join(stage_dir, "meta.json"))
     if not meta:
         return "not run"
-    if meta.get("status") == "done":
+    steady = load_json(os.path.join(stage_dir, "steady.json"))
+    if meta.get("status") == "done" and not (steady and not steady.get("steady")):
         return "finished, not post-processed"
     params = meta.get("params", {})
     try:
         dt = number(params, "dt_max") if meta.get("stage") == "flow" else phase_locking(params)[0]
     except (BadParameter, ZeroDivisionError):
         return "unfinished"
-    return f"unfinished at {held_steps(stage_dir) * dt:.4g} t0"
+    held = held_steps(stage_dir) * dt
+    return f"not steady yet at {held:.4g} t0" if steady else f"unfinished at {held:.4g} t0"
 
 
 def approach(stage_dir, every=100.0):
