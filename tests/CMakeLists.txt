@@ -35,7 +35,7 @@ add_test(NAME smoke.states COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(smoke.states PROPERTIES FIXTURES_SETUP smoke_states ENVIRONMENT "${SMOKE_ENV}"
                      RUN_SERIAL TRUE)
 foreach(name flow_states vibration resume refusals physics steady cli plots hard_cases auto_cycles softening energy
-             calibrate replicas extend_flow pack_state auto_flow docs foreign)
+             calibrate replicas extend_flow pack_state auto_flow docs foreign warm_start)
   add_test(NAME smoke.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke/test_${name}.py -v)
   set_tests_properties(smoke.${name} PROPERTIES FIXTURES_REQUIRED smoke_states
