@@ -37,7 +37,8 @@ import time
 
 from vibrochute.files import atomic_path, load_json
 from vibrochute.layout import ROOT
-from vibrochute.stagedir import BULK_SERIES, dump_frames, own_restarts, window_start
+from vibrochute.stagedir import (BULK_SERIES, auto_in_progress, dump_frames, own_restarts, stage_finished,
+                                 window_start)
 
 
 SETTLE_SECONDS = 10
@@ -66,13 +67,6 @@ def upstream_of(stage_dir):
         return layout
     recorded = meta.get("upstream")
     return recorded if recorded and os.path.isdir(recorded) else None
-
-
-def auto_in_progress(stage_dir):
-    """A CYCLES=auto case not finished: it keeps a bulk series and has no stamp done.cauto
-    yet (between chunks its status is done; a stamp of an earlier fixed CYCLES may stay)."""
-    return (os.path.exists(os.path.join(stage_dir, BULK_SERIES))
-            and not os.path.exists(os.path.join(stage_dir, "done.cauto")))
 
 
 def auto_case_state(stage_dir, chutepost):
@@ -180,11 +174,6 @@ def files_to_pack(stage_dir, with_dumps=False, chutepost=None):
         generated.update(marker)
         up, direct = upstream_of(up), False
     return files, generated
-
-
-def stage_finished(stage_dir, meta):
-    """Done and stamped by make (done, done.c<N>, done.cauto)."""
-    return meta.get("status") == "done" and bool(glob.glob(os.path.join(stage_dir, "done*")))
 
 
 # What make builds from a finished stage's dumps, which a case needs of its upstream (the

@@ -10,6 +10,7 @@ import tempfile
 import unittest
 
 import smokelib as S
+from vibrochute.thermo import loop_totals
 
 BED = os.path.join(S.scene_dir(), "bed")
 # about the smoke bed's height (300 particles on 6 x 4 d): a Bagnold-like u_x(z)
@@ -47,12 +48,14 @@ class WarmStart(unittest.TestCase):
         self.assertEqual(meta["warm_start"]["kind"], "profile")
         self.assertEqual(meta["warm_start"]["file"], first)
         self.assertGreater(self.first_vx(), 0.5)  # the profile's mean is about 1.2
+        steps = loop_totals(self.dir)[2]
+        self.assertEqual(steps, meta["final_step"])
 
         copy = written(os.path.join(self.tmp, "copy.csv"), PROFILE)
         os.remove(first)
         res = self.flow("--var", f"flow_init={copy}")
         self.assertEqual(res.returncode, 0, res.stderr)
-        self.assertEqual(S.load_meta(self.dir)["final_step"], meta["final_step"])  # not run again
+        self.assertEqual(loop_totals(self.dir)[2], steps)  # not run again: no step taken
 
         edited = written(os.path.join(self.tmp, "edited.csv"), PROFILE.replace("0,5.5,", "0,5.5,9"))
         for init, says in ((edited, "whose u_x.z. differs"), ("bagnold", "now asked for flow_init=bagnold"),

@@ -76,8 +76,24 @@ class Identity(unittest.TestCase):
             with self.assertRaisesRegex(BadParameter, "was run with flow_init=rest, now asked for "
                                         "flow_init=bagnold"):
                 check_identity("flow", tmp, {"theta": "19", "flow_init": "bagnold"})
-    def test_a_pruned_flow_extends_only_to_a_window_it_dumps_whole(self):
+    def test_a_bagnold_start_with_another_surface_velocity_is_another_start(self):
         with tempfile.TemporaryDirectory() as tmp:
+            bed = {"Lx": "20", "Ly": "10", "theta": "24", "base_top": "4.0", "flow_init": "bagnold"}
+
+            def asked(us):
+                params = dict(bed, flow_init_us=us)
+                params["warm_ux"] = warm_start(params, {"bed_top": 44.0})[0]
+                return params
+            recorded(tmp, asked("19.9"), stage="flow")
+            check_identity("flow", tmp, asked("19.9"))
+            with self.assertRaisesRegex(BadParameter, "whose u_x.z. differs"):
+                check_identity("flow", tmp, asked("15"))
+
+    def test_a_pruned_flow_extends_only_to_a_window_it_dumps_whole(self):
+        with tempfile.TemporaryDirectory() as root:
+            # nested as in a RUNS tree: check_flow_extension looks for cases beside the flow
+            tmp = os.path.join(root, "theta24", "flow")
+            os.makedirs(tmp)
             timing = {"theta": "24", "dt_max": "1e-3", "nv_dump_every": "100", "nv_sample_time": "200"}
             with open(os.path.join(tmp, "meta.json"), "w") as f:
                 json.dump({"stage": "flow", "status": "done", "final_step": 500000,

@@ -37,7 +37,8 @@ def measures(a, preset, theta, freq, scatter=None):
            "u_surface": widened(scatter, (b0["u_surface"], b0["u_surface_se"]), d),
            "surface": b0["surface"], "meta": summary["meta"],
            "u_mean": widened(scatter, mean_ux(rows), d), "bvf": (b0["BVF"], b0["BVF_se"]),
-           "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"], "ran_t0": summary["ran_t0"],
+           "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"],
+           "t0_integrated": summary["t0_integrated"],
            "steady": summary["steady"]}
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
@@ -95,16 +96,19 @@ def rule_cells(preset, m, ref, freq):
 
 def unsteady(m, ref):
     """A comparison of runs that are not both steady says so (a preset's flow that runs
-    away is compared at equal times from the same start, not at its steady state)."""
+    away is compared over its last window, not at a steady state)."""
     notes = [f"{who}: {x['steady']}" for who, x in (("preset", m), ("reference", ref))
              if not x["steady"].startswith("steady")]
     return f"; {', '.join(notes)}" if notes else ""
 
 
 def per_t0(m, ref, cost):
-    """A preset's cost per t0 simulated over the reference's: the two stages of a case
-    need not run equally long (a shorter transient, another start)."""
-    return (m[cost] / m["ran_t0"]) / (ref[cost] / ref["ran_t0"])
+    """A preset's cost per t0 integrated (every step its runs took, replays after an
+    interruption included) over the reference's: the two stages of a case need not run
+    equally long (a shorter transient, another start); "n/a" without a record of steps."""
+    if not (m["t0_integrated"] and ref["t0_integrated"] and ref[cost]):
+        return "n/a"
+    return f"{(m[cost] / m['t0_integrated']) / (ref[cost] / ref['t0_integrated']):.2f}"
 
 
 def table(a):
@@ -117,8 +121,9 @@ def table(a):
              f"{preset_rule.SOUND_RULE:g} (H the reference bed's depth above the base); measured: u_surface, "
              f"u_mean and BVF each within {AGREE:.0%} of the reference or within 2 SE, the vibration effect "
              f"within {100 * AGREE:.0f} percentage points or 2 SE (two static beds agree). Costs: the "
-             "stage's total, in brackets per t0 simulated against the reference's (wall times of runs "
-             "made at different times on a shared machine are only indicative; atom-steps are exact).", "",
+             "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "
+             "made at different times, on a shared machine and at other rank counts, are only "
+             "indicative; atom-steps are exact).", "",
              "| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
              "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
              "atom-steps (x ref per t0) | wall time h (x ref per t0) | rule | measured (the rule) |",
@@ -149,6 +154,6 @@ def table(a):
                 f"{fmt(scalar_difference(m['bvf'], ref['bvf']))} | {effect} | "
                 f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f}) | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
                 f"{sound} | "
-                f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps'):.2f}) | "
-                f"{m['wall_s'] / 3600:.3g} ({per_t0(m, ref, 'wall_s'):.2f}) | {rule_cells(preset, m, ref, freq)}{unsteady(m, ref)} |")
+                f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps')}) | "
+                f"{m['wall_s'] / 3600:.3g} ({per_t0(m, ref, 'wall_s')}) | {rule_cells(preset, m, ref, freq)}{unsteady(m, ref)} |")
     return lines

@@ -16,7 +16,7 @@ from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
 from .preset_compare import table
-from .stage_report import approach, bulk_at, not_finished, nv_control, stage_summary
+from .stage_report import approach, bulk_at, costs, not_finished, nv_control, stage_summary
 from .window_scatter import choose, note, widened
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
@@ -157,7 +157,14 @@ def runs_section(a, scene_dir, title):
         for label, d in stages:
             s = stage_summary(d)
             if s is None:
-                lines.append(f"| {theta} deg, {label} | {os.path.basename(d)} | {not_finished(d)} | | | | |")
+                meta = load_json(os.path.join(d, "meta.json"))
+                spent = costs(d, meta) if meta else None
+                lines.append(f"| {theta} deg, {label} | {os.path.basename(d)} | {not_finished(d)} | | | "
+                             + (f"{spent['wall_s'] / 3600:.3g} so far | {spent['atom_steps']:.3g} so far |"
+                                if spent else " | |"))
+                if spent:
+                    total_wall += spent["wall_s"]
+                    total_as += spent["atom_steps"]
                 continue
             meta = s["meta"]
             start = s.get("start") if meta["stage"] == "flow" else (
@@ -167,7 +174,7 @@ def runs_section(a, scene_dir, title):
             total_wall += s["wall_s"]
             total_as += s["atom_steps"]
     lines += ["", f"All cases: {total_wall / 3600:.3g} h of LIGGGHTS loop time, {total_as:.3g} atom-steps "
-              "(base and bed not counted: minutes).", ""]
+              "(base and bed not counted: minutes; unfinished stages as far as they ran).", ""]
     return lines
 
 

@@ -162,9 +162,9 @@ def main(argv=None):
     try:
         params = collect_params(args)
         validate(args.stage, params)
+        first_restart = upstream_restart(args, params)  # refuses a missing --upstream first
         warm_record = set_warm_start(args, params)
         extending = check_identity(args.stage, stage_dir, params, args.extend)
-        first_restart = upstream_restart(args, params)
         prepare_folder(args, stage_dir, params)
     except (BadParameter, WarmStartError) as exc:
         print(f"stage.py {args.stage}: error: {exc}", file=sys.stderr)

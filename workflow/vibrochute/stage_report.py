@@ -6,18 +6,19 @@ import os
 from .files import load_json
 from .params import BadParameter, number, phase_locking
 from .profiles import phase_rows, read_csv
-from .stagedir import held_steps
+from .stagedir import held_steps, stage_finished
 from .thermo import loop_totals
 
 
 def stage_summary(stage_dir):
-    """One run-table row's facts of a stage folder (None when it has not finished)."""
+    """One run-table row's facts of a stage folder (None when it has not finished:
+    vibrochute.stagedir.stage_finished). t0_run is its final step times dt; t0_integrated
+    every step its runs integrated (replays after interruptions count), the time its
+    cost bought."""
     meta = load_json(os.path.join(stage_dir, "meta.json"))
-    if not meta or meta.get("status") != "done":
+    if not stage_finished(stage_dir, meta):
         return None
-    wall, atom_steps = loop_totals(stage_dir)
-    ran = (meta.get("final_step") or 0) * float(meta.get("dt") or 0)
-    out = {"ran_t0": ran, "wall_s": wall, "atom_steps": atom_steps, "meta": meta}
+    out = dict(costs(stage_dir, meta), meta=meta, ran_t0=(meta.get("final_step") or 0) * float(meta.get("dt") or 0))
     if meta["stage"] == "flow":
         check = load_json(os.path.join(stage_dir, "flow-check.json"))
         warm = meta.get("warm_start", {})
@@ -32,24 +33,45 @@ def stage_summary(stage_dir):
     return out
 
 
+def stage_dt(meta):
+    """The step a stage runs at: dt_max for a flow stage, the phase-locked step for a
+    vibrated one (None when its record cannot tell)."""
+    params = meta.get("params", {})
+    try:
+        return number(params, "dt_max") if meta.get("stage") == "flow" else phase_locking(params)[0]
+    except (BadParameter, ZeroDivisionError):
+        return None
+
+
+def costs(stage_dir, meta):
+    """wall_s, atom_steps and t0_integrated of every run in the stage's logs so far."""
+    wall, atom_steps, steps = loop_totals(stage_dir)
+    dt = stage_dt(meta)
+    return {"wall_s": wall, "atom_steps": atom_steps, "t0_integrated": steps * dt if dt else 0.0}
+
+
 def not_finished(stage_dir):
-    """Why a stage has no results: "not run", how far it got ("unfinished at T t0":
-    running, stopped, or given up; its newest restart times its step; "not steady yet at
-    T t0": a CYCLES=auto case between chunks), or that it finished but was not
-    post-processed."""
+    """Why a stage has no results: "not run", how far it got (its newest restart times
+    its step): "unfinished at T t0" (running, stopped or given up), "not steady yet at T
+    t0" (a CYCLES=auto case whose last steady test said no, or a flow whose last check
+    did), "sampling at T t0" (a CYCLES=auto case found steady, still running), or that it
+    finished but was not post-processed."""
     meta = load_json(os.path.join(stage_dir, "meta.json"))
     if not meta:
         return "not run"
-    steady = load_json(os.path.join(stage_dir, "steady.json"))
-    if meta.get("status") == "done" and not (steady and not steady.get("steady")):
+    if stage_finished(stage_dir, meta):
         return "finished, not post-processed"
-    params = meta.get("params", {})
-    try:
-        dt = number(params, "dt_max") if meta.get("stage") == "flow" else phase_locking(params)[0]
-    except (BadParameter, ZeroDivisionError):
+    dt = stage_dt(meta)
+    if dt is None:
         return "unfinished"
-    held = held_steps(stage_dir) * dt
-    return f"not steady yet at {held:.4g} t0" if steady else f"unfinished at {held:.4g} t0"
+    if not held_steps(stage_dir):
+        return "started, no restart yet"
+    held = f"{held_steps(stage_dir) * dt:.4g} t0"
+    flow = meta.get("stage") == "flow"
+    verdict = load_json(os.path.join(stage_dir, "flow-check.json" if flow else "steady.json"))
+    if verdict and not verdict.get("steady"):
+        return f"not steady yet at {held}"
+    return f"sampling at {held}" if verdict and not flow else f"unfinished at {held}"
 
 
 def approach(stage_dir, every=100.0):

@@ -22,6 +22,24 @@ def dumps_pruned(stage_dir):
     return os.path.exists(os.path.join(stage_dir, "dumps", "PRUNED.txt"))
 
 
+def auto_in_progress(stage_dir):
+    """A CYCLES=auto case not finished: it keeps a bulk series and has no stamp done.cauto
+    yet (between chunks its status is done; a stamp of an earlier fixed CYCLES may stay)."""
+    return (os.path.exists(os.path.join(stage_dir, BULK_SERIES))
+            and not os.path.exists(os.path.join(stage_dir, "done.cauto")))
+
+
+def stage_finished(stage_dir, meta=None):
+    """Done and stamped by make (done, done.c<N>, done.cauto), and holding nothing beyond
+    its final step: a stage being continued (a CYCLES=auto case between or inside its
+    chunks, more cycles, a longer flow) has status done from its last run but is not
+    finished."""
+    meta = meta if meta is not None else load_json(os.path.join(stage_dir, "meta.json"))
+    if not meta or meta.get("status") != "done" or not glob.glob(os.path.join(stage_dir, "done*")):
+        return False
+    return not auto_in_progress(stage_dir) and held_steps(stage_dir) <= int(meta.get("final_step") or 0)
+
+
 def own_restarts(stage_dir):
     """(step, path) of this stage's restarts, newest last."""
     found = []
@@ -33,7 +51,7 @@ def own_restarts(stage_dir):
                 found.append((int(m.group(1)), os.path.join(rdir, name)))
     meta = load_json(os.path.join(stage_dir, "meta.json"))
     final = os.path.join(stage_dir, "final.restart")
-    if meta and "final_step" in meta and os.path.exists(final):
+    if meta and meta.get("final_step") is not None and os.path.exists(final):
         found.append((int(meta["final_step"]), final))
     return sorted(found)
 
@@ -68,11 +86,11 @@ def check_identity(stage, stage_dir, params, extend=False):
 
 def check_flow_start(stage_dir, old, params):
     """A flow's start (flow_init: rest when not given, bagnold, or a profile file) must be
-    the one it was run with. A profile start is the u_x(z) it gave the bed (params
-    warm_ux): the same file elsewhere (a copy, another machine) is the same start, an
-    edited one is not."""
+    the one it was run with. A warm start is the u_x(z) it gave the bed (params warm_ux):
+    the same profile file elsewhere (a copy, another machine) is the same start, an edited
+    one is not, nor a Bagnold start with another u_s."""
     a, b = old.get("flow_init") or "rest", params.get("flow_init") or "rest"
-    if is_profile_start(a) and is_profile_start(b):
+    if (is_profile_start(a) and is_profile_start(b)) or a == b == "bagnold":  # bagnold: u_s may differ
         if old.get("warm_ux") != params.get("warm_ux"):
             raise BadParameter(f"{stage_dir} was run with flow_init={a}, now asked for "
                                f"flow_init={b}, whose u_x(z) differs from the one the run "

@@ -40,15 +40,17 @@ def stage_thermo(stage_dir, until=None):
 
 
 def loop_totals(stage_dir):
-    """(wall seconds, atom-steps) of every run of every log of the stage: LIGGGHTS' loop
-    lines `Loop time of T on P procs for N steps with M atoms`, summed (a resumed stage's
-    meta.json holds its last attempt only)."""
-    wall = atom_steps = 0.0
+    """(wall seconds, atom-steps, steps) of every run of every log of the stage: LIGGGHTS'
+    loop lines `Loop time of T on P procs for N steps with M atoms`, summed (a resumed
+    stage's meta.json holds its last attempt only; steps replayed after an interruption
+    count again)."""
+    wall = atom_steps = steps = 0.0
     for log in stage_logs(stage_dir):
         with open(log, errors="replace") as fh:
             for line in fh:
                 m = LOOP_LINE.match(line)
                 if m:
                     wall += float(m.group(1))
+                    steps += float(m.group(3))
                     atom_steps += float(m.group(3)) * float(m.group(4))
-    return wall, atom_steps
+    return wall, atom_steps, steps
