@@ -74,7 +74,7 @@ class Plots(unittest.TestCase):
         self.assertIn("| 24 deg: u_surface little changed at f = 10 | f = 10: surface velocity changes little |",
                       text)
         self.assertIn("- 24 deg NV control: 20 t0 from rest; flow check over", text)
-        self.assertRegex(text, r"\| fast \| 24 deg, f = 10 \| not run \((fast|reference)\)|\| fast \| 24 deg, f = 10 \| [+-]")
+        self.assertRegex(text, r"\| fast \| 24 deg, f = 10 \| (fast|reference): not run |\| fast \| 24 deg, f = 10 \| [+-]")
 
     def test_preset_table_against_the_reference(self):
         """workflow/preset_table.py on a reference tree and a 'fast' copy whose u_x is 1 %
@@ -119,13 +119,17 @@ class Plots(unittest.TestCase):
             subprocess.run([S.CHUTEPOST, "balance", path, "--bulk", os.path.join(os.path.dirname(path), "bulk.csv")],
                            check=True, capture_output=True)
             soft_fast = subprocess.run(table, capture_output=True, text=True)
+            check = os.path.join(ref, "flow", "flow-check.json")
+            nv_unsteady = os.path.exists(check) and not json.load(open(check))["steady"]
         self.assertEqual(res.returncode, 0, res.stderr)
         rule = {name: next(l.split("|")[12:14] for l in out.stdout.splitlines() if l.startswith("| fast | 24 deg, f = 10"))
                 for name, out in (("same", res), ("soft", soft), ("soft, 10 % faster", soft_fast))}
         self.assertEqual([c.strip() for c in rule["same"]], ["valid", "agrees (confirmed)"])
         self.assertEqual([c.strip() for c in rule["soft"]], ["not valid", "agrees (CONTRADICTED)"])
         nv_rule = next(l.split("|")[12:14] for l in res.stdout.splitlines() if l.startswith("| fast | 24 deg, NV"))
-        self.assertEqual([c.strip() for c in nv_rule], ["n/a (NV)", "agrees"])
+        # a comparison of flows found not steady says so (the smoke flow's check, when one ran)
+        self.assertEqual([c.strip() for c in nv_rule],
+                         ["n/a (NV)", "agrees" + ("; preset: NOT steady, reference: NOT steady" if nv_unsteady else "")])
         self.assertEqual(rule["soft, 10 % faster"][0].strip(), "not valid")
         self.assertRegex(rule["soft, 10 % faster"][1].strip(), r"^differs: u_surface, u_mean.* \(confirmed\)$")
         self.assertEqual(wide.returncode, 0, wide.stderr)

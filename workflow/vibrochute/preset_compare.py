@@ -98,7 +98,7 @@ def unsteady(m, ref):
     """A comparison of runs that are not both steady says so (a preset's flow that runs
     away is compared over its last window, not at a steady state)."""
     notes = [f"{who}: {x['steady']}" for who, x in (("preset", m), ("reference", ref))
-             if not x["steady"].startswith("steady")]
+             if x["steady"].lower().startswith("not steady")]  # found not steady, not just unchecked
     return f"; {', '.join(notes)}" if notes else ""
 
 
