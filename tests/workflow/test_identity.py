@@ -4,14 +4,16 @@ one way there was then (vib_from: nv, the NV flow), so a case run before VIB_FRO
 existed is not relabelled as started from a neighbour. A flow warm-started from a profile
 file is the same start when the file asked for now gives the bed the same u_x(z) (a copy
 of the scene's default elsewhere, with the recorded file gone), another start when it
-was edited (elsewhere or in place); a flow recorded without flow_init started from rest."""
+was edited (elsewhere or in place); a flow recorded without flow_init started from rest.
+Also what a finished stage holds: final.restart, preferred to the periodic restart of the
+same step (its cases and its pack need it by that name)."""
 import json
 import os
 import tempfile
 import unittest
 
 from vibrochute.params import BadParameter
-from vibrochute.stagedir import check_identity, prepare_flow_extension
+from vibrochute.stagedir import check_identity, own_restarts, prepare_flow_extension
 from vibrochute.warm_start import warm_start
 
 
@@ -108,6 +110,15 @@ class Identity(unittest.TestCase):
             self.assertTrue(check_identity("flow", tmp, longer, extend=True))
             prepare_flow_extension(tmp, longer, None)
             self.assertFalse(os.path.exists(marker))
+
+    def test_final_restart_wins_a_tie_with_the_periodic_restart_of_its_step(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            with open(os.path.join(tmp, "meta.json"), "w") as f:
+                json.dump({"stage": "flow", "status": "done", "final_step": 3000000, "params": {}}, f)
+            os.makedirs(os.path.join(tmp, "restart"))
+            for name in ("restart/state.2900000.restart", "restart/state.3000000.restart", "final.restart"):
+                written(os.path.join(tmp, name), "x")
+            self.assertEqual(own_restarts(tmp)[-1], (3000000, os.path.join(tmp, "final.restart")))
 
 
 if __name__ == "__main__":

@@ -53,7 +53,9 @@ def own_restarts(stage_dir):
     final = os.path.join(stage_dir, "final.restart")
     if meta and meta.get("final_step") is not None and os.path.exists(final):
         found.append((int(meta["final_step"]), final))
-    return sorted(found)
+    # final.restart wins a tie with the periodic restart of its step: a finished stage's
+    # downstream stages (and a pack of it) need it by that name
+    return sorted(found, key=lambda sp: (sp[0], sp[1] == final))
 
 
 def check_identity(stage, stage_dir, params, extend=False):
