@@ -64,9 +64,10 @@ def not_finished(stage_dir):
     dt = stage_dt(meta)
     if dt is None:
         return "unfinished"
-    if not held_steps(stage_dir):
+    steps = held_steps(stage_dir)
+    if not steps:
         return "started, no restart yet"
-    held = f"{held_steps(stage_dir) * dt:.4g} t0"
+    held = f"{steps * dt:.4g} t0"
     flow = meta.get("stage") == "flow"
     verdict = load_json(os.path.join(stage_dir, "flow-check.json" if flow else "steady.json"))
     if verdict and not verdict.get("steady"):

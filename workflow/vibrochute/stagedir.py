@@ -8,7 +8,7 @@ import re
 
 from .files import load_json
 from .params import IDENTITY, IDENTITY_UNSET, BadParameter, number, phase_locking
-from .warm_start import is_profile_start
+from .warm_start import start_kind
 
 def held_steps(stage_dir):
     """The steps a stage holds: up to its newest restart, which an interrupted run leaves
@@ -92,14 +92,13 @@ def check_flow_start(stage_dir, old, params):
     the same profile file elsewhere (a copy, another machine) is the same start, an edited
     one is not, nor a Bagnold start with another u_s."""
     a, b = old.get("flow_init") or "rest", params.get("flow_init") or "rest"
-    if (is_profile_start(a) and is_profile_start(b)) or a == b == "bagnold":  # bagnold: u_s may differ
-        if old.get("warm_ux") != params.get("warm_ux"):
-            raise BadParameter(f"{stage_dir} was run with flow_init={a}, now asked for "
-                               f"flow_init={b}, whose u_x(z) differs from the one the run "
-                               "started with; use another RUNS directory or remove that one")
-    elif a != b:
+    if start_kind(a) != start_kind(b):
         raise BadParameter(f"{stage_dir} was run with flow_init={a}, now asked for flow_init={b}; "
                            "use another RUNS directory or remove that one")
+    if start_kind(a) != "rest" and old.get("warm_ux") != params.get("warm_ux"):
+        raise BadParameter(f"{stage_dir} was run with flow_init={a}, now asked for "
+                           f"flow_init={b}, whose u_x(z) differs from the one the run "
+                           "started with; use another RUNS directory or remove that one")
 
 
 def flow_steps(params):

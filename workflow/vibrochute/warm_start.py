@@ -104,22 +104,16 @@ def profile_surface(rows):
     return top + 0.5
 
 
-def profile_path(path):
-    """Where a FLOW_INIT profile is: as given, else (a scene's default names a file of
-    the checkout) relative to the checkout."""
-    if not os.path.isabs(path) and not os.path.exists(path):
-        return os.path.join(ROOT, path)
-    return path
-
-
-def is_profile_start(kind):
-    """Whether a flow_init value names a profile file (not rest or bagnold)."""
-    return kind not in (None, "", "rest", "bagnold")
+def start_kind(flow_init):
+    """rest, bagnold or profile (a flow_init naming a profiles.csv)."""
+    return "rest" if flow_init in (None, "", "rest") else "bagnold" if flow_init == "bagnold" else "profile"
 
 
 def profile_formula(path, params, scene_info):
     """(formula, record) of a start from an earlier run's u_x(z), depth rescaled."""
-    found = profile_path(path)
+    found = path
+    if not os.path.isabs(path) and not os.path.exists(path):
+        found = os.path.join(ROOT, path)  # a scene's default names a file of the checkout
     rows = read_profile(found)
     H, H_from = bed_height(params, scene_info), profile_surface(rows)
     scale = H / H_from
@@ -140,9 +134,9 @@ def profile_formula(path, params, scene_info):
 
 def warm_start(params, scene_info):
     """(formula, record) for params['flow_init'], or (None, None) for a start from rest."""
-    kind = params.get("flow_init", "rest")
-    if kind in ("rest", "", None):
+    kind = start_kind(params.get("flow_init"))
+    if kind == "rest":
         return None, None
     if kind == "bagnold":
         return bagnold_formula(params, scene_info)
-    return profile_formula(kind, params, scene_info)
+    return profile_formula(params["flow_init"], params, scene_info)
