@@ -1,5 +1,7 @@
 """An interrupted vibrate stage, resumed by running the same command again, ends with
-the same dumped steps (and phases) as an uninterrupted one."""
+the same dumped steps (and phases) as an uninterrupted one; while it runs, its frames so
+far can be post-processed from its meta.json."""
+import json
 import os
 import shutil
 import subprocess
@@ -33,6 +35,9 @@ class Resume(unittest.TestCase):
         self.assertTrue(S.kill_when(command(cut), late), "the run ended before it could be interrupted")
         self.assertFalse(os.path.exists(os.path.join(cut, "final.restart")))
         self.assertLess(len(S.dump_steps(cut)), len(S.dump_steps(ref)))
+        running = S.load_meta(cut)
+        self.assertEqual((running["status"], running["final_step"]), ("running", None))
+        cut_frames = self.frames_until(cut, 30000, running)  # written before the restart
 
         resumed = subprocess.run(command(cut), capture_output=True, text=True)
         self.assertEqual(resumed.returncode, 0, resumed.stderr)
@@ -50,11 +55,33 @@ class Resume(unittest.TestCase):
         self.assertLess(abs(check["error_d"]), 1e-9)
         vib_ref.pop("base_check")
         self.assertEqual(vib_ref, vib_cut)
+        # the running stage's meta.json read its frames so far exactly as the finished
+        # one reads the same frames
+        done_frames = self.frames_until(ref, 30000, S.load_meta(ref))
+        self.assertGreaterEqual(len(S.dump_steps(cut_frames)), 8)
+        texts = []
+        for frames in (cut_frames, done_frames):
+            S.profiles(frames)
+            with open(os.path.join(frames, "profiles.csv")) as fh:
+                texts.append(fh.read())
+        self.assertEqual(texts[0], texts[1])  # as text: empty bins hold nan
         # the base is where the formula says in every frame of the resumed run
         meta = S.load_meta(cut)
         z0 = S.base_z(cut, 0, meta)
         for step in S.dump_steps(cut):
             self.assertLess(abs(S.base_z(cut, step, meta) - z0 - S.expected_displacement(meta, step)), 1e-11)
+
+    def frames_until(self, stage_dir, last_step, meta):
+        """A copy of the stage's frames up to last_step beside the given meta.json."""
+        copy = os.path.join(self.tmp, os.path.basename(stage_dir) + "-frames")
+        os.makedirs(os.path.join(copy, "dumps"))
+        for prefix in ("atoms", "contacts"):
+            for step in S.dump_steps(stage_dir, prefix):
+                if step <= last_step:
+                    shutil.copy(S.dump_path(stage_dir, step, prefix), os.path.join(copy, "dumps"))
+        with open(os.path.join(copy, "meta.json"), "w") as fh:
+            json.dump(meta, fh)
+        return copy
 
     def test_more_cycles_continue_a_finished_stage(self):
         d = os.path.join(self.tmp, "more")

@@ -130,8 +130,9 @@ def start(cmd, cwd=None):
 
 def run(cmd, label, thermo=LIGGGHTS_THERMO, total_key=None, total_of=None, on_thermo=None, cwd=None):
     """Run `cmd` in `cwd` and follow it. The progress total is the VC-META value
-    `total_key` (or total_of(meta) once it returns a number); on_thermo(step) is called
-    after every thermo row (stage.py prunes restarts there)."""
+    `total_key` (or total_of(meta) once it returns a number); on_thermo(step, printed) is
+    called after every thermo row with the VC-META values printed so far (stage.py prunes
+    restarts and keeps a running stage's meta.json complete there)."""
     progress = Progress(label)
     result = RunResult(returncode=0)
     interrupted = []
@@ -193,5 +194,5 @@ def follow_thermo(line, thermo, progress, result, on_thermo):
     result.saw_thermo = True
     progress.update(step, sim_time, note)
     if on_thermo:
-        on_thermo(step)
+        on_thermo(step, result.meta)
     return True

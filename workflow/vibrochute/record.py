@@ -55,6 +55,16 @@ def running_record(stage, params, old_meta, extending):
     return running
 
 
+def printed_record(run, params, printed, upstream, warm_record, running):
+    """meta.json of a running stage once its deck has printed what reading its dumps needs
+    (dt, the dumps' columns, the vibration's clock): the finished record's fields, so that
+    chutepost can post-process the frames dumped so far, with status running and the
+    final step of `running` (running_record's: a continued flow's final.restart)."""
+    meta = done_record(run, params, printed, upstream, warm_record, running.get("extended_from"))
+    meta.update({"status": "running", "final_step": running.get("final_step")})
+    return meta
+
+
 def extension_history(old_meta, extending):
     """The flow times a continued flow stage ran to before (their NV dumps set aside)."""
     extended_from = list(old_meta.get("extended_from") or [])

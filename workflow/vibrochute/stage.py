@@ -22,7 +22,7 @@ from . import liggghts
 from .files import load_json, write_atomic, write_json, write_plane_stl
 from .layout import DECKS, STAGES, BadParameter
 from .params import DEFAULTS, number, stage_params, validate
-from .record import done_record, extension_history, running_record
+from .record import done_record, extension_history, printed_record, running_record
 from .stagedir import (RUNNING_RESTARTS, check_identity, keep_attempt, own_restarts,
                        prepare_flow_extension, prune_restarts)
 from .warm_start import WarmStartError, warm_start
@@ -101,13 +101,37 @@ def liggghts_command(args, stage_dir, params, restart_in, resume):
     return cmd
 
 
-def run_attempts(args, stage_dir, params, first_restart, label):
+def meta_keeper(stage_dir, record_so_far):
+    """on_thermo's meta.json job: while a stage runs, rewrite its meta.json whenever the
+    deck has printed more (VC-META), from the dumps' columns on, as record_so_far(printed)
+    (record.printed_record), so that its frames so far can be post-processed. None:
+    nothing to keep (a finished record being continued with more cycles stays as it is)."""
+    last = {}
+
+    def keep(printed):
+        if record_so_far is None or "atom_columns" not in printed or printed == last:
+            return
+        last.clear()
+        last.update(printed)
+        try:
+            write_json(os.path.join(stage_dir, "meta.json"), record_so_far(printed))
+        except BadParameter:
+            pass  # the deck did otherwise than asked: the finished record says so and fails
+    return keep
+
+
+def run_attempts(args, stage_dir, params, first_restart, label, keep_meta):
     """Run the deck, resuming from the newest restart, until it finishes; a restart that
-    LIGGGHTS cannot read is set aside once and the one before it tried. Returns
-    (exit status for main or None, the run's result)."""
+    LIGGGHTS cannot read is set aside once and the one before it tried. keep_meta(printed)
+    runs after every thermo row (meta_keeper). Returns (exit status for main or None, the
+    run's result)."""
     total_key = {"flow": "flow_steps", "vibrate": "vib_steps"}.get(args.stage)
     log_path = os.path.join(stage_dir, "log.lammps")
     attempts = 0
+
+    def on_thermo(_step, printed):
+        prune_restarts(stage_dir, keep=RUNNING_RESTARTS, running=True)
+        keep_meta(printed)
     while True:
         restarts = own_restarts(stage_dir) if args.stage != "base" else []
         resume = bool(restarts)
@@ -122,8 +146,7 @@ def run_attempts(args, stage_dir, params, first_restart, label):
         # restart after an error, restart_forced_liggghts_PID.data) stays with the stage
         result = liggghts.run(liggghts_command(args, stage_dir, params, restart_in, resume), label,
                               total_key=total_key, cwd=stage_dir,
-                              on_thermo=lambda _: prune_restarts(stage_dir, keep=RUNNING_RESTARTS,
-                                                                 running=True))
+                              on_thermo=on_thermo)
         if not result.failed:
             return None, result
         rc, error = result.returncode, result.error
@@ -175,15 +198,17 @@ def main(argv=None):
         prepare_flow_extension(stage_dir, params, args.stamp)
         print(f"[{label}] continuing from flow_time={old_meta['params']['flow_time']} to "
               f"{params['flow_time']} t0", file=sys.stderr)
+    run = {"stage": args.stage, "scene": args.scene, "accuracy": args.accuracy,
+           "launcher": args.mpirun}
     running = running_record(args.stage, params, old_meta, extending)
     if running:
         write_json(os.path.join(stage_dir, "meta.json"), running)
-    status, result = run_attempts(args, stage_dir, params, first_restart, label)
+    keep_meta = meta_keeper(stage_dir, None if running is None else (
+        lambda printed: printed_record(run, params, printed, args.upstream, warm_record, running)))
+    status, result = run_attempts(args, stage_dir, params, first_restart, label, keep_meta)
     if status is not None:
         return status
 
-    run = {"stage": args.stage, "scene": args.scene, "accuracy": args.accuracy,
-           "launcher": args.mpirun}
     try:
         meta = done_record(run, params, printed_values(result), args.upstream, warm_record,
                            extension_history(old_meta, extending))

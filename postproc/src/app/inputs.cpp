@@ -72,6 +72,10 @@ ResolvedInputs resolve_inputs(const InputOptions &opt) {
   }
   if (!meta_path.empty()) {
     r.meta = read_run_meta(meta_path);
+    if (r.meta->running) {
+      std::cerr << "chutepost: note: " << meta_path
+                << " says the stage is still running: the frames dumped so far\n";
+    }
   }
   auto glob_in_run = [&](const char *pattern) -> std::vector<std::string> {
     const fs::path dumps = fs::path(opt.run_dir) / "dumps";

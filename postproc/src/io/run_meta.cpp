@@ -46,6 +46,7 @@ RunMeta read_run_meta(const std::string &path) {
   m.path = path;
   m.stage = get<std::string>(j, "stage", path);
   m.mode = maybe<std::string>(j, "mode", path).value_or("particles");
+  m.running = maybe<std::string>(j, "status", path).value_or("done") == "running";
   if (const auto dt = maybe<double>(j, "dt", path)) {
     m.dt = *dt;
   }
@@ -90,6 +91,11 @@ RunMeta read_run_meta(const std::string &path) {
     }
     m.vibration = vib;
     m.dt = vib.dt;
+  } else if (m.stage == "vibrate") {
+    // without its clock a vibrated run would be read as an unvibrated one
+    throw InputError(path, m.running ? "stage vibrate still starting: no vibration block yet "
+                                       "(stage.py writes it before the first frame)"
+                                     : "stage vibrate without a vibration block");
   }
   return m;
 }

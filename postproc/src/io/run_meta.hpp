@@ -18,6 +18,7 @@ struct Vibration {
 
 struct RunMeta {
   std::string path, stage, mode;
+  bool running = false; // status "running": the stage's frames so far, not its whole run
   double dt = 0.0;
   std::optional<Vibration> vibration;
   std::optional<double> theta;
