@@ -33,6 +33,9 @@ def main(argv=None):
                    help="accuracy presets whose campaigns (beside SCENE_DIR) are compared with it, "
                         "fastest first (the fast path takes the first one valid for a case)")
     p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")
+    p.add_argument("--cores", type=int, default=os.cpu_count() or 1,
+                   help="cores of the machine the runs ran on, for the wall-time target "
+                        "(default: this machine's)")
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
     if not os.path.isdir(a.scene_dir):

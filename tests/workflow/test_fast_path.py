@@ -40,7 +40,7 @@ def summary(d):
 class FastPath(unittest.TestCase):
     def setUp(self):
         self.a = argparse.Namespace(runs="/runs", scene="paper", mode="particles", presets="fast balanced",
-                                    gamma="0.5", nphase="8", cases="24:0 24:0.2 24:1")
+                                    gamma="0.5", nphase="8", cases="24:0 24:0.2 24:1", cores=2)
         patches = [mock.patch.object(fast_path, "measures", measures),
                    mock.patch.object(fast_path, "stage_summary", summary)]
         for p in patches:
@@ -74,6 +74,15 @@ class FastPath(unittest.TestCase):
         self.assertIn("| 24 deg, f = 0.2 | balanced |", text)
         self.assertIn("| 24 deg, f = 1 | reference |", text)
         self.assertIn("is the reference", text)
+        # 8 h of loop time on 2 cores: at least 4 h of wall time, more than the 3 h target
+        self.assertIn("at least 4 h of wall time on 2 cores: NOT met: more than 3 h already", text)
+
+    def test_target_undecided_while_stages_run_and_missed_once_the_loop_time_says_so(self):
+        self.assertIn("not decided yet (3 stages to finish)", fast_path.target_line(3600.0, 1800.0, 3, 2))
+        self.assertIn("at least 0.75 h", fast_path.target_line(3600.0, 1800.0, 3, 2))
+        # unfinished stages' time so far counts: 4 h + 3 h so far on 2 cores > 3 h
+        self.assertIn("NOT met", fast_path.target_line(4 * 3600.0, 3 * 3600.0, 1, 2))
+        self.assertIn("within reach only with every core busy", fast_path.target_line(5 * 3600.0, 0.0, 0, 2))
 
     def test_a_missing_reference_bed_leaves_the_case_to_the_reference(self):
         with mock.patch.dict(RUNS, {"reference": {}}):

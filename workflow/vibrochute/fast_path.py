@@ -9,9 +9,14 @@ case has run, from the reference's bed, so the fast path can be planned first.""
 import os
 
 from . import preset_rule
+from .files import load_json
 from .layout import scene_dir
 from .preset_compare import AGREE, agreement, measures, stage_of
-from .stage_report import stage_summary
+from .stage_report import costs, stage_summary
+
+# The issue's target for the whole reproduction at the fast path: at most this much wall
+# time on the campaigns' machine (2 cores).
+TARGET_WALL_H = 3.0
 
 
 def choice(a, theta, freq, scatter):
@@ -63,17 +68,36 @@ def needed_stages(a, preset, theta, freq):
 
 
 def cost(stages):
-    """(wall seconds, atom-steps, stages not finished) of a set of stage folders."""
-    wall = steps = 0.0
+    """(wall seconds, atom-steps, stages not finished, wall seconds the unfinished ones
+    have run so far) of a set of stage folders."""
+    wall = steps = so_far = 0.0
     missing = []
     for d in sorted(stages):
         s = stage_summary(d)
         if s is None:
             missing.append(d)
+            meta = load_json(os.path.join(d, "meta.json"))
+            so_far += costs(d, meta)["wall_s"] if meta else 0.0
             continue
         wall += s["wall_s"]
         steps += s["atom_steps"]
-    return wall, steps, missing
+    return wall, steps, missing, so_far
+
+
+def target_line(wall_s, so_far_s, unfinished, cores):
+    """The 3 h target against the loop time spent: the wall time cannot be less than the
+    loop time over the cores, so once that exceeds the target it is missed."""
+    least = (wall_s + so_far_s) / cores / 3600
+    if least > TARGET_WALL_H:
+        verdict = f"NOT met: more than {TARGET_WALL_H:g} h already"
+    elif unfinished:
+        verdict = f"not decided yet ({unfinished} stages to finish)"
+    else:
+        verdict = "within reach only with every core busy throughout"
+    return (f"Target: the whole reproduction at the fast path in at most {TARGET_WALL_H:g} h of wall time "
+            f"on this machine. Its stages have run {(wall_s + so_far_s) / 3600:.3g} h of LIGGGHTS loop time "
+            f"({so_far_s / 3600:.3g} h of it in stages not finished yet), at least {least:.3g} h of wall time "
+            f"on {cores} cores: {verdict}.")
 
 
 def versus(preset, m, ref):
@@ -117,11 +141,12 @@ def lines(a, scatter):
         stages.update(needed_stages(a, preset, theta, freq))
         spent = f"{m['wall_s'] / 3600:.3g} | {m['atom_steps']:.3g}" if m else " | "
         out.append(f"| {label} | {preset} | {why} | {versus(preset, m, ref)} | {spent} |")
-    wall, steps, missing = cost(stages)
+    wall, steps, missing, so_far = cost(stages)
     out += ["", f"The fast path's stages (each case with its NV control, and each preset tree's base and bed, "
             f"each once): {len(stages) - len(missing)} of {len(stages)} finished, {wall / 3600:.3g} h of "
             f"LIGGGHTS loop time (summed over stages, whichever ran in parallel), {steps:.3g} atom-steps"
-            + (f"; not finished: {len(missing)}." if missing else ".")]
+            + (f"; not finished: {len(missing)}." if missing else "."),
+            "", target_line(wall, so_far, len(missing), a.cores)]
     starts = warm_starts(a, stages)
     if starts:
         out.append("Warm starts, whose profile's own run is not counted: " + "; ".join(starts) + ".")

@@ -247,7 +247,8 @@ def presets_section(a, scatter):
              "sound needs to cross the bed, H / (d sqrt(kn / m)), over the period).", ""]
     cases = " ".join(f"{t}:{f}" for t in a.thetas.split() for f in ["0"] + a.freqs.split())
     opts = argparse.Namespace(runs=runs, scene=a.scene, mode=a.mode, presets=a.presets, cases=cases,
-                              gamma=a.gamma, nphase=a.nphase, window_scatter=a.window_scatter)
+                              gamma=a.gamma, nphase=a.nphase, window_scatter=a.window_scatter,
+                              cores=a.cores)
     lines += table(opts) + [""] + fast_path.lines(opts, scatter)
     for preset in a.presets.split():
         d = scene_dir(runs, a.scene, a.mode, preset)
