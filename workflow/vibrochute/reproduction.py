@@ -208,6 +208,14 @@ def statements_section(a, findings):
     for theta in a.thetas.split():
         state = nv_control(flow_dir(a.scene_dir, theta))
         lines.append(f"- {theta} deg NV control: " + (state or not_finished(flow_dir(a.scene_dir, theta))) + ".")
+    static_rows = [r for t in a.thetas.split() for r in matching(findings, t, ["NV: the bed is static"])]
+    for r in static_rows:
+        if r["verdict"] == "not consistent":
+            # SPEC 2 starts these cases from a settled static bed, which this packing
+            # does not reach: they start where the NV control ended, as every case does
+            lines.append(f"- The {r['angle']} deg bed does not come to rest without vibration, so its vibrated "
+                         "cases start from the end of its NV control, a slowly creeping bed, not from the "
+                         "static bed of the study's protocol; the NV control is that creep.")
     return lines + [""]
 
 

@@ -1,0 +1,37 @@
+"""vibrochute/reproduction.py's headline statements on fabricated findings: a bed the
+study calls static that creeps here is said to be where its vibrated cases start from;
+a bed found static is not."""
+import argparse
+import shutil
+import tempfile
+import unittest
+
+from vibrochute import reproduction
+
+
+def finding(verdict):
+    return {"angle": "19", "finding": "NV: the bed is static", "measured": "u_surface = 0.17 +/- 0.02",
+            "verdict": verdict}
+
+
+class Statements(unittest.TestCase):
+    def setUp(self):
+        self.a = argparse.Namespace(scene_dir=tempfile.mkdtemp(prefix="vc-statements-"), thetas="19 24")
+        self.addCleanup(shutil.rmtree, self.a.scene_dir, True)
+
+    def text(self, verdict):
+        return "\n".join(reproduction.statements_section(self.a, [finding(verdict)]))
+
+    def test_a_creeping_bed_is_the_start_of_its_cases(self):
+        text = self.text("not consistent")
+        self.assertIn("| 19 deg is static without vibration | NV: the bed is static | u_surface = 0.17", text)
+        self.assertIn("The 19 deg bed does not come to rest without vibration, so its vibrated cases "
+                      "start from the end of its NV control", text)
+        self.assertIn("- 19 deg NV control: not run.", text)
+
+    def test_a_static_bed_needs_no_such_note(self):
+        self.assertNotIn("does not come to rest", self.text("consistent"))
+
+
+if __name__ == "__main__":
+    unittest.main()
