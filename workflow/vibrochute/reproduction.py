@@ -116,13 +116,14 @@ def findings_section(findings):
 
 def approach_section(a):
     """How each vibrated case of the reference campaign approached its steady state:
-    the mean velocity of chutepost steady's blocks against its NV control's."""
+    the mean and surface velocity of chutepost steady's blocks against its NV control's."""
     lines = ["## Approach to the steady state", "",
              "Mean velocity of the flow particles, (g d)^1/2, per block of the vibrated run (chutepost "
              "steady's series, steady.csv) about every 100 t0, beside the NV control's (the thermo mean "
-             "of its checked window, flow-check.json); the drift of the last window tested, and the verdict.", "",
-             "| case | NV u_mean | u_mean at t (t0) | drift over the tested window | verdict |",
-             "|---|---|---|---|---|"]
+             "of its checked window, flow-check.json), and the surface velocity of the same blocks; the "
+             "drift of u_mean over the last window tested, and the verdict.", "",
+             "| case | NV u_mean | u_mean at t (t0) | u_surface at t | drift over the tested window | verdict |",
+             "|---|---|---|---|---|---|"]
     for theta in a.thetas.split():
         check = load_json(os.path.join(flow_dir(a.scene_dir, theta), "flow-check.json")) or {}
         u_nv = check.get("thermo", {}).get("u_x", {}).get("mean")
@@ -133,12 +134,13 @@ def approach_section(a):
             if got is None:
                 ran = stage_summary(d) is not None
                 lines.append(f"| {theta} deg, f = {f} | {nv} | "
-                             + ("no steady test (a fixed number of cycles)" if ran else not_finished(d)) + " | | |")
+                             + ("no steady test (a fixed number of cycles)" if ran else not_finished(d)) + " | | | |")
                 continue
-            series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u in got["series"])
+            series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u, _ in got["series"])
+            surface = ", ".join(f"{us:.4g}" for _, _, us in got["series"])
             drift = f"{got['drift']:+.2%}" if got["drift"] is not None else ""
             verdict = f"steady from {got['window_from']:.4g} t0" if got["steady"] else "not steady yet"
-            lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {drift} | {verdict} |")
+            lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {surface} | {drift} | {verdict} |")
     return lines + [""]
 
 

@@ -77,9 +77,9 @@ def not_finished(stage_dir):
 
 def approach(stage_dir, every=100.0):
     """How a vibrated stage approached its steady state, from chutepost steady's block
-    series (steady.csv: mean velocity per block) and verdict (steady.json): [(block
-    time, u_mean)] about every `every` t0 and the last block, the window's relative drift
-    of u_mean and the verdict; None without them."""
+    series (steady.csv: mean and surface velocity per block) and verdict (steady.json):
+    [(block time, u_mean, u_surface)] about every `every` t0 and the last block, the
+    window's relative drift of u_mean and the verdict; None without them."""
     path, verdict = os.path.join(stage_dir, "steady.csv"), load_json(os.path.join(stage_dir, "steady.json"))
     if not os.path.exists(path) or not verdict:
         return None
@@ -87,10 +87,10 @@ def approach(stage_dir, every=100.0):
     picked, t_next = [], 0.0
     for r in rows:
         if r["time"] >= t_next - 1e-9:
-            picked.append((r["time"], r["u_mean"]))
+            picked.append((r["time"], r["u_mean"], r["u_surface"]))
             t_next = r["time"] + every
     if rows and picked[-1][0] != rows[-1]["time"]:
-        picked.append((rows[-1]["time"], rows[-1]["u_mean"]))
+        picked.append((rows[-1]["time"], rows[-1]["u_mean"], rows[-1]["u_surface"]))
     drift = verdict.get("tests", {}).get("u_mean", {}).get("relative_drift")
     return {"series": picked, "drift": drift, "steady": bool(verdict.get("steady")),
             "window_from": verdict.get("from_first_time")}
