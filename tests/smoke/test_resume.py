@@ -55,9 +55,11 @@ class Resume(unittest.TestCase):
         self.assertLess(abs(check["error_d"]), 1e-9)
         vib_ref.pop("base_check")
         self.assertEqual(vib_ref, vib_cut)
-        # the running stage's meta.json read its frames so far exactly as the finished
-        # one reads the same frames
-        done_frames = self.frames_until(ref, 30000, S.load_meta(ref))
+        # the running stage's meta.json was the finished one's but for its status, end and
+        # cost, and reads its frames so far exactly as the finished one reads them
+        done = S.load_meta(cut)
+        self.assertEqual(self.comparable(running), self.comparable(done))
+        done_frames = self.frames_until(cut, 30000, done, name="done-frames")
         self.assertGreaterEqual(len(S.dump_steps(cut_frames)), 8)
         texts = []
         for frames in (cut_frames, done_frames):
@@ -71,9 +73,21 @@ class Resume(unittest.TestCase):
         for step in S.dump_steps(cut):
             self.assertLess(abs(S.base_z(cut, step, meta) - z0 - S.expected_displacement(meta, step)), 1e-11)
 
-    def frames_until(self, stage_dir, last_step, meta):
+    @staticmethod
+    def comparable(meta):
+        """meta.json without what only the end of a stage knows."""
+        meta = json.loads(json.dumps(meta))
+        for key in ("status", "final_step", "throughput"):
+            meta.pop(key, None)
+        meta["derived"].pop("final_step", None)
+        meta["derived"].pop("base_check_step", None)
+        meta["derived"].pop("base_check_error", None)
+        meta["vibration"].pop("base_check", None)
+        return meta
+
+    def frames_until(self, stage_dir, last_step, meta, name="frames"):
         """A copy of the stage's frames up to last_step beside the given meta.json."""
-        copy = os.path.join(self.tmp, os.path.basename(stage_dir) + "-frames")
+        copy = os.path.join(self.tmp, f"{os.path.basename(stage_dir)}-{name}")
         os.makedirs(os.path.join(copy, "dumps"))
         for prefix in ("atoms", "contacts"):
             for step in S.dump_steps(stage_dir, prefix):

@@ -6,7 +6,7 @@
     liggghts   the one LIGGGHTS/LAMMPS runner (progress line, VC-META, VC-ERROR)
     thermo     the decks' thermo rows (decks/lib/monitor.lig)
     stagedir   a stage folder: restarts, dumps, identity, flow extension
-    record     meta.json of a finished stage
+    record     meta.json of a running and of a finished stage
     warm_start FLOW_INIT velocity profiles
     energy     the energy budget of a stage (energy_budget.py)
     stats      trend test and block standard error

@@ -128,6 +128,15 @@ def start(cmd, cwd=None):
                                 "workflow/install-deps.sh)", exc.filename) from None
 
 
+def stop(proc):
+    """Terminate a started run's process group and wait for it."""
+    try:
+        os.killpg(proc.pid, signal.SIGTERM)
+    except ProcessLookupError:
+        pass
+    proc.wait()
+
+
 def run(cmd, label, thermo=LIGGGHTS_THERMO, total_key=None, total_of=None, on_thermo=None, cwd=None):
     """Run `cmd` in `cwd` and follow it. The progress total is the VC-META value
     `total_key` (or total_of(meta) once it returns a number); on_thermo(step, printed) is
@@ -168,6 +177,10 @@ def run(cmd, label, thermo=LIGGGHTS_THERMO, total_key=None, total_of=None, on_th
                 result.loop_time_s += float(m.group(1))
                 result.atom_steps += float(m.group(3)) * float(m.group(4))
         proc.wait()
+    except BaseException:
+        # never leave LIGGGHTS running unsupervised in the stage folder
+        stop(proc)
+        raise
     finally:
         for s, h in old.items():
             signal.signal(s, h)

@@ -50,8 +50,11 @@ def running_record(stage, params, old_meta, extending):
     extended_from = extension_history(old_meta, extending)
     if extended_from:
         running["extended_from"] = extended_from
-    if extending:  # final.restart stays the state to continue from (own_restarts)
-        running["final_step"] = old_meta["final_step"]
+    # final.restart stays the state a continued flow goes on from (own_restarts), also
+    # when the continuation was interrupted and is resumed (its running record has it)
+    if extending or old_meta.get("status") == "running":
+        if old_meta.get("final_step") is not None:
+            running["final_step"] = old_meta["final_step"]
     return running
 
 

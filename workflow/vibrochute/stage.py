@@ -106,17 +106,19 @@ def meta_keeper(stage_dir, record_so_far):
     deck has printed more (VC-META), from the dumps' columns on, as record_so_far(printed)
     (record.printed_record), so that its frames so far can be post-processed. None:
     nothing to keep (a finished record being continued with more cycles stays as it is)."""
-    last = {}
+    last, failed = {}, []
 
     def keep(printed):
-        if record_so_far is None or "atom_columns" not in printed or printed == last:
+        if record_so_far is None or "atom_columns" not in printed or printed == last or failed:
             return
         last.clear()
         last.update(printed)
         try:
             write_json(os.path.join(stage_dir, "meta.json"), record_so_far(printed))
-        except BadParameter:
-            pass  # the deck did otherwise than asked: the finished record says so and fails
+        except Exception as exc:  # noqa: BLE001 (a convenience must not stop the run)
+            failed.append(exc)
+            print(f"stage.py: warning: {stage_dir}/meta.json not completed while running ({exc}); "
+                  "the finished stage's record is written (or refused) at its end", file=sys.stderr)
     return keep
 
 

@@ -74,7 +74,8 @@ ResolvedInputs resolve_inputs(const InputOptions &opt) {
     r.meta = read_run_meta(meta_path);
     if (r.meta->running) {
       std::cerr << "chutepost: note: " << meta_path
-                << " says the stage is still running: the frames dumped so far\n";
+                << " says the stage has not finished (running, interrupted or failed): reading the "
+                   "frames dumped so far\n";
     }
   }
   auto glob_in_run = [&](const char *pattern) -> std::vector<std::string> {

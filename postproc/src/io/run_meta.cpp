@@ -93,8 +93,9 @@ RunMeta read_run_meta(const std::string &path) {
     m.dt = vib.dt;
   } else if (m.stage == "vibrate") {
     // without its clock a vibrated run would be read as an unvibrated one
-    throw InputError(path, m.running ? "stage vibrate still starting: no vibration block yet "
-                                       "(stage.py writes it before the first frame)"
+    throw InputError(path, m.running ? "stage vibrate without a vibration block yet (stage.py "
+                                       "adds it once the deck has defined its dumps; a stage "
+                                       "started by an older stage.py gets it when resumed)"
                                      : "stage vibrate without a vibration block");
   }
   return m;
