@@ -1,7 +1,8 @@
 """Per-angle scene defaults (NAME@THETA in workflow/scenes/NAME.vars): the paper scene's
 24 degree NV flow starts warm from the steady profile of the run from rest and runs 500
 t0 before its first flow check (FLOW_TIME=auto, chunks of 250 t0: the route measured to
-pass at 750 t0); other angles start from rest with the scene's flow_time; --var still
+pass at 750 t0); the 19 degree flow runs 300 t0 from rest (its creep passes the check
+there); other angles start from rest with the scene's flow_time; --var still
 wins; a key whose angle is not a number is refused."""
 import os
 import subprocess
@@ -20,8 +21,13 @@ class PerAngle(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(ROOT, PROFILE)))
         self.assertFalse(any("@" in k for k in p))  # nothing of it reaches the decks
 
+    def test_the_paper_scene_at_19_degrees(self):
+        # its bed creeps: the flow check passes it at 300 t0 from rest, not 3000
+        p = resolve_params("paper", "reference", {"theta": "19"})
+        self.assertEqual((p.get("flow_init"), p["flow_time"]), (None, "300"))
+
     def test_other_angles_keep_the_scene_defaults(self):
-        for theta in ("19", "24.5", "23"):
+        for theta in ("19.5", "24.5", "23"):
             p = resolve_params("paper", "reference", {"theta": theta})
             self.assertNotIn("flow_init", p, theta)
             self.assertEqual(p["flow_time"], "3000", theta)
