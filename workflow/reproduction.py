@@ -2,12 +2,15 @@
 """The reproduction report from a campaign's runs (workflow/vibrochute/reproduction.py):
 
     reproduction.py SCENE_DIR [--thetas "19 24"] [--freqs "0.1 0.2 1 10"] [--gamma 0.5]
-                    [--nphase 8] [--window-scatter FILE.json|none] --out docs/reproduction.md
+                    [--nphase 8] [--window-scatter FILE.json|none] [--cores 2] --out docs/reproduction.md
 
 --window-scatter: the scene's window-to-window scatter of the velocity that widens the
 velocities' SEs (default: docs/measured/window-scatter-SCENE.json when it exists; none:
 the blocks' SEs only; vibrochute/window_scatter.py). The findings it includes were
 written by workflow/findings.py with their own --window-scatter (make passes both the same).
+
+--cores: the cores of the machine the campaigns ran on, against which the fast path's
+3 h target is judged (default 2, the target's machine).
 
 writes OUT and its figures in OUT without .md (docs/reproduction/).
 """
@@ -17,6 +20,7 @@ import shlex
 import sys
 
 from vibrochute import reproduction
+from vibrochute.fast_path import TARGET_CORES
 from vibrochute.preset_rule import FASTEST_FIRST
 
 
@@ -33,11 +37,14 @@ def main(argv=None):
                    help="accuracy presets whose campaigns (beside SCENE_DIR) are compared with it, "
                         "fastest first (the fast path takes the first one valid for a case)")
     p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")
-    p.add_argument("--cores", type=int, default=os.cpu_count() or 1,
-                   help="cores of the machine the runs ran on, for the wall-time target "
-                        "(default: this machine's)")
+    p.add_argument("--cores", type=int, default=TARGET_CORES,
+                   help="cores of the machine the campaigns ran on, for the wall-time target "
+                        f"(default {TARGET_CORES}: the target's machine)")
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
+    if a.cores < 1:
+        print(f"reproduction: --cores {a.cores}: expected a whole number >= 1", file=sys.stderr)
+        return 2
     if not os.path.isdir(a.scene_dir):
         print(f"reproduction: {a.scene_dir}: no such scene directory", file=sys.stderr)
         return 2

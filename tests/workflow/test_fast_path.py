@@ -7,6 +7,7 @@ import unittest
 from unittest import mock
 
 from vibrochute import fast_path
+from vibrochute.thermo import LoopTotals
 
 BED = {"surface": 49.0, "meta": {"base_top": 4.0, "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
 
@@ -37,12 +38,18 @@ def summary(d):
     return {"wall_s": 3600.0, "atom_steps": 1e9, "meta": {}}
 
 
+def totals(d):
+    # ... on one rank
+    return LoopTotals(3600.0, 1e9, 1e6, 3600.0)
+
+
 class FastPath(unittest.TestCase):
     def setUp(self):
         self.a = argparse.Namespace(runs="/runs", scene="paper", mode="particles", presets="fast balanced",
                                     gamma="0.5", nphase="8", cases="24:0 24:0.2 24:1", cores=2)
         patches = [mock.patch.object(fast_path, "measures", measures),
-                   mock.patch.object(fast_path, "stage_summary", summary)]
+                   mock.patch.object(fast_path, "stage_summary", summary),
+                   mock.patch.object(fast_path, "loop_totals", totals)]
         for p in patches:
             p.start()
             self.addCleanup(p.stop)
@@ -74,15 +81,27 @@ class FastPath(unittest.TestCase):
         self.assertIn("| 24 deg, f = 0.2 | balanced |", text)
         self.assertIn("| 24 deg, f = 1 | reference |", text)
         self.assertIn("is the reference", text)
-        # 8 h of loop time on 2 cores: at least 4 h of wall time, more than the 3 h target
-        self.assertIn("at least 4 h of wall time on 2 cores: NOT met: more than 3 h already", text)
 
-    def test_target_undecided_while_stages_run_and_missed_once_the_loop_time_says_so(self):
-        self.assertIn("not decided yet (3 stages to finish)", fast_path.target_line(3600.0, 1800.0, 3, 2))
-        self.assertIn("at least 0.75 h", fast_path.target_line(3600.0, 1800.0, 3, 2))
-        # unfinished stages' time so far counts: 4 h + 3 h so far on 2 cores > 3 h
-        self.assertIn("NOT met", fast_path.target_line(4 * 3600.0, 3 * 3600.0, 1, 2))
-        self.assertIn("within reach only with every core busy", fast_path.target_line(5 * 3600.0, 0.0, 0, 2))
+    def test_target_bounds_by_the_longest_chain_and_by_core_time(self):
+        def c(spent, missing=(), unknown=()):
+            return {"spent": spent, "missing": list(missing), "unknown": list(unknown)}
+        h = 3600.0
+        chains = [["base", "bed", "nv", "f1"], ["base", "bed", "nv", "f10"]]
+        # one rank each: the chain base + bed + nv + f1 = 3.5 h alone passes 3 h
+        spent = {"base": (0.1 * h, 0.1 * h), "bed": (0.4 * h, 0.4 * h), "nv": (2 * h, 2 * h),
+                 "f1": (1 * h, 1 * h), "f10": (0.5 * h, 0.5 * h)}
+        self.assertIn("at least 3.5 h of wall time: NOT met", fast_path.target_line(chains, c(spent, ["f10"]), 2))
+        # shorter chains (2.1 h), but 6.4 h of core time (runs on several ranks) over 2 cores
+        spent = {k: (v[0] * 0.6, v[1] * 1.6) for k, v in spent.items()}
+        line = fast_path.target_line(chains, c(spent), 2)
+        self.assertIn("at least 3.2 h", line)
+        self.assertIn("NOT met", line)
+        # within both bounds: undecided while a stage runs or a cost is unknown, never "met"
+        small = {k: (v[0] / 4, v[1] / 4) for k, v in spent.items()}
+        self.assertIn("not decided yet (1 stages to run or finish)", fast_path.target_line(chains, c(small, ["f10"]), 2))
+        self.assertIn("their cost is unknown", fast_path.target_line(chains, c(small, unknown=["base"]), 2))
+        self.assertIn("not excluded by these bounds", fast_path.target_line(chains, c(small), 2))
+        self.assertNotIn(": met", fast_path.target_line(chains, c(small), 2))
 
     def test_a_missing_reference_bed_leaves_the_case_to_the_reference(self):
         with mock.patch.dict(RUNS, {"reference": {}}):

@@ -25,12 +25,12 @@ class Statements(unittest.TestCase):
     def test_a_creeping_bed_is_the_start_of_its_cases(self):
         text = self.text("not consistent")
         self.assertIn("| 19 deg is static without vibration | NV: the bed is static | u_surface = 0.17", text)
-        self.assertIn("The 19 deg bed does not come to rest without vibration, so its vibrated cases "
-                      "start from the end of its NV control", text)
+        self.assertIn("The 19 deg bed did not come to rest without vibration, so its vibrated cases "
+                      "started from the NV state start from a slowly creeping bed", text)
         self.assertIn("- 19 deg NV control: not run.", text)
 
     def test_a_static_bed_needs_no_such_note(self):
-        self.assertNotIn("does not come to rest", self.text("consistent"))
+        self.assertNotIn("did not come to rest", self.text("consistent"))
 
 
 if __name__ == "__main__":

@@ -12,11 +12,14 @@ from . import preset_rule
 from .files import load_json
 from .layout import scene_dir
 from .preset_compare import AGREE, agreement, measures, stage_of
-from .stage_report import costs, stage_summary
+from .stage_report import stage_summary
+from .thermo import loop_totals
+from .warm_start import start_kind
 
 # The issue's target for the whole reproduction at the fast path: at most this much wall
-# time on the campaigns' machine (2 cores).
+# time on the campaigns' machine, which has this many cores.
 TARGET_WALL_H = 3.0
+TARGET_CORES = 2
 
 
 def choice(a, theta, freq, scatter):
@@ -68,36 +71,47 @@ def needed_stages(a, preset, theta, freq):
 
 
 def cost(stages):
-    """(wall seconds, atom-steps, stages not finished, wall seconds the unfinished ones
-    have run so far) of a set of stage folders."""
-    wall = steps = so_far = 0.0
-    missing = []
+    """What a set of stage folders cost: loop seconds and atom-steps of the finished ones,
+    the ones not finished (not run, or running), the finished ones that kept no LIGGGHTS
+    logs (their cost is unknown), and per folder the loop and core seconds spent so far
+    (finished or not)."""
+    out = {"wall_s": 0.0, "atom_steps": 0.0, "missing": [], "unknown": [], "spent": {}}
     for d in sorted(stages):
+        totals = loop_totals(d)
+        out["spent"][d] = (totals.wall, totals.core_s)
         s = stage_summary(d)
         if s is None:
-            missing.append(d)
-            meta = load_json(os.path.join(d, "meta.json"))
-            so_far += costs(d, meta)["wall_s"] if meta else 0.0
+            out["missing"].append(d)
             continue
-        wall += s["wall_s"]
-        steps += s["atom_steps"]
-    return wall, steps, missing, so_far
+        out["wall_s"] += s["wall_s"]
+        out["atom_steps"] += s["atom_steps"]
+        if s["wall_s"] == 0:
+            out["unknown"].append(d)
+    return out
 
 
-def target_line(wall_s, so_far_s, unfinished, cores):
-    """The 3 h target against the loop time spent: the wall time cannot be less than the
-    loop time over the cores, so once that exceeds the target it is missed."""
-    least = (wall_s + so_far_s) / cores / 3600
+def target_line(chains, c, cores):
+    """The wall-time target against what the stages have spent. The wall time cannot be
+    less than the longest chain of stages that run one after another (base, bed, NV
+    flow, case: a stage's loop time is wall time), nor than all their core time shared
+    by the cores; once either passes the target it is missed."""
+    chain_s = max((sum(c["spent"][d][0] for d in chain) for chain in chains), default=0.0)
+    core_s = sum(core for _, core in c["spent"].values())
+    least = max(chain_s, core_s / cores) / 3600
     if least > TARGET_WALL_H:
         verdict = f"NOT met: more than {TARGET_WALL_H:g} h already"
-    elif unfinished:
-        verdict = f"not decided yet ({unfinished} stages to finish)"
+    elif c["missing"]:
+        verdict = f"not decided yet ({len(c['missing'])} stages to run or finish)"
+    elif c["unknown"]:
+        verdict = f"not decided ({len(c['unknown'])} finished stages kept no logs: their cost is unknown)"
     else:
-        verdict = "within reach only with every core busy throughout"
+        verdict = ("not excluded by these bounds; whether it was met depends on how the runs shared "
+                   "the machine (their elapsed time is not measured here)")
     return (f"Target: the whole reproduction at the fast path in at most {TARGET_WALL_H:g} h of wall time "
-            f"on this machine. Its stages have run {(wall_s + so_far_s) / 3600:.3g} h of LIGGGHTS loop time "
-            f"({so_far_s / 3600:.3g} h of it in stages not finished yet), at least {least:.3g} h of wall time "
-            f"on {cores} cores: {verdict}.")
+            f"on a {cores}-core machine. Its stages have spent so far {chain_s / 3600:.3g} h of loop time in "
+            f"the longest chain that runs one stage after another (base, bed, NV flow, case) and "
+            f"{core_s / 3600:.3g} h of core time in all (loop time x ranks), so at least {least:.3g} h of "
+            f"wall time: {verdict}.")
 
 
 def versus(preset, m, ref):
@@ -116,10 +130,10 @@ def warm_starts(a, stages):
     profile: its cost belongs to whichever run made it."""
     out = []
     for d in sorted(stages):
-        s = stage_summary(d)
-        warm = (s or {}).get("meta", {}).get("warm_start") or {}
-        if warm.get("kind") == "profile":
-            out.append(f"`{os.path.relpath(d, a.runs)}` started from `{warm.get('file')}`")
+        meta = load_json(os.path.join(d, "meta.json")) or {}
+        flow_init = (meta.get("params") or {}).get("flow_init")
+        if meta.get("stage") == "flow" and start_kind(flow_init) == "profile":  # finished or not
+            out.append(f"`{os.path.relpath(d, a.runs)}` started from `{flow_init}`")
     return out
 
 
@@ -133,21 +147,23 @@ def lines(a, scatter):
            f"BVF within {AGREE:.0%} or 2 SE, the vibration effect within {100 * AGREE:.0f} percentage points "
            "or 2 SE: the target), and the case's own cost.", "",
            "| case | preset | why | against the reference | wall time h | atom-steps |", "|---|---|---|---|---|---|"]
-    stages = set()
+    stages, chains = set(), []
     for case in a.cases.split():
         theta, freq = case.split(":")
         label = f"{theta} deg, " + ("NV" if float(freq) == 0 else f"f = {freq}")
         preset, why, m, ref = choice(a, theta, freq, scatter)
-        stages.update(needed_stages(a, preset, theta, freq))
+        chains.append(needed_stages(a, preset, theta, freq))
+        stages.update(chains[-1])
         spent = f"{m['wall_s'] / 3600:.3g} | {m['atom_steps']:.3g}" if m else " | "
         out.append(f"| {label} | {preset} | {why} | {versus(preset, m, ref)} | {spent} |")
-    wall, steps, missing, so_far = cost(stages)
+    c = cost(stages)
+    missing = c["missing"]
     out += ["", f"The fast path's stages (each case with its NV control, and each preset tree's base and bed, "
-            f"each once): {len(stages) - len(missing)} of {len(stages)} finished, {wall / 3600:.3g} h of "
-            f"LIGGGHTS loop time (summed over stages, whichever ran in parallel), {steps:.3g} atom-steps"
+            f"each once): {len(stages) - len(missing)} of {len(stages)} finished, {c['wall_s'] / 3600:.3g} h of "
+            f"LIGGGHTS loop time (summed over stages, whichever ran in parallel), {c['atom_steps']:.3g} atom-steps"
             + (f"; not finished: {len(missing)}." if missing else "."),
-            "", target_line(wall, so_far, len(missing), a.cores)]
+            "", target_line(chains, c, a.cores)]
     starts = warm_starts(a, stages)
     if starts:
-        out.append("Warm starts, whose profile's own run is not counted: " + "; ".join(starts) + ".")
+        out += ["", "Warm starts, whose profile's own run is not counted: " + "; ".join(starts) + "."]
     return out + [""]

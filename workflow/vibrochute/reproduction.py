@@ -152,32 +152,43 @@ def runs_section(a, scene_dir, title):
              "every log of the stage (all attempts); t0 run is the stage's final step times dt.",
              "", "| case | stage | start / cycles | t0 run | steady | wall time (h) | atom-steps |",
              "|---|---|---|---|---|---|---|"]
-    total_wall = total_as = 0.0
+    stages = [("base", os.path.join(scene_dir, "base")), ("bed", os.path.join(scene_dir, "bed"))]
     for theta in a.thetas.split():
-        stages = [("NV control", flow_dir(scene_dir, theta))]
-        stages += [(f"f = {f}", case_dir(scene_dir, theta, f, a.gamma, a.nphase)) for f in a.freqs.split()]
-        for label, d in stages:
-            s = stage_summary(d)
-            if s is None:
-                meta = load_json(os.path.join(d, "meta.json"))
-                spent = costs(d, meta) if meta else None
-                lines.append(f"| {theta} deg, {label} | {os.path.basename(d)} | {not_finished(d)} | | | "
-                             + (f"{spent['wall_s'] / 3600:.3g} so far | {spent['atom_steps']:.3g} so far |"
-                                if spent else " | |"))
-                if spent:
-                    total_wall += spent["wall_s"]
-                    total_as += spent["atom_steps"]
-                continue
-            meta = s["meta"]
-            start = s.get("start") if meta["stage"] == "flow" else (
-                f"{meta['final_step'] // meta['vibration']['period_steps']} cycles")
-            lines.append(f"| {theta} deg, {label} | {meta['stage']} | {start} | {s['ran_t0']:.4g} | "
-                         f"{s['steady']} | {s['wall_s'] / 3600:.3g} | {s['atom_steps']:.3g} |")
-            total_wall += s["wall_s"]
-            total_as += s["atom_steps"]
-    lines += ["", f"All cases: {total_wall / 3600:.3g} h of LIGGGHTS loop time, {total_as:.3g} atom-steps "
-              "(base and bed not counted: minutes; unfinished stages as far as they ran).", ""]
+        stages += [(f"{theta} deg, NV control", flow_dir(scene_dir, theta))]
+        stages += [(f"{theta} deg, f = {f}", case_dir(scene_dir, theta, f, a.gamma, a.nphase))
+                   for f in a.freqs.split()]
+    total_wall = total_as = 0.0
+    unknown = []
+    for label, d in stages:
+        line, wall, atom_steps = run_row(label, d)
+        lines.append(line)
+        total_wall += wall
+        total_as += atom_steps
+        if wall == 0 and stage_summary(d) is not None:
+            unknown.append(label)
+    lines += ["", f"All stages: {total_wall / 3600:.3g} h of LIGGGHTS loop time, {total_as:.3g} atom-steps "
+              "(unfinished stages as far as they ran)"
+              + (f"; cost unknown (no LIGGGHTS logs kept): {', '.join(unknown)}." if unknown else "."), ""]
     return lines
+
+
+def run_row(label, d):
+    """A run table's row of one stage folder, with its loop time and atom-steps (so far,
+    when it has not finished)."""
+    s = stage_summary(d)
+    if s is None:
+        meta = load_json(os.path.join(d, "meta.json"))
+        spent = costs(d, meta) if meta else None
+        line = (f"| {label} | {os.path.basename(d)} | {not_finished(d)} | | | "
+                + (f"{spent['wall_s'] / 3600:.3g} so far | {spent['atom_steps']:.3g} so far |" if spent else " | |"))
+        return line, (spent or {}).get("wall_s", 0.0), (spent or {}).get("atom_steps", 0.0)
+    meta = s["meta"]
+    start = (f"{meta['final_step'] // meta['vibration']['period_steps']} cycles" if meta["stage"] == "vibrate"
+             else s["start"])
+    ran = f"{s['ran_t0']:.4g}" if s["ran_t0"] else ""
+    wall = f"{s['wall_s'] / 3600:.3g}" if s["wall_s"] else "no logs"
+    return (f"| {label} | {meta['stage']} | {start} | {ran} | {s['steady']} | {wall} | {s['atom_steps']:.3g} |",
+            s["wall_s"], s["atom_steps"])
 
 
 # The study's headline statements (its abstract and conclusions) and the finding rows
@@ -213,11 +224,13 @@ def statements_section(a, findings):
     static_rows = [r for t in a.thetas.split() for r in matching(findings, t, ["NV: the bed is static"])]
     for r in static_rows:
         if r["verdict"] == "not consistent":
-            # SPEC 2 starts these cases from a settled static bed, which this packing
-            # does not reach: they start where the NV control ended, as every case does
-            lines.append(f"- The {r['angle']} deg bed does not come to rest without vibration, so its vibrated "
-                         "cases start from the end of its NV control, a slowly creeping bed, not from the "
-                         "static bed of the study's protocol; the NV control is that creep.")
+            # SPEC 2 starts these cases from a settled static bed, which this packing did
+            # not reach: cases started from the NV state (vib_from nv) start from the creep
+            ran = stage_summary(flow_dir(a.scene_dir, r["angle"]))
+            within = f" within its {ran['ran_t0']:.4g} t0 NV control" if ran else ""
+            lines.append(f"- The {r['angle']} deg bed did not come to rest without vibration{within}, so its "
+                         "vibrated cases started from the NV state start from a slowly creeping bed, not "
+                         "from the static bed of the study's protocol; the NV control is that creep.")
     return lines + [""]
 
 

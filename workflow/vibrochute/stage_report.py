@@ -19,7 +19,9 @@ def stage_summary(stage_dir):
     if not stage_finished(stage_dir, meta):
         return None
     out = dict(costs(stage_dir, meta), meta=meta, ran_t0=(meta.get("final_step") or 0) * float(meta.get("dt") or 0))
-    if meta["stage"] == "flow":
+    if meta["stage"] in ("base", "bed"):
+        out["start"], out["steady"] = "", ""
+    elif meta["stage"] == "flow":
         check = load_json(os.path.join(stage_dir, "flow-check.json"))
         warm = meta.get("warm_start", {})
         out["start"] = warm.get("kind", "rest") if warm else "rest"
@@ -44,10 +46,12 @@ def stage_dt(meta):
 
 
 def costs(stage_dir, meta):
-    """wall_s, atom_steps and t0_integrated of every run in the stage's logs so far."""
-    wall, atom_steps, steps = loop_totals(stage_dir)
+    """wall_s, core_s (loop time x ranks), atom_steps and t0_integrated of every run in
+    the stage's logs so far."""
+    totals = loop_totals(stage_dir)
     dt = stage_dt(meta)
-    return {"wall_s": wall, "atom_steps": atom_steps, "t0_integrated": steps * dt if dt else 0.0}
+    return {"wall_s": totals.wall, "core_s": totals.core_s, "atom_steps": totals.atom_steps,
+            "t0_integrated": totals.steps * dt if dt else 0.0}
 
 
 def not_finished(stage_dir):

@@ -30,13 +30,16 @@ def auto_in_progress(stage_dir):
 
 
 def stage_finished(stage_dir, meta=None):
-    """Done and stamped by make (done, done.c<N>, done.cauto), and holding nothing beyond
-    its final step: a stage being continued (a CYCLES=auto case between or inside its
-    chunks, more cycles, a longer flow) has status done from its last run but is not
-    finished."""
+    """Done and stamped by make (done, done.c<N>, done.cauto), and, for a flow or vibrate
+    stage, holding nothing beyond its final step: a stage being continued (a CYCLES=auto
+    case between or inside its chunks, more cycles, a longer flow) has status done from
+    its last run but is not finished. Base and bed are never continued (they keep their
+    periodic restarts and record no final step)."""
     meta = meta if meta is not None else load_json(os.path.join(stage_dir, "meta.json"))
     if not meta or meta.get("status") != "done" or not glob.glob(os.path.join(stage_dir, "done*")):
         return False
+    if meta.get("stage") not in ("flow", "vibrate"):
+        return True
     return not auto_in_progress(stage_dir) and held_steps(stage_dir) <= int(meta.get("final_step") or 0)
 
 

@@ -2,8 +2,12 @@
 vx_mean, ovmax, atoms), shared by the scripts and the smoke tests."""
 import glob
 import os
+from collections import namedtuple
 
 from .liggghts import LIGGGHTS_THERMO, LOOP_LINE
+
+# A stage's runs summed: loop seconds, atom-steps, steps, core-seconds (loop time x ranks)
+LoopTotals = namedtuple("LoopTotals", "wall atom_steps steps core_s")
 
 
 def thermo_rows(log_path):
@@ -40,17 +44,17 @@ def stage_thermo(stage_dir, until=None):
 
 
 def loop_totals(stage_dir):
-    """(wall seconds, atom-steps, steps) of every run of every log of the stage: LIGGGHTS'
-    loop lines `Loop time of T on P procs for N steps with M atoms`, summed (a resumed
-    stage's meta.json holds its last attempt only; steps replayed after an interruption
-    count again)."""
-    wall = atom_steps = steps = 0.0
+    """LoopTotals of every run of every log of the stage: LIGGGHTS' loop lines `Loop time
+    of T on P procs for N steps with M atoms`, summed (a resumed stage's meta.json holds
+    its last attempt only; steps replayed after an interruption count again)."""
+    wall = atom_steps = steps = core_s = 0.0
     for log in stage_logs(stage_dir):
         with open(log, errors="replace") as fh:
             for line in fh:
                 m = LOOP_LINE.match(line)
                 if m:
                     wall += float(m.group(1))
+                    core_s += float(m.group(1)) * int(m.group(2))
                     steps += float(m.group(3))
                     atom_steps += float(m.group(3)) * float(m.group(4))
-    return wall, atom_steps, steps
+    return LoopTotals(wall, atom_steps, steps, core_s)
