@@ -35,7 +35,7 @@ def measures(a, preset, theta, freq, scatter=None):
 
 def summary(d):
     # every stage folder of the stubbed runs has finished, one hour each
-    return {"wall_s": 3600.0, "atom_steps": 1e9, "meta": {}}
+    return {"wall_s": 3600.0, "core_s": 3600.0, "atom_steps": 1e9, "meta": {}}
 
 
 def totals(d):

@@ -77,12 +77,13 @@ def cost(stages):
     (finished or not)."""
     out = {"wall_s": 0.0, "atom_steps": 0.0, "missing": [], "unknown": [], "spent": {}}
     for d in sorted(stages):
-        totals = loop_totals(d)
-        out["spent"][d] = (totals.wall, totals.core_s)
         s = stage_summary(d)
         if s is None:
+            totals = loop_totals(d)
+            out["spent"][d] = (totals.wall, totals.core_s)
             out["missing"].append(d)
             continue
+        out["spent"][d] = (s["wall_s"], s["core_s"])
         out["wall_s"] += s["wall_s"]
         out["atom_steps"] += s["atom_steps"]
         if s["wall_s"] == 0:

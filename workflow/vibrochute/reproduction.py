@@ -160,11 +160,11 @@ def runs_section(a, scene_dir, title):
     total_wall = total_as = 0.0
     unknown = []
     for label, d in stages:
-        line, wall, atom_steps = run_row(label, d)
+        line, wall, atom_steps, finished = run_row(label, d)
         lines.append(line)
         total_wall += wall
         total_as += atom_steps
-        if wall == 0 and stage_summary(d) is not None:
+        if finished and wall == 0:
             unknown.append(label)
     lines += ["", f"All stages: {total_wall / 3600:.3g} h of LIGGGHTS loop time, {total_as:.3g} atom-steps "
               "(unfinished stages as far as they ran)"
@@ -173,22 +173,22 @@ def runs_section(a, scene_dir, title):
 
 
 def run_row(label, d):
-    """A run table's row of one stage folder, with its loop time and atom-steps (so far,
-    when it has not finished)."""
+    """A run table's row of one stage folder, its loop time and atom-steps (so far, when
+    it has not finished) and whether it has finished."""
     s = stage_summary(d)
     if s is None:
         meta = load_json(os.path.join(d, "meta.json"))
         spent = costs(d, meta) if meta else None
         line = (f"| {label} | {os.path.basename(d)} | {not_finished(d)} | | | "
                 + (f"{spent['wall_s'] / 3600:.3g} so far | {spent['atom_steps']:.3g} so far |" if spent else " | |"))
-        return line, (spent or {}).get("wall_s", 0.0), (spent or {}).get("atom_steps", 0.0)
+        return line, (spent or {}).get("wall_s", 0.0), (spent or {}).get("atom_steps", 0.0), False
     meta = s["meta"]
     start = (f"{meta['final_step'] // meta['vibration']['period_steps']} cycles" if meta["stage"] == "vibrate"
              else s["start"])
     ran = f"{s['ran_t0']:.4g}" if s["ran_t0"] else ""
     wall = f"{s['wall_s'] / 3600:.3g}" if s["wall_s"] else "no logs"
     return (f"| {label} | {meta['stage']} | {start} | {ran} | {s['steady']} | {wall} | {s['atom_steps']:.3g} |",
-            s["wall_s"], s["atom_steps"])
+            s["wall_s"], s["atom_steps"], True)
 
 
 # The study's headline statements (its abstract and conclusions) and the finding rows
