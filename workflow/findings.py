@@ -225,10 +225,10 @@ def case_24(rep, f, c, nv):
     gain = ratio(c.cycle_mean("u_surface"), u_nv)
     if f <= 0.2:
         rep.add(a, f"f = {f:g}: surface velocity rises (by up to about 15 %)",
-                f"u_surface / NV = {gain}", "above 1 by more than 2 SE, below 1.3 (a rise within 2 SE "
+                f"cycle-mean u_surface / NV = {gain}", "above 1 by more than 2 SE, below 1.3 (a rise within 2 SE "
                 "of 1 or of 1.3: undecided)", rise(gain, 1.3) if math.isfinite(gain.se) else None)
     else:
-        rep.add(a, f"f = {f:g}: surface velocity changes little", f"u_surface / NV = {gain}",
+        rep.add(a, f"f = {f:g}: surface velocity changes little", f"cycle-mean u_surface / NV = {gain}",
                 "within 0.05 of 1", near(gain, 1.0, 0.05))
     bvf = c.series("BVF")
     if f <= 0.2:

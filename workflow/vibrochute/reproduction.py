@@ -150,7 +150,7 @@ def runs_section(a, scene_dir, title):
     lines = [f"## {title}", "",
              "Wall time and atom-steps are LIGGGHTS' loop times and step counts summed over "
              "every log of the stage (all attempts); t0 run is the stage's final step times dt.",
-             "", "| case | stage | start / cycles | t0 run | steady | wall time (h) | atom-steps |",
+             "", "| case | stage | start, cycles | t0 run | steady | wall time (h) | atom-steps |",
              "|---|---|---|---|---|---|---|"]
     stages = [("base", os.path.join(scene_dir, "base")), ("bed", os.path.join(scene_dir, "bed"))]
     for theta in a.thetas.split():
@@ -183,8 +183,8 @@ def run_row(label, d):
                 + (f"{spent['wall_s'] / 3600:.3g} so far | {spent['atom_steps']:.3g} so far |" if spent else " | |"))
         return line, (spent or {}).get("wall_s", 0.0), (spent or {}).get("atom_steps", 0.0), False
     meta = s["meta"]
-    start = (f"{meta['final_step'] // meta['vibration']['period_steps']} cycles" if meta["stage"] == "vibrate"
-             else s["start"])
+    start = (f"{s['start']}, {meta['final_step'] // meta['vibration']['period_steps']} cycles"
+             if meta["stage"] == "vibrate" else s["start"])
     ran = f"{s['ran_t0']:.4g}" if s["ran_t0"] else ""
     wall = f"{s['wall_s'] / 3600:.3g}" if s["wall_s"] else "no logs"
     return (f"| {label} | {meta['stage']} | {start} | {ran} | {s['steady']} | {wall} | {s['atom_steps']:.3g} |",

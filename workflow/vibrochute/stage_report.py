@@ -27,6 +27,8 @@ def stage_summary(stage_dir):
         out["start"] = warm.get("kind", "rest") if warm else "rest"
         out["steady"] = ("steady" if check["steady"] else "NOT steady") if check else "not checked"
     else:
+        vib_from = meta.get("params", {}).get("vib_from", "nv")
+        out["start"] = "NV" if vib_from in ("nv", None, "") else f"f = {vib_from}"
         steady = load_json(os.path.join(stage_dir, "steady.json"))
         if steady and steady.get("steady"):
             out["steady"] = f"steady from {steady['from_first_time']:.4g} t0"

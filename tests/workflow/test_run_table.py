@@ -1,0 +1,63 @@
+"""The run tables' start column (vibrochute/reproduction.py run_row): a vibrated case
+says which state it started from (the NV flow, or a neighbouring frequency's case, whose
+transient it is meant to shorten) beside its cycles; a flow says rest or its warm start."""
+import json
+import os
+import shutil
+import tempfile
+import unittest
+
+from vibrochute import reproduction
+
+LOG = "Loop time of 36.0 on 1 procs for 1000 steps with 2000 atoms\n"
+
+
+def stage_dir(root, name, meta):
+    d = os.path.join(root, name)
+    os.makedirs(d)
+    with open(os.path.join(d, "meta.json"), "w") as fh:
+        json.dump(dict(meta, status="done"), fh)
+    with open(os.path.join(d, "done"), "w"):
+        pass
+    with open(os.path.join(d, "log.lammps"), "w") as fh:
+        fh.write(LOG)
+    return d
+
+
+def vibrate(root, name, vib_from=None):
+    params = {"dt_max": "1e-4", "freq": "0.2", "nphase": "8"}
+    if vib_from is not None:
+        params["vib_from"] = vib_from
+    d = stage_dir(root, name, {"stage": "vibrate", "final_step": 150000, "dt": 1e-4, "params": params,
+                               "vibration": {"period_steps": 50000}})
+    with open(os.path.join(d, "steady.json"), "w") as fh:
+        json.dump({"steady": True, "from_first_time": 4.0}, fh)
+    return d
+
+
+class RunTable(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix="vc-runtable-")
+        self.addCleanup(shutil.rmtree, self.root, True)
+
+    def row(self, d):
+        line, wall, atom_steps, finished = reproduction.run_row("case", d)
+        self.assertTrue(finished)
+        self.assertEqual((wall, atom_steps), (36.0, 2e6))
+        return line
+
+    def test_a_case_from_its_nv_flow(self):
+        for name, vib_from in (("unset", None), ("nv", "nv")):
+            self.assertIn("| vibrate | NV, 3 cycles | 15 | steady from 4 t0 |", self.row(vibrate(self.root, name, vib_from)))
+
+    def test_a_case_from_a_neighbouring_frequency(self):
+        self.assertIn("| vibrate | f = 0.1, 3 cycles |", self.row(vibrate(self.root, "from01", "0.1")))
+
+    def test_a_flow_from_a_warm_start(self):
+        d = stage_dir(self.root, "flow", {"stage": "flow", "final_step": 1000, "dt": 1e-4, "params": {"dt_max": "1e-4"},
+                                          "warm_start": {"kind": "bagnold"}})
+        self.assertIn("| flow | bagnold | 0.1 | not checked |", self.row(d))
+
+
+if __name__ == "__main__":
+    unittest.main()
