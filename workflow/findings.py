@@ -31,7 +31,7 @@ from vibrochute.casedata import (STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run,
                                  mean_of, near, peak_near, phase_distance, ratio)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
-from vibrochute.window_scatter import choose, note
+from vibrochute.window_scatter import choose, note, widened
 
 
 def bagnold_fit(nv):
@@ -209,52 +209,77 @@ def steady_nv(rep, a, nv):
     rep.add(a, name, measured, criterion, bool(fc["steady"]))
 
 
-def rise(gain, most):
-    """True for a ratio above 1 by more than 2 SE and below `most`; WITHIN_SE when 1 or
-    `most` lies within 2 SE of it (the data neither show nor exclude the rise); False for
-    a fall by more than 2 SE or a rise beyond `most` by more than 2 SE."""
-    if gain.v - 1 > 2 * gain.se and gain.v < most:
-        return True
-    return WITHIN_SE if (abs(gain.v - 1) <= 2 * gain.se or abs(gain.v - most) <= 2 * gain.se) else False
+# The study's "free surface velocity increased by up to 15 %" (its section 4.3, Fig. 9a:
+# the profiles at the phases against NV) read as the highest phase's rise, 15 % within
+# a third of itself.
+SURFACE_RISE, SURFACE_RISE_TOL = 0.15, 0.05
+# A phase lag counts once it is beyond the tolerance "near 3T/4" allows the BVF peak.
+PHASE_TOL = 0.125
 
 
 def case_24(rep, f, c, nv):
-    """One vibrated case at 24 degrees against its NV control."""
+    """One vibrated case at 24 degrees against its NV control. The study states the rise
+    of the surface velocity, the bed's compression, its binary collisions and the
+    out-of-phase stresses for slow vibration (f = 0.1; SPEC 8: f <= 0.2), and that f = 1
+    and 10 change little: only those are tested at each f."""
     a = "24"
     u_nv, bvf_nv = nv.cycle_mean("u_surface"), nv.cycle_mean("BVF")
     gain = ratio(c.cycle_mean("u_surface"), u_nv)
-    if f <= 0.2:
-        rep.add(a, f"f = {f:g}: surface velocity rises (by up to about 15 %)",
-                f"cycle-mean u_surface / NV = {gain}", "above 1 by more than 2 SE, below 1.3 (a rise within 2 SE "
-                "of 1 or of 1.3: undecided)", rise(gain, 1.3) if math.isfinite(gain.se) else None)
-    else:
+    if f > 0.2:
         rep.add(a, f"f = {f:g}: surface velocity changes little", f"cycle-mean u_surface / NV = {gain}",
                 "within 0.05 of 1", near(gain, 1.0, 0.05))
+        return
+    surface_rise(rep, a, f, c, u_nv, gain)
     bvf = c.series("BVF")
-    if f <= 0.2:
-        ok, text = peak_near(bvf, c.phases(), 0.75, 0.125)
-        R, R_se, peak, _ = fundamental(bvf, c.phases())
-        others = [v for p, v in zip(c.phases(), bvf) if phase_distance(p, peak) > 0.125] if math.isfinite(peak) else []
-        lower = all(v.v < bvf_nv.v - 2 * math.hypot(v.se, bvf_nv.se) for v in others)
-        rep.add(a, f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4, lower than NV otherwise",
-                f"BVF {text}; NV {bvf_nv}",
-                "significant fundamental peaking within 1/8 of 0.75; BVF below NV by more than 2 SE "
-                "at the phases more than 1/8 from the peak",
-                both(ok, lower))
+    ok, text = peak_near(bvf, c.phases(), 0.75, PHASE_TOL)
+    R, R_se, peak, _ = fundamental(bvf, c.phases())
+    others = [v for p, v in zip(c.phases(), bvf) if phase_distance(p, peak) > PHASE_TOL] if math.isfinite(peak) else []
+    lower = all(v.v < bvf_nv.v - 2 * math.hypot(v.se, bvf_nv.se) for v in others)
+    rep.add(a, f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4, lower than NV otherwise",
+            f"BVF {text}; cycle mean {c.cycle_mean('BVF')}; NV {bvf_nv}",
+            "significant fundamental peaking within 1/8 of 0.75; BVF below NV by more than 2 SE "
+            "at the phases more than 1/8 from the peak",
+            both(ok, lower))
     if c.network is not None:
         binary = [Value(r["binary_fraction"], r["binary_fraction_se"]) for r in c.network]
         top = max(range(len(binary)), key=lambda k: binary[k].v)
+        low = min(range(len(binary)), key=lambda k: binary[k].v)
         rep.add(a, f"f = {f:g}: binary collisions dominate",
                 f"binary fraction of contacts: cycle mean {mean_of(binary)}, "
-                f"highest {binary[top]} at phase {c.network[top]['phase']:g}",
-                "highest phase > 0.5 (most contacts isolated pairs)", binary[top].v > 0.5)
+                f"highest {binary[top]} at phase {c.network[top]['phase']:g}, "
+                f"lowest {binary[low]} at phase {c.network[low]['phase']:g}",
+                "the highest phase's binary fraction > 0.5 (most contacts isolated pairs)", binary[top].v > 0.5)
+    out_of_phase(rep, a, f, c, nv)
+
+
+def surface_rise(rep, a, f, c, u_nv, gain):
+    """The highest phase's surface velocity over NV's: a rise of about 15 %."""
+    per_phase = [ratio(Value(*widened(c.scatter, (v.v, v.se), c.path)), u_nv) for v in c.series("u_surface")]
+    k = max(range(len(per_phase)), key=lambda i: per_phase[i].v)
+    rise = Value(per_phase[k].v - 1, per_phase[k].se)
+    rep.add(a, f"f = {f:g}: surface velocity rises (by up to about 15 %)",
+            f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}; cycle mean {gain}",
+            f"the highest phase's rise within {SURFACE_RISE_TOL:g} of {SURFACE_RISE:g} (the study: up to 15 %; "
+            "missed by less than 2 SE: undecided)",
+            near(rise, SURFACE_RISE, SURFACE_RISE_TOL) if math.isfinite(rise.se) else None)
+
+
+def out_of_phase(rep, a, f, c, nv):
+    """The bulk normal stress's fundamental lags or leads a bed moving with the base (peak
+    at 3T/4) by more than the 1/8 cycle "near 3T/4" allows; a stress without a significant
+    fundamental does not respond to the base at all, so not out of phase either."""
     R, R_se, peak, peak_se = fundamental(c.series("BNS"), c.phases())
-    off = phase_distance(peak, 0.75) if math.isfinite(peak) else float("nan")
-    rep.add(a, f"f = {f:g}: stress response out of phase with the base",
-            f"BNS fundamental: amplitude {R:.3g} +/- {R_se:.2g}, peak at phase {peak:.3g} +/- {peak_se:.2g} "
-            "(a bed moving with the base: 0.75)",
-            "significant fundamental (> 3 SE) whose peak is more than 3 SE from 0.75",
-            R > 3 * R_se and off > 3 * peak_se)
+    text = (f"BNS fundamental: amplitude {R:.3g} +/- {R_se:.2g} m g / d^2 (NV BNS {nv.cycle_mean('BNS')}), "
+            f"peak at phase {peak:.3g} +/- {peak_se:.2g} (a bed moving with the base: 0.75)")
+    if not R > 3 * R_se:
+        verdict = False
+        text += "; amplitude not significant"
+    else:
+        off = phase_distance(peak, 0.75)
+        verdict = True if off > PHASE_TOL + 2 * peak_se else WITHIN_SE if off > PHASE_TOL - 2 * peak_se else False
+    rep.add(a, f"f = {f:g}: stress response out of phase with the base", text,
+            f"significant fundamental (> 3 SE) whose peak is more than {PHASE_TOL:g} cycle from 0.75 "
+            "(within 2 SE of that: undecided)", verdict)
 
 
 

@@ -44,7 +44,7 @@ def main(argv=None):
              f"Command: `{command}`, run on {time.strftime('%Y-%m-%d %H:%M')}.",
              "Differences relative to the reference preset's same case, with the difference in "
              "units of the combined standard error; profiles over the bins inside both beds, "
-             "phase bin 0; cost from LIGGGHTS' loop lines over all of a stage's logs.", ""]
+             "every phase bin; cost from LIGGGHTS' loop lines over all of a stage's logs.", ""]
     try:
         lines += table(a)
     except (OSError, ValueError) as exc:

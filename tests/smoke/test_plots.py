@@ -71,8 +71,8 @@ class Plots(unittest.TestCase):
         self.assertRegex(text, r"\| 24 deg, f = 10 \| [^|]+ \| no steady test \(a fixed number of cycles\) \|")
         # the study's headline beside our finding; how the NV control ended; each preset
         # against the reference, case by case (presets not run said to be)
-        self.assertIn("| 24 deg: u_surface little changed at f = 10 | f = 10: surface velocity changes little |",
-                      text)
+        self.assertIn("| 24 deg: only f = 0.2 and 0.1 change the mobility (Fig. 3b; SPEC 8: f = 1, 10 change "
+                      "little) | f = 10: surface velocity changes little |", text)
         self.assertIn("- 24 deg NV control: 20 t0 from rest; flow check over", text)
         self.assertRegex(text, r"\| fast \| 24 deg, f = 10 \| (fast|reference): not run |\| fast \| 24 deg, f = 10 \| [+-]")
 
@@ -137,9 +137,17 @@ class Plots(unittest.TestCase):
         self.assertIn("include the window-to-window scatter, 1.00% of the velocity per 1 t0 window", wide.stdout)
         for r, w in zip(*([l.split("|") for l in out.stdout.splitlines() if l.startswith("| fast |")]
                           for out in (res, wide))):
-            for col in (3, 4):  # u_surface, u_mean: the same difference, at most 0.7 SE
+            # u_surface, u_mean: the same difference, at most 0.7 SE; no SE where a phase
+            # bin of the case's cycle means has a single block (its bulk.csv says nan)
+            stage = "flow" if "NV" in r[2] else "f10-G0.5-n8/vibrate"
+            with open(os.path.join(S.scene_dir(), "theta24", stage, "bulk.csv")) as fh:
+                one_block = any(row["u_surface_se"] == "nan" for row in csv.DictReader(fh))
+            for col in (3, 4):
                 self.assertEqual(r[col].split("(")[0], w[col].split("(")[0])
-                self.assertLessEqual(float(w[col].split("(")[1].split()[0]), 0.7, w)
+                if one_block:
+                    self.assertIn("(n/a SE)", w[col])
+                else:
+                    self.assertLessEqual(float(w[col].split("(")[1].split()[0]), 0.7, w)
             self.assertEqual(r[5], w[5])  # BVF
         rows = [l.split("|") for l in res.stdout.splitlines() if l.startswith("| fast |")]
         self.assertEqual(len(rows), 2)
@@ -149,10 +157,11 @@ class Plots(unittest.TestCase):
             self.assertTrue(r[5].strip().startswith("+0.00 %"), r)  # BVF
             self.assertTrue(r[7].strip().startswith("1.00 %"), r)   # u_x profile
             self.assertTrue(r[8].strip().startswith("0.00 %"), r)   # sigma_zz profile
-        # sound crosses the bed (H: its surface above the base's top) in H / sqrt(kn / m) =
-        # H / sqrt(2e5) t0, against the period 0.1 t0 at f = 10; none for NV
+        # sound crosses the bed (H: bulk.csv's surface, a depth already measured from the
+        # base's top, SPEC 3) in H / sqrt(kn / m) = H / sqrt(2e5) t0, against the period
+        # 0.1 t0 at f = 10; none for NV
         with open(os.path.join(CASE, "bulk.csv")) as f:
-            height = float(next(csv.DictReader(f))["surface"]) - S.load_meta(CASE)["base_top"]
+            height = float(next(csv.DictReader(f))["surface"])
         crossing = f"{height / math.sqrt(2e5) * 10:.3g}"
         self.assertEqual(rows[1][9].strip(), f"{crossing} / {crossing}", rows[1])
         self.assertEqual(rows[0][9].strip(), "", rows[0])

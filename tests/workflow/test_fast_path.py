@@ -9,13 +9,13 @@ from unittest import mock
 from vibrochute import fast_path
 from vibrochute.thermo import LoopTotals
 
-BED = {"surface": 49.0, "meta": {"base_top": 4.0, "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
+BED = {"surface": 45.0, "meta": {"base_top": 4.0, "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
 
 
 def stage(kn, u_surface, wall_h=1.0):
     """A stage's measures: a bed like BED with contacts kn, its velocities and BVF."""
     meta = {"base_top": 4.0, "derived": dict(BED["meta"]["derived"], kn=kn)}
-    return {"surface": 49.0, "meta": meta, "u_surface": (u_surface, 0.01), "u_mean": (u_surface / 2, 0.01),
+    return {"surface": 45.0, "meta": meta, "u_surface": (u_surface, 0.01), "u_mean": (u_surface / 2, 0.01),
             "bvf": (0.57, 1e-4), "wall_s": wall_h * 3600, "atom_steps": 1e9}
 
 

@@ -147,6 +147,17 @@ class Findings(unittest.TestCase):
             self.assertEqual(rows["f = 0.1: stress response out of phase with the base"]["verdict"],
                              "not consistent")
 
+    def test_fast_vibration_at_24_degrees_is_held_to_what_the_study_says_of_it(self):
+        # the study: f = 1 and 10 change little; its compression, binary collisions and
+        # out-of-phase stresses are statements about slow vibration, not tested at f = 10
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+            stage(os.path.join(scene, "theta24", f"f10-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  lambda p: 10.0, lambda p: 0.57, lambda p: 4.1, binary=0.03)
+            rows = {r["finding"]: r["verdict"] for r in run(scene, "24", "10")}
+        self.assertEqual(rows.pop("f = 10: surface velocity changes little"), "consistent")
+        self.assertEqual([name for name in rows if name.startswith("f = 10")], [])
+
     def out_of_phase_verdict(self, bns):
         with tempfile.TemporaryDirectory() as scene:
             stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
@@ -160,6 +171,10 @@ class Findings(unittest.TestCase):
         self.assertEqual(self.out_of_phase_verdict(rigid), "not consistent")
         late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731  peaks at 0.95
         self.assertEqual(self.out_of_phase_verdict(late), "consistent")
+        # a lag of 0.05 cycle (a bed that follows the base a sound-crossing time late) is
+        # "near 3T/4", not out of phase
+        near = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.05)))  # noqa: E731  peaks at 0.80
+        self.assertEqual(self.out_of_phase_verdict(near), "not consistent")
         # a second harmonic of 5 SE with scatter of 1 SE, no fundamental: its largest bin
         # (phase 0) is far from 0.75, yet the stress does not respond to the base at all
         noise = [0.01, -0.01, 0.005, 0.01, -0.01, 0.005, -0.005, -0.01]
@@ -190,26 +205,33 @@ class Findings(unittest.TestCase):
         self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 800)), "undecided (missed by less than 2 SE)")
 
     def test_surface_velocity_rise_against_the_window_scatter(self):
-        # NV sampled over 50 t0, the vibrated case over 200 t0, a 2 % scatter per 200 t0
-        # window: the NV mean scatters by 4 % (sqrt(200 / 50)), the ratio's SE is
-        # 1.07 sqrt(0.02^2 + 0.04^2) = 0.048, and a 7 % rise is not resolved (undecided);
-        # with the vibrated window for both (a mix-up of the stages) it would be 0.030, and
-        # the rise resolved. Blocks only: resolved.
+        # The study's "increased by up to 15 %": the highest phase's rise within 0.05 of
+        # 0.15. NV sampled over 50 t0, the vibrated case over 200 t0, a 2 % scatter per
+        # 200 t0 window: the NV mean scatters by 4 % (sqrt(200 / 50)), a ratio g's SE is
+        # g sqrt(0.02^2 + 0.04^2) = 0.046 at g = 1.02, whose rise (0.02) is 0.13 from 0.15:
+        # within 0.05 + 2 SE (undecided); with the vibrated window for both (a mix-up of
+        # the stages) the SE would be 0.029 and the rise excluded. Blocks only: excluded.
         def verdict(gain, scatter=None):
+            u = gain if callable(gain) else (lambda p: 4.0 * gain)
             with tempfile.TemporaryDirectory() as scene:
                 stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57,
                       lambda p: 4.0, window=50)
                 stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
-                      lambda p: 10.0, lambda p: 0.57, lambda p: 4.0 * gain)
+                      lambda p: 10.0, lambda p: 0.57, u)
                 extra = ["--window-scatter", scatter_file(scene, *scatter)] if scatter else []
                 return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1", *extra)}[
                     "f = 0.1: surface velocity rises (by up to about 15 %)"]
-        self.assertEqual(verdict(1.07), "consistent")
-        self.assertEqual(verdict(1.07, (0.02, 200)), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict(1.02), "not consistent")
+        self.assertEqual(verdict(1.02, (0.02, 200)), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict(1.15), "consistent")
         self.assertEqual(verdict(1.15, (0.02, 200)), "consistent")
-        # a fall, or a rise far beyond 30 %, fails
+        # the highest phase counts, not the cycle mean: a mean rise of 5 % peaking at 15 %
+        # at T/2 holds; a mean of 15 % peaking at 25 % does not
+        self.assertEqual(verdict(lambda p: 4.0 * (1.05 + 0.1 * math.cos(2 * math.pi * (p - 0.5)))), "consistent")
+        self.assertEqual(verdict(lambda p: 4.0 * (1.15 + 0.1 * math.cos(2 * math.pi * (p - 0.5)))), "not consistent")
+        # a fall, or a rise of 21 % (the blocks' SE 0.002), fails
         self.assertEqual(verdict(0.85, (0.02, 200)), "not consistent")
-        self.assertEqual(verdict(1.6, (0.02, 200)), "not consistent")
+        self.assertEqual(verdict(1.21), "not consistent")
 
     def test_a_stage_of_one_frame_has_no_window_to_widen(self):
         with tempfile.TemporaryDirectory() as scene:

@@ -1,6 +1,7 @@
 """vibrochute/preset_rule.py: a softened preset is valid for a vibrated case when sound
 crosses the reference's bed, with the preset's contacts, within a tenth of the period.
-On a paper-like bed (surface at 49 d over a base top at 4 d: 45 d deep; kn = 2e5, m = 1)
+On a paper-like bed (surface 45 d above the base's top, the depth bulk.csv gives; its
+base_top of 4 d is the base's height above the floor, not to be subtracted; kn = 2e5, m = 1)
 at kn / 10: t_sound = 45 / sqrt(2e4) = 0.318 t0, so valid at f = 0.1 and 0.2 (0.032,
 0.064), not at f = 1 (0.318) or 10; the reference's contacts are valid at any f; a case
 that has run is judged by the contacts it ran with; an NV flow has no period to judge by."""
@@ -8,7 +9,7 @@ import unittest
 
 from vibrochute import preset_rule
 
-BED = {"surface": 49.0, "meta": {"base_top": 4.0, "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
+BED = {"surface": 45.0, "meta": {"base_top": 4.0, "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}}
 
 
 class PresetRule(unittest.TestCase):

@@ -1,6 +1,7 @@
 """The run tables' start column (vibrochute/reproduction.py run_row): a vibrated case
 says which state it started from (the NV flow, or a neighbouring frequency's case, whose
-transient it is meant to shorten) beside its cycles; a flow says rest or its warm start."""
+transient it is meant to shorten) beside its cycles; a flow says rest or its warm start,
+and a flow check passed only because a creep's slope is within its (wide) error says so."""
 import json
 import os
 import shutil
@@ -58,6 +59,18 @@ class RunTable(unittest.TestCase):
                                           "warm_start": {"kind": "bagnold"}})
         self.assertIn("| flow | bagnold | 0.1 | not checked |", self.row(d))
 
+
+    def test_a_creep_passed_within_its_error_is_not_called_steady(self):
+        d = stage_dir(self.root, "creep", {"stage": "flow", "final_step": 1000, "dt": 1e-4, "params": {"dt_max": "1e-4"}})
+
+        def check(drift, slope_over_se):
+            ux = {"relative_drift": drift, "tolerance": 0.005, "slope_over_se": slope_over_se, "se_inflation": 7.9,
+                  "static": False, "mean": 0.08}
+            with open(os.path.join(d, "flow-check.json"), "w") as fh:
+                json.dump({"steady": True, "window": [100, 300], "thermo": {"u_x": ux, "ke": dict(ux)}}, fh)
+            return self.row(d)
+        self.assertIn("| flow | rest | 0.1 | steady within its error only |", check(0.25, 1.2))
+        self.assertIn("| flow | rest | 0.1 | steady |", check(0.002, 1.2))
 
 if __name__ == "__main__":
     unittest.main()

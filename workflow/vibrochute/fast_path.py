@@ -141,12 +141,14 @@ def warm_starts(a, stages):
 def lines(a, scatter):
     """Markdown: the fast path case by case, its numbers against the reference's, and its
     cost (every stage it needs, once)."""
-    out = ["### The validated fast path", "",
+    out = ["### The fast path (validated where compared)", "",
            f"Per case the fastest preset of `{a.presets}` valid by the rule and not contradicted by a "
            "measured comparison (the case's own, or its NV control's: the case starts from that flow), "
+
            f"else the reference; its numbers against the reference's (u_surface, u_mean, "
            f"BVF within {AGREE:.0%} or 2 SE, the vibration effect within {100 * AGREE:.0f} percentage points "
-           "or 2 SE: the target), and the case's own cost.", "",
+           "or 2 SE: the target), and the case's own cost. A choice stands only where its row says it agrees "
+           "with the reference; \"not compared yet\" is the rule's choice, untested.", "",
            "| case | preset | why | against the reference | wall time h | atom-steps |", "|---|---|---|---|---|---|"]
     stages, chains = set(), []
     for case in a.cases.split():

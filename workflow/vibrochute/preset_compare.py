@@ -12,7 +12,7 @@ from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import bulk_at, not_finished, stage_summary
 from . import preset_rule
-from .casedata import STATIC_SPEED, Run
+from .casedata import STATIC_SPEED, Run, Value, mean_of
 from .window_scatter import choose, note, sample_window, widened
 
 
@@ -30,13 +30,16 @@ def measures(a, preset, theta, freq, scatter=None):
     summary = stage_summary(d)
     if summary is None or not os.path.exists(os.path.join(d, "bulk.csv")):
         return None
-    b0 = bulk_at(d, 0)
-    rows = phase_rows(read_csv(os.path.join(d, "profiles.csv")))
-    out = {"dir": d, "rows": rows,
+    # cycle means over the phase bins (an NV flow has one): every phase weighs the same,
+    # as in the vibration effect; the surface height (for the sound rule) at phase 0
+    run = Run(d, scatter)
+    rows = read_csv(os.path.join(d, "profiles.csv"))
+    u_surface, bvf = run.cycle_mean("u_surface"), run.cycle_mean("BVF")
+    u_mean = mean_of([Value(*mean_ux(phase_rows(rows, k))) for k in range(len(run.bulk))])
+    out = {"dir": d, "rows": rows, "phase_bins": len(run.bulk),
            "relative_scatter": scatter.relative_for(sample_window(d)) if scatter else 0.0,
-           "u_surface": widened(scatter, (b0["u_surface"], b0["u_surface_se"]), d),
-           "surface": b0["surface"], "meta": summary["meta"],
-           "u_mean": widened(scatter, mean_ux(rows), d), "bvf": (b0["BVF"], b0["BVF_se"]),
+           "u_surface": (u_surface.v, u_surface.se), "surface": bulk_at(d, 0)["surface"], "meta": summary["meta"],
+           "u_mean": widened(scatter, (u_mean.v, u_mean.se), d), "bvf": (bvf.v, bvf.se),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"],
            "t0_integrated": summary["t0_integrated"],
            "steady": summary["steady"]}
@@ -52,9 +55,20 @@ def measures(a, preset, theta, freq, scatter=None):
     return out
 
 
+def phase_aligned(m, ref):
+    """The two cases' profile rows paired phase bin by phase bin and depth bin by depth
+    bin (every phase of the cycle: profile differences are rms over phases and depths)."""
+    mine, theirs = [], []
+    for k in range(min(m["phase_bins"], ref["phase_bins"])):
+        a, b = phase_rows(m["rows"], k), phase_rows(ref["rows"], k)
+        mine += a[:len(b)]
+        theirs += b[:len(a)]
+    return mine, theirs
+
+
 def fmt(rel_z):
     rel, z = rel_z
-    return f"{100 * rel:+.2f} % ({z:+.1f} SE)"
+    return f"{100 * rel:+.2f} % ({z:+.1f} SE)" if math.isfinite(z) else f"{100 * rel:+.2f} % (n/a SE)"
 
 
 # A preset agrees with the reference when each headline number (u_surface, u_mean, BVF,
@@ -118,14 +132,16 @@ def table(a):
     (vibrochute.window_scatter.choose)."""
     scatter = choose(a.scene, getattr(a, "window_scatter", None))
     lines = [note(scatter) + f" Rule: a softened preset is valid for a vibrated case when t_sound / T <= "
-             f"{preset_rule.SOUND_RULE:g} (H the reference bed's depth above the base); measured: u_surface, "
-             f"u_mean and BVF each within {AGREE:.0%} of the reference or within 2 SE, the vibration effect "
+             f"{preset_rule.SOUND_RULE:g} (H the reference bed's depth above the base's top); a preset with the "
+             "study's contacts (reference, stiff) is valid at every f, whatever its t_sound / T, which is the "
+             "reference's own. Measured: u_surface, u_mean and BVF (cycle means over the phase bins; profile "
+             f"differences rms over phases and depths) each within {AGREE:.0%} of the reference or within 2 SE, the vibration effect "
              f"within {100 * AGREE:.0f} percentage points or 2 SE (two static beds agree). Costs: the "
              "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "
              "made at different times, on a shared machine and at other rank counts, are only "
              "indicative; atom-steps are exact).", "",
              "| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
-             "u_x rms (rms z) | sigma_zz rms (rms z) | t_sound / T (preset / reference) | "
+             "u_x rms (rms of diff / SE) | sigma_zz rms (rms of diff / SE) | t_sound / T (preset / reference) | "
              "atom-steps (x ref per t0) | wall time h (x ref per t0) | rule | measured (the rule) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case in a.cases.split():
@@ -143,8 +159,9 @@ def table(a):
             if "effect" in m and "effect" in ref:
                 effect = (f"{100 * m['effect'][0]:+.2f} +/- {100 * m['effect'][1]:.2f} % / "
                           f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
-            ux = profile_difference(m["rows"], ref["rows"], "ux", (m["relative_scatter"], ref["relative_scatter"]))
-            szz = profile_difference(m["rows"], ref["rows"], "s_zz")
+            pairs = phase_aligned(m, ref)
+            ux = profile_difference(*pairs, "ux", (m["relative_scatter"], ref["relative_scatter"]))
+            szz = profile_difference(*pairs, "s_zz")
             sound = (f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(m), freq):.3g} / "
                      f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(ref), freq):.3g}"
                      if float(freq) > 0 else "")

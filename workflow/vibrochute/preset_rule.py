@@ -29,9 +29,9 @@ def softening(preset):
 
 
 def bed_depth(stage):
-    """The bed's depth above the base's top, d: the stage's surface height (bulk.csv)
-    less meta.json's base_top."""
-    return stage["surface"] - float(stage["meta"].get("base_top", 0.0))
+    """The bed's depth above the base's top, d: the stage's surface height (bulk.csv's
+    surface, already a depth in the frame of the base's top, SPEC 3; not less base_top)."""
+    return stage["surface"]
 
 
 def sound_over_period(bed, kn, freq):

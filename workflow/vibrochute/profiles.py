@@ -77,6 +77,8 @@ def profile_difference(rows, ref, name, relative_scatter=(0.0, 0.0)):
 
 
 def scalar_difference(value, ref):
-    """(relative difference, difference / combined SE) of two (mean, SE) pairs."""
+    """(relative difference, difference / combined SE) of two (mean, SE) pairs; the
+    second is NaN when an SE is not known (a phase bin of one block has none)."""
     (a, sa), (b, sb) = value, ref
-    return (a - b) / abs(b), (a - b) / max(1e-300, math.hypot(sa, sb))
+    se = math.hypot(sa, sb)
+    return (a - b) / abs(b), (a - b) / max(1e-300, se) if math.isfinite(se) else math.nan

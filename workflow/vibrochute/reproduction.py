@@ -11,7 +11,7 @@ import os
 import shutil
 import time
 
-from .casedata import Value, cell, ratio
+from .casedata import Run, Value, cell, ratio
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
@@ -46,7 +46,7 @@ FIGURES = [
      []),
     ("8", "24", "0.1", "plots/flowcurve.png",
      "24 deg: NV data on the inertial branch; vibrated data deviate from the master curve",
-     ["NV: on the inertial branch", "NV: inertial"]),
+     ["NV: data on the inertial branch"]),
     ("9", "24", "0.1", "plots/velocity_phi.png",
      "24 deg: Bagnold NV profile, BVF about 0.57; vibrated u_surface up to 15 % higher, "
      "the bed compresses and dilates",
@@ -200,10 +200,13 @@ HEADLINES = [
     ("19 deg: nearly static at f = 10", "19", "at f = 10 nearly static"),
     ("24 deg: BVF about 0.57", "24", "NV: bulk volume fraction"),
     ("24 deg: a Bagnold profile", "24", "NV: Bagnold"),
-    ("24 deg: u_surface up to 15 % higher at f = 0.1", "24", "f = 0.1: surface velocity"),
-    ("24 deg: u_surface up to 15 % higher at f = 0.2", "24", "f = 0.2: surface velocity"),
-    ("24 deg: u_surface little changed at f = 1", "24", "f = 1: surface velocity"),
-    ("24 deg: u_surface little changed at f = 10", "24", "f = 10: surface velocity"),
+    ("24 deg, f = 0.1: the free surface velocity increased by up to 15 %", "24", "f = 0.1: surface velocity"),
+    ("24 deg, f = 0.2: (SPEC 8 extends the study's f = 0.1 rise of up to 15 % to f <= 0.2)", "24",
+     "f = 0.2: surface velocity"),
+    ("24 deg: only f = 0.2 and 0.1 change the mobility (Fig. 3b; SPEC 8: f = 1, 10 change little)", "24",
+     "f = 1: surface velocity"),
+    ("24 deg: only f = 0.2 and 0.1 change the mobility (Fig. 3b; SPEC 8: f = 1, 10 change little)", "24",
+     "f = 10: surface velocity"),
 ]
 
 
@@ -235,29 +238,45 @@ def statements_section(a, findings):
 
 
 def headline_section(a, scatter):
-    """Surface velocity at T/2 per case against NV, from each case's bulk.csv, the SEs
-    widened by the window-to-window scatter (None: the blocks' only)."""
+    """Surface velocity at T/2 (the phase of the study's Fig. 3) and over the cycle per
+    case against NV, and the bulk volume fraction over the cycle against NV's, from each
+    case's bulk.csv; velocity SEs widened by the window-to-window scatter (None: the
+    blocks' only)."""
     lines = ["## Headline numbers", "",
-             "u_surface at T/2 (phase bin nphase/2 of bulk.csv) against the NV control's, and "
-             "the bulk volume fraction over the cycle (chutepost balance). " + note(scatter), "",
-             "| angle | f | u_surface(T/2) | NV u_surface | ratio | BVF(0) |", "|---|---|---|---|---|---|"]
+             "u_surface at T/2 (phase bin nphase/2 of bulk.csv, the phase of the study's Fig. 3) and "
+             "its mean over the phase bins, each against the NV control's; the bulk volume fraction "
+             "(chutepost balance) as the mean over the phase bins with its lowest and highest phase. "
+             + note(scatter), "",
+             "| angle | f | u_surface(T/2) | NV u_surface | ratio at T/2 | ratio of cycle means | "
+             "BVF cycle mean (lowest, highest phase) | NV BVF |", "|---|---|---|---|---|---|---|---|"]
     half = int(a.nphase) // 2
     for theta in a.thetas.split():
         nv_dir = flow_dir(a.scene_dir, theta)
         nv = bulk_at(nv_dir, 0)
         for f in a.freqs.split():
             d = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
-            b, b0 = bulk_at(d, half), bulk_at(d, 0)
+            b = bulk_at(d, half)
             if b is None or nv is None:
                 missing = d if b is None else nv_dir
-                lines.append(f"| {theta} | {f} | {'' if b is None else 'NV control: '}{not_finished(missing)} | | | |")
+                lines.append(f"| {theta} | {f} | {'' if b is None else 'NV control: '}{not_finished(missing)} "
+                             "| | | | | |")
                 continue
-            u = Value(*widened(scatter, (b["u_surface"], b["u_surface_se"]), d))
-            u_nv = Value(*widened(scatter, (nv["u_surface"], nv["u_surface_se"]), nv_dir))
-            gain = ratio(u, u_nv) if u_nv.v else Value(float("nan"), float("nan"))
-            lines.append(f"| {theta} | {f} | {u} | {u_nv} | {gain.v:.3f} +/- {gain.se:.2g} | "
-                         f"{b0['BVF']:.4f} +/- {b0['BVF_se']:.1g} |")
+            lines.append(f"| {theta} | {f} | " + " | ".join(headline_cells(scatter, d, b, nv_dir, nv)) + " |")
     return lines + [""]
+
+
+def headline_cells(scatter, d, b, nv_dir, nv):
+    """The headline row's cells of one case (d, its T/2 bulk row b) against its NV control."""
+    u = Value(*widened(scatter, (b["u_surface"], b["u_surface_se"]), d))
+    u_nv = Value(*widened(scatter, (nv["u_surface"], nv["u_surface_se"]), nv_dir))
+    nan = Value(float("nan"), float("nan"))
+    run = Run(d, scatter)
+    gain = ratio(u, u_nv) if u_nv.v else nan
+    mean_gain = ratio(run.cycle_mean("u_surface"), u_nv) if u_nv.v else nan
+    bvf = run.series("BVF")
+    lo, hi = min(bvf, key=lambda v: v.v), max(bvf, key=lambda v: v.v)
+    return [str(u), str(u_nv), f"{gain.v:.3f} +/- {gain.se:.2g}", f"{mean_gain.v:.3f} +/- {mean_gain.se:.2g}",
+            f"{run.cycle_mean('BVF').v:.4f} ({lo.v:.4f}, {hi.v:.4f})", f"{nv['BVF']:.4f} +/- {nv['BVF_se']:.1g}"]
 
 
 def presets_section(a, scatter):

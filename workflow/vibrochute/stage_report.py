@@ -1,6 +1,7 @@
 """What a finished stage folder says about itself: how it started, how long it ran and
 what it cost (LIGGGHTS' loop lines over all its logs), whether it was steady, and its
 bulk series (bulk.csv of chutepost balance). Read by the report and the preset table."""
+import math
 import os
 
 from .files import load_json
@@ -25,7 +26,7 @@ def stage_summary(stage_dir):
         check = load_json(os.path.join(stage_dir, "flow-check.json"))
         warm = meta.get("warm_start", {})
         out["start"] = warm.get("kind", "rest") if warm else "rest"
-        out["steady"] = ("steady" if check["steady"] else "NOT steady") if check else "not checked"
+        out["steady"] = flow_state(check, short=True) if check else "not checked"
     else:
         vib_from = meta.get("params", {}).get("vib_from", "nv")
         out["start"] = "NV" if vib_from in ("nv", None, "") else f"f = {vib_from}"
@@ -85,7 +86,8 @@ def approach(stage_dir, every=100.0):
     """How a vibrated stage approached its steady state, from chutepost steady's block
     series (steady.csv: mean and surface velocity per block) and verdict (steady.json):
     [(block time, u_mean, u_surface)] about every `every` t0 and the last block, the
-    window's relative drift of u_mean and the verdict; None without them."""
+    window's relative drift of u_mean (signed: a falling mean drifts by a negative
+    amount) and the verdict; None without them."""
     path, verdict = os.path.join(stage_dir, "steady.csv"), load_json(os.path.join(stage_dir, "steady.json"))
     if not os.path.exists(path) or not verdict:
         return None
@@ -97,7 +99,10 @@ def approach(stage_dir, every=100.0):
             t_next = r["time"] + every
     if rows and picked[-1][0] != rows[-1]["time"]:
         picked.append((rows[-1]["time"], rows[-1]["u_mean"], rows[-1]["u_surface"]))
-    drift = verdict.get("tests", {}).get("u_mean", {}).get("relative_drift")
+    test = verdict.get("tests", {}).get("u_mean", {})
+    drift = test.get("relative_drift")
+    if drift is not None and test.get("slope") is not None:
+        drift = math.copysign(abs(drift), test["slope"])  # chutepost gives its size; the slope its sign
     return {"series": picked, "drift": drift, "steady": bool(verdict.get("steady")),
             "window_from": verdict.get("from_first_time")}
 
@@ -110,6 +115,25 @@ def bulk_at(stage_dir, phase_bin):
     return rows[0] if rows else None
 
 
+def flow_state(check, short=False):
+    """A flow check's verdict in words: static, NOT steady, steady flow, or steady only
+    within its error: a drift beyond the tolerance whose slope the (correlation-widened)
+    standard error does not resolve, as a slow creep's (short: for a table cell)."""
+    thermo = check.get("thermo", {})
+    if thermo and all(v.get("static") for v in thermo.values()):
+        return "static"
+    if not check["steady"]:
+        return "NOT steady"
+    ux = thermo.get("u_x", {})
+    if not abs(ux.get("relative_drift", 0.0)) > ux.get("tolerance", float("inf")):
+        return "steady" if short else "steady flow"
+    if short:
+        return "steady within its error only"
+    return (f"steady within its error only (the u_x slope is {ux['slope_over_se']:+.1f} SE, the SE "
+            f"{ux['se_inflation']:.2g} times that of independent rows: the trend is not resolved, "
+            "not shown to be absent)")
+
+
 def nv_control(flow_stage):
     """How an NV control ended: its duration, start and the flow check's verdict with the
     thermo means of the checked window (None when it has not finished)."""
@@ -120,10 +144,7 @@ def nv_control(flow_stage):
     text = f"{s['ran_t0']:.4g} t0 from {s['start']}"
     if not check:
         return text + "; not checked"
-    thermo = check.get("thermo", {})
-    state = ("static" if all(v.get("static") for v in thermo.values()) else
-             "steady flow" if check["steady"] else "NOT steady")
-    ux = thermo.get("u_x", {})
+    ux = check.get("thermo", {}).get("u_x", {})
     lo, hi = check["window"]
-    return (text + f"; flow check over {lo:.4g}-{hi:.4g} t0: {state}"
+    return (text + f"; flow check over {lo:.4g}-{hi:.4g} t0: {flow_state(check)}"
             + (f" (mean u_x {ux['mean']:.3g} (g d)^1/2, drift {100 * ux['relative_drift']:+.2f} %)" if ux else ""))

@@ -96,8 +96,8 @@ class WindowScatter:
     """A scene's measured relative scatter of window-mean velocities (`load` reads the
     JSON workflow/window_scatter.py wrote)."""
 
-    def __init__(self, relative, width, path):
-        self.relative, self.width, self.path = relative, width, path
+    def __init__(self, relative, width, path, theta=None):
+        self.relative, self.width, self.path, self.theta = relative, width, path, theta
 
     def relative_for(self, window):
         """The relative scatter of a window of `window` t0 (see the module docstring)."""
@@ -110,8 +110,11 @@ class WindowScatter:
         return math.hypot(se, self.relative_for(window) * abs(value))
 
     def describe(self):
+        # measured on one angle's NV flow; applied to every case of the scene, at other
+        # angles an assumption (a creeping bed's own block SEs are far larger anyway)
+        where = f", measured on the {self.theta:g} degree NV flow and applied to every angle" if self.theta else ""
         return (f"{self.relative:.2%} of the velocity per {self.width:g} t0 window "
-                f"({os.path.relpath(self.path, ROOT)})")
+                f"({os.path.relpath(self.path, ROOT)}{where})")
 
 
 def load(path):
@@ -130,7 +133,9 @@ def load(path):
             raise ValueError(f"{path}: expected {key}, a number, found none")
         if not (math.isfinite(numbers[key]) and numbers[key] > 0):
             raise ValueError(f"{path}: expected {key} > 0, found {numbers[key]:g}")
-    return WindowScatter(numbers["u_x.relative_scatter"], numbers["window_t0"], path)
+    theta = data.get("theta")
+    return WindowScatter(numbers["u_x.relative_scatter"], numbers["window_t0"], path,
+                         float(theta) if isinstance(theta, (int, float)) else None)
 
 
 def sample_window(stage_dir):
