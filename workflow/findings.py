@@ -230,16 +230,7 @@ def case_24(rep, f, c, nv):
                 "within 0.05 of 1", near(gain, 1.0, 0.05))
         return
     surface_rise(rep, a, f, c, u_nv, gain)
-    bvf = c.series("BVF")
-    ok, text = peak_near(bvf, c.phases(), 0.75, PHASE_TOL)
-    R, R_se, peak, _ = fundamental(bvf, c.phases())
-    others = [v for p, v in zip(c.phases(), bvf) if phase_distance(p, peak) > PHASE_TOL] if math.isfinite(peak) else []
-    lower = all(v.v < bvf_nv.v - 2 * math.hypot(v.se, bvf_nv.se) for v in others)
-    rep.add(a, f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4, lower than NV otherwise",
-            f"BVF {text}; cycle mean {c.cycle_mean('BVF')}; NV {bvf_nv}",
-            "significant fundamental peaking within 1/8 of 0.75; BVF below NV by more than 2 SE "
-            "at the phases more than 1/8 from the peak",
-            both(ok, lower))
+    compression(rep, a, f, c, bvf_nv)
     if c.network is not None:
         binary = [Value(r["binary_fraction"], r["binary_fraction_se"]) for r in c.network]
         top = max(range(len(binary)), key=lambda k: binary[k].v)
@@ -250,6 +241,29 @@ def case_24(rep, f, c, nv):
                 f"lowest {binary[low]} at phase {c.network[low]['phase']:g}",
                 "the highest phase's binary fraction > 0.5 (most contacts isolated pairs)", binary[top].v > 0.5)
     out_of_phase(rep, a, f, c, nv)
+
+
+def compression(rep, a, f, c, bvf_nv):
+    """The study: the bed compresses (T/2 - 3T/4) and dilates within a cycle, its bulk
+    phi lower than NV's except at the peak around 3T/4: where the peak is, and (the
+    abstract's mechanism: vibration lowers the solid fraction) whether phi is below NV
+    away from whichever peak it has."""
+    bvf = c.series("BVF")
+    ok, text = peak_near(bvf, c.phases(), 0.75, PHASE_TOL)
+    rep.add(a, f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4",
+            f"BVF {text}", "significant fundamental peaking within 1/8 of 0.75", ok)
+    R, R_se, peak, _ = fundamental(bvf, c.phases())
+    if not (R > 3 * R_se and math.isfinite(peak)):
+        rep.add(a, f"f = {f:g}: phi lower than NV except at its peak", f"BVF {text}; NV {bvf_nv}",
+                "a significant BVF peak to measure from", False)
+        return
+    others = [v for p, v in zip(c.phases(), bvf) if phase_distance(p, peak) > PHASE_TOL]
+    excess = max(v.v - bvf_nv.v + 2 * math.hypot(v.se, bvf_nv.se) for v in others)
+    rep.add(a, f"f = {f:g}: phi lower than NV except at its peak",
+            f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; away from the peak ({peak:.3g}) at most "
+            f"{max(v.v for v in others):.4g}",
+            "BVF below NV by more than 2 SE at every phase more than 1/8 from the fundamental's peak",
+            excess < 0)
 
 
 def surface_rise(rep, a, f, c, u_nv, gain):
@@ -280,6 +294,15 @@ def out_of_phase(rep, a, f, c, nv):
     rep.add(a, f"f = {f:g}: stress response out of phase with the base", text,
             f"significant fundamental (> 3 SE) whose peak is more than {PHASE_TOL:g} cycle from 0.75 "
             "(within 2 SE of that: undecided)", verdict)
+    # "periodic but not sinusoidal" (the study's Fig. 11a inset): a harmonic above the
+    # first, significant and a tenth of the fundamental at least
+    upper = [fundamental(c.series("BNS"), c.phases(), k)[:2] for k in range(2, len(c.phases()) // 2)]
+    if upper:
+        k, (R_k, R_k_se) = max(enumerate(upper, 2), key=lambda kv: kv[1][0])
+        rep.add(a, f"f = {f:g}: stress response periodic but not sinusoidal",
+                f"BNS harmonic {k}: amplitude {R_k:.3g} +/- {R_k_se:.2g}, against the fundamental's {R:.3g}",
+                "the largest harmonic above the first > 3 SE and > 0.1 x the fundamental",
+                R_k > 3 * R_k_se and R_k > 0.1 * R)
 
 
 

@@ -140,8 +140,9 @@ class Findings(unittest.TestCase):
             self.assertEqual(rows["NV: Bagnold profile u_x ~ H^3/2 - (H - z)^3/2"]["verdict"], "consistent")
             self.assertIn("exponent 1.5 ", rows["NV: Bagnold profile u_x ~ H^3/2 - (H - z)^3/2"]["measured"])
             self.assertEqual(rows["f = 0.1: surface velocity rises (by up to about 15 %)"]["verdict"], "consistent")
-            self.assertEqual(rows["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4, "
-                                  "lower than NV otherwise"]["verdict"], "consistent")
+            self.assertEqual(rows["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4"]["verdict"],
+                             "consistent")
+            self.assertEqual(rows["f = 0.1: phi lower than NV except at its peak"]["verdict"], "consistent")
             self.assertEqual(rows["f = 0.1: binary collisions dominate"]["verdict"], "consistent")
             # BNS flat: no stress response at all, so none out of phase either
             self.assertEqual(rows["f = 0.1: stress response out of phase with the base"]["verdict"],
@@ -157,6 +158,32 @@ class Findings(unittest.TestCase):
             rows = {r["finding"]: r["verdict"] for r in run(scene, "24", "10")}
         self.assertEqual(rows.pop("f = 10: surface velocity changes little"), "consistent")
         self.assertEqual([name for name in rows if name.startswith("f = 10")], [])
+
+    def verdicts_24(self, bns, bvf):
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+            stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE, bns, bvf,
+                  lambda p: 4.6)
+            return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1")}
+
+    def test_a_dilated_bed_and_one_that_is_not(self):
+        # phi 0.56 +- 0.005 peaking at 0.1 (not near 3T/4, as ours): lower than NV (0.57)
+        # away from that peak; +- 0.02 instead, phase 0.25 (0.15 from the peak) is at
+        # 0.56 + 0.02 cos(0.3 pi) = 0.5718, above NV
+        late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731
+        for amplitude, lower in ((0.005, "consistent"), (0.02, "not consistent")):
+            rows = self.verdicts_24(late, lambda p, a=amplitude: 0.56 + a * math.cos(2 * math.pi * (p - 0.1)))
+            self.assertEqual(rows["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4"], "not consistent")
+            self.assertEqual(rows["f = 0.1: phi lower than NV except at its peak"], lower, amplitude)
+
+    def test_a_sinusoidal_stress_is_not_what_the_study_saw(self):
+        bvf = lambda p: 0.56 + 0.005 * math.cos(2 * math.pi * (p - 0.75))  # noqa: E731
+        sine = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731
+        # a second harmonic of a fifth of the fundamental (200 SE)
+        skewed = lambda p: sine(p) + 1.0 * math.cos(4 * math.pi * p)  # noqa: E731
+        name = "f = 0.1: stress response periodic but not sinusoidal"
+        self.assertEqual(self.verdicts_24(sine, bvf)[name], "not consistent")
+        self.assertEqual(self.verdicts_24(skewed, bvf)[name], "consistent")
 
     def out_of_phase_verdict(self, bns):
         with tempfile.TemporaryDirectory() as scene:

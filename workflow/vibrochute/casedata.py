@@ -65,13 +65,14 @@ WITHIN_SE = "within 2 SE"
 UNDECIDED = "undecided (missed by less than 2 SE)"
 
 
-def fundamental(values, phases):
-    """First harmonic of a periodic phase series, v(p) ~ c + R cos(2 pi (p - peak)), by
-    least squares over equally spaced phases (errors of the phases independent):
-    (R, R_se, peak, peak_se), peak in cycles."""
+def fundamental(values, phases, harmonic=1):
+    """First harmonic (or the given one, k) of a periodic phase series, v(p) ~ c + R
+    cos(2 pi k (p - peak)), by least squares over equally spaced phases (errors of the
+    phases independent): (R, R_se, peak, peak_se), peak in cycles (of the first harmonic:
+    one of the k peaks)."""
     n = len(values)
-    cos = [math.cos(2 * math.pi * p) for p in phases]
-    sin = [math.sin(2 * math.pi * p) for p in phases]
+    cos = [math.cos(2 * math.pi * harmonic * p) for p in phases]
+    sin = [math.sin(2 * math.pi * harmonic * p) for p in phases]
     a = 2 / n * sum(v.v * c for v, c in zip(values, cos))
     b = 2 / n * sum(v.v * s for v, s in zip(values, sin))
     a_se = 2 / n * math.sqrt(sum((v.se * c) ** 2 for v, c in zip(values, cos)))
@@ -81,8 +82,8 @@ def fundamental(values, phases):
     if r2 == 0:
         return 0.0, math.hypot(a_se, b_se), float("nan"), float("inf")
     R_se = math.sqrt((a * a_se) ** 2 + (b * b_se) ** 2) / R
-    peak = (math.atan2(b, a) / (2 * math.pi)) % 1.0
-    peak_se = math.sqrt((a * b_se) ** 2 + (b * a_se) ** 2) / r2 / (2 * math.pi)
+    peak = (math.atan2(b, a) / (2 * math.pi * harmonic)) % 1.0
+    peak_se = math.sqrt((a * b_se) ** 2 + (b * a_se) ** 2) / r2 / (2 * math.pi * harmonic)
     return R, R_se, peak, peak_se
 
 
