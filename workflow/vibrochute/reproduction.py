@@ -120,8 +120,10 @@ def approach_section(a):
     lines = ["## Approach to the steady state", "",
              "Mean velocity of the flow particles, (g d)^1/2, per block of the vibrated run (chutepost "
              "steady's series, steady.csv) about every 100 t0, beside the NV control's (the thermo mean "
-             "of its checked window, flow-check.json), and the surface velocity of the same blocks; the "
-             "drift of u_mean over the last window tested, and the verdict.", "",
+             "of its checked window, flow-check.json), and the surface velocity of the same blocks (chutepost "
+             "steady's: mean u_x of the flow particles within 2 d of the free surface, not the top bin of "
+             "the headline table); the signed drift of u_mean over the last window tested, and the "
+             "verdict.", "",
              "| case | NV u_mean | u_mean at t (t0) | u_surface at t | drift over the tested window | verdict |",
              "|---|---|---|---|---|---|"]
     for theta in a.thetas.split():
@@ -187,7 +189,8 @@ def run_row(label, d):
              if meta["stage"] == "vibrate" else s["start"])
     ran = f"{s['ran_t0']:.4g}" if s["ran_t0"] else ""
     wall = f"{s['wall_s'] / 3600:.3g}" if s["wall_s"] else "no logs"
-    return (f"| {label} | {meta['stage']} | {start} | {ran} | {s['steady']} | {wall} | {s['atom_steps']:.3g} |",
+    atom_steps = f"{s['atom_steps']:.3g}" if s["wall_s"] else "unknown"
+    return (f"| {label} | {meta['stage']} | {start} | {ran} | {s['steady']} | {wall} | {atom_steps} |",
             s["wall_s"], s["atom_steps"], True)
 
 
