@@ -114,7 +114,11 @@ def case_19(rep, f, c, nv, gamma):
         rep.add(a, f"f = {f:g}: a force network spans the bed at all phases",
                 f"spanning fraction of frames, lowest phase: {min(spans):.3g}", "> 0.5 at every phase",
                 min(spans) > 0.5)
-    stress_scaling(rep, a, f, c, nv, gamma)
+    if f <= 1:
+        # the study's reduced normal load, the 19 degree mechanism, is where the bed flows;
+        # at f = 10 (nearly static) sound crosses the bed in about a period: no rigid-bed
+        # scaling is claimed or expected there
+        stress_scaling(rep, a, f, c, nv, gamma)
     mu_nv = nv.depth_mean(nv.profiles, "mu_zz", 0)
     mus = [c.depth_mean(c.profiles, "mu_zz", k) for k in range(len(c.bulk))]
     if mu_nv is None or mu_nv.v == 0 or None in mus:

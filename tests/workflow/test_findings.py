@@ -94,6 +94,9 @@ class Findings(unittest.TestCase):
             self.assertEqual(verdicts["f = 0.1: stresses scale with the phase (0.5x at T/4, 1.5x at 3T/4)"],
                              "not consistent")
             self.assertEqual(verdicts["f = 0.1: A/B close to 1"], "consistent")
+            # at f = 10 (nearly static) the stress scaling is not a finding of the study
+            self.assertNotIn("f = 10: stresses scale with the phase (0.5x at T/4, 1.5x at 3T/4)", verdicts)
+            self.assertIn("f = 10: A/B close to 1", verdicts)
 
     def test_a_miss_within_two_standard_errors_is_told_apart(self):
         # A/B = 0.85 misses the 0.1 band; the mean over 8 phases x 11 bins of SE s has SE s / sqrt(88)
