@@ -27,8 +27,8 @@ import math
 import os
 import sys
 
-from vibrochute.casedata import (STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value, both, cell, fundamental,
-                                 mean_of, near, peak_near, phase_distance, ratio)
+from vibrochute.casedata import (MIN_PHASES, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value, both, cell,
+                                 fundamental, mean_of, near, peak_near, phase_distance, phase_resolved, ratio)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
 from vibrochute.window_scatter import choose, note, widened
@@ -109,7 +109,9 @@ def case_19(rep, f, c, nv, gamma):
     rep.add(a, f"f = {f:g}: volume fraction stays at the static value",
             f"max |BVF - BVF_NV| over phases = {dev:.3g} (NV {nv.cycle_mean('BVF')})", "< 0.01",
             dev < 0.01)
-    if c.network is not None:
+    if c.network is None:
+        rep.missing(a, f"f = {f:g}: a force network spans the bed at all phases", os.path.join(c.path, "network.csv"))
+    else:
         spans = [r["cluster_spans"] for r in c.network]
         rep.add(a, f"f = {f:g}: a force network spans the bed at all phases",
                 f"spanning fraction of frames, lowest phase: {min(spans):.3g}", "> 0.5 at every phase",
@@ -235,7 +237,9 @@ def case_24(rep, f, c, nv):
         return
     surface_rise(rep, a, f, c, u_nv, gain)
     compression(rep, a, f, c, bvf_nv)
-    if c.network is not None:
+    if c.network is None:
+        rep.missing(a, f"f = {f:g}: binary collisions dominate", os.path.join(c.path, "network.csv"))
+    else:
         binary = [Value(r["binary_fraction"], r["binary_fraction_se"]) for r in c.network]
         top = max(range(len(binary)), key=lambda k: binary[k].v)
         low = min(range(len(binary)), key=lambda k: binary[k].v)
@@ -247,46 +251,70 @@ def case_24(rep, f, c, nv):
     out_of_phase(rep, a, f, c, nv)
 
 
+def unresolved(c, name):
+    """The 'measured' text of a phase finding that cannot be judged."""
+    return f"{name}: {peak_near(c.series(name), c.phases(), 0.0, 0.0)[1]} (a fit needs {MIN_PHASES} with SEs)"
+
+
 def compression(rep, a, f, c, bvf_nv):
     """The study: the bed compresses (T/2 - 3T/4) and dilates within a cycle, its bulk
     phi lower than NV's except at the peak around 3T/4: where the peak is, and (the
     abstract's mechanism: vibration lowers the solid fraction) whether phi is below NV
-    away from whichever peak it has."""
+    away from whichever peak it has (at every phase when it has none)."""
     bvf = c.series("BVF")
-    ok, text = peak_near(bvf, c.phases(), 0.75, PHASE_TOL)
-    rep.add(a, f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4",
-            f"BVF {text}", "significant fundamental peaking within 1/8 of 0.75", ok)
-    R, R_se, peak, _ = fundamental(bvf, c.phases())
-    if not (R > 3 * R_se and math.isfinite(peak)):
-        rep.add(a, f"f = {f:g}: phi lower than NV except at its peak", f"BVF {text}; NV {bvf_nv}",
-                "a significant BVF peak to measure from", False)
+    peak_name, lower_name = (f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4",
+                             f"f = {f:g}: phi lower than NV except at its peak")
+    if not phase_resolved(bvf):
+        for name in (peak_name, lower_name):
+            rep.add(a, name, unresolved(c, "BVF"), "", None)
         return
-    others = [v for p, v in zip(c.phases(), bvf) if phase_distance(p, peak) > PHASE_TOL]
+    ok, text = peak_near(bvf, c.phases(), 0.75, PHASE_TOL)
+    rep.add(a, peak_name, f"BVF {text}", "significant fundamental peaking within 1/8 of 0.75", ok)
+    R, R_se, peak, _ = fundamental(bvf, c.phases())
+    peaked = R > 3 * R_se and math.isfinite(peak)
+    others = [v for p, v in zip(c.phases(), bvf) if not peaked or phase_distance(p, peak) > PHASE_TOL]
     excess = max(v.v - bvf_nv.v + 2 * math.hypot(v.se, bvf_nv.se) for v in others)
-    rep.add(a, f"f = {f:g}: phi lower than NV except at its peak",
-            f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; away from the peak ({peak:.3g}) at most "
-            f"{max(v.v for v in others):.4g}",
-            "BVF below NV by more than 2 SE at every phase more than 1/8 from the fundamental's peak",
+    where = f"away from the peak ({peak:.3g})" if peaked else "at every phase (no significant peak)"
+    rep.add(a, lower_name,
+            f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; {where} at most {max(v.v for v in others):.4g}",
+            "BVF below NV by more than 2 SE at every phase more than 1/8 from the fundamental's peak "
+            "(at every phase without one)",
             excess < 0)
 
 
 def surface_rise(rep, a, f, c, u_nv, gain):
-    """The highest phase's surface velocity over NV's: a rise of about 15 %."""
+    """The study's "increased by up to 15 %" of a bed vibration makes more mobile: the
+    highest phase bin's surface velocity over NV's rises by about 15 % and the cycle mean
+    is above NV's (a bed slower on average with one fast phase is not). The highest of 8
+    bins sits about 1.4 of their SEs above its true value: small beside the 0.05 band."""
+    name = f"f = {f:g}: surface velocity rises (by up to about 15 %)"
     per_phase = [ratio(Value(*widened(c.scatter, (v.v, v.se), c.path)), u_nv) for v in c.series("u_surface")]
+    if not all(math.isfinite(g.se) for g in per_phase + [gain]):
+        rep.add(a, name, unresolved(c, "u_surface"), "", None)
+        return
     k = max(range(len(per_phase)), key=lambda i: per_phase[i].v)
     rise = Value(per_phase[k].v - 1, per_phase[k].se)
-    rep.add(a, f"f = {f:g}: surface velocity rises (by up to about 15 %)",
-            f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}; cycle mean {gain}",
-            f"the highest phase's rise within {SURFACE_RISE_TOL:g} of {SURFACE_RISE:g} (the study: up to 15 %; "
-            "missed by less than 2 SE: undecided)",
-            near(rise, SURFACE_RISE, SURFACE_RISE_TOL) if math.isfinite(rise.se) else None)
+    faster = True if gain.v - 1 > 2 * gain.se else WITHIN_SE if gain.v - 1 >= -2 * gain.se else False
+    rep.add(a, name, f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}; cycle mean {gain}",
+            f"the highest phase's rise within {SURFACE_RISE_TOL:g} of {SURFACE_RISE:g} (the study: up to 15 %) "
+            "and the cycle mean above NV by 2 SE (missed by less than 2 SE: undecided)",
+            both(near(rise, SURFACE_RISE, SURFACE_RISE_TOL), faster))
 
 
 def out_of_phase(rep, a, f, c, nv):
     """The bulk normal stress's fundamental lags or leads a bed moving with the base (peak
     at 3T/4) by more than the 1/8 cycle "near 3T/4" allows; a stress without a significant
-    fundamental does not respond to the base at all, so not out of phase either."""
-    R, R_se, peak, peak_se = fundamental(c.series("BNS"), c.phases())
+    fundamental does not respond to the base at all, so not out of phase either. Then the
+    study's "periodic but not sinusoidal" (its Fig. 11a inset): a harmonic above the first
+    significant and a tenth of the fundamental at least."""
+    bns = c.series("BNS")
+    names = (f"f = {f:g}: stress response out of phase with the base",
+             f"f = {f:g}: stress response periodic but not sinusoidal")
+    if not phase_resolved(bns):
+        for name in names:
+            rep.add(a, name, unresolved(c, "BNS"), "", None)
+        return
+    R, R_se, peak, peak_se = fundamental(bns, c.phases())
     text = (f"BNS fundamental: amplitude {R:.3g} +/- {R_se:.2g} m g / d^2 (NV BNS {nv.cycle_mean('BNS')}), "
             f"peak at phase {peak:.3g} +/- {peak_se:.2g} (a bed moving with the base: 0.75)")
     if not R > 3 * R_se:
@@ -295,20 +323,18 @@ def out_of_phase(rep, a, f, c, nv):
     else:
         off = phase_distance(peak, 0.75)
         verdict = True if off > PHASE_TOL + 2 * peak_se else WITHIN_SE if off > PHASE_TOL - 2 * peak_se else False
-    rep.add(a, f"f = {f:g}: stress response out of phase with the base", text,
+    rep.add(a, names[0], text,
             f"significant fundamental (> 3 SE) whose peak is more than {PHASE_TOL:g} cycle from 0.75 "
             "(within 2 SE of that: undecided)", verdict)
-    # "periodic but not sinusoidal" (the study's Fig. 11a inset): a harmonic above the
-    # first, significant and a tenth of the fundamental at least
-    upper = [fundamental(c.series("BNS"), c.phases(), k)[:2] for k in range(2, len(c.phases()) // 2)]
-    if upper:
-        k, (R_k, R_k_se) = max(enumerate(upper, 2), key=lambda kv: kv[1][0])
-        rep.add(a, f"f = {f:g}: stress response periodic but not sinusoidal",
-                f"BNS harmonic {k}: amplitude {R_k:.3g} +/- {R_k_se:.2g}, against the fundamental's {R:.3g}",
-                "the largest harmonic above the first > 3 SE and > 0.1 x the fundamental",
-                R_k > 3 * R_k_se and R_k > 0.1 * R)
-
-
+    # harmonics 2 .. below Nyquist (n / 2 is not a sinusoid's amplitude this fit measures)
+    upper = {k: fundamental(bns, c.phases(), k)[:2] for k in range(2, (len(bns) + 1) // 2)}
+    if not upper:
+        rep.add(a, names[1], f"{len(bns)} phase bins: no harmonic above the first below Nyquist", "", None)
+        return
+    passing = [k for k, (R_k, se_k) in upper.items() if R_k > 3 * se_k and R_k > 0.1 * R]
+    k = passing[0] if passing else max(upper, key=lambda j: upper[j][0])
+    rep.add(a, names[1], f"BNS harmonic {k}: amplitude {upper[k][0]:.3g} +/- {upper[k][1]:.2g}, against the "
+            f"fundamental's {R:.3g}", "a harmonic above the first > 3 SE and > 0.1 x the fundamental", bool(passing))
 
 
 def write_report(rep, scene_dir, command, errors_note):

@@ -188,6 +188,51 @@ class Findings(unittest.TestCase):
         self.assertEqual(self.verdicts_24(sine, bvf)[name], "not consistent")
         self.assertEqual(self.verdicts_24(skewed, bvf)[name], "consistent")
 
+    def test_a_bed_slower_on_average_with_one_fast_phase_does_not_rise(self):
+        # highest phase 1.15 x NV, yet the cycle mean 0.90 x NV: not the study's more mobile bed
+        def verdict(u):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                      lambda p: 10.0, lambda p: 0.57, u)
+                return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1")}[
+                    "f = 0.1: surface velocity rises (by up to about 15 %)"]
+        self.assertEqual(verdict(lambda p: 4.0 * (0.90 + 0.25 * math.cos(2 * math.pi * (p - 0.5)))), "not consistent")
+        self.assertEqual(verdict(lambda p: 4.0 * (1.05 + 0.10 * math.cos(2 * math.pi * (p - 0.5)))), "consistent")
+
+    def test_phase_findings_without_standard_errors_or_phases_are_not_measured(self):
+        # a case whose phase bins have one block each (SE nan), one of a single phase bin,
+        # and one without network.csv: not measured, never a verdict, never a crash
+        late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731
+        bvf = lambda p: 0.56 + 0.005 * math.cos(2 * math.pi * (p - 0.75))  # noqa: E731
+        names = ["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4",
+                 "f = 0.1: phi lower than NV except at its peak", "f = 0.1: stress response out of phase with the base",
+                 "f = 0.1: stress response periodic but not sinusoidal"]
+        for kind in ("nan", "one bin", "no network"):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                case = os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate")
+                stage(case, 1 if kind == "one bin" else NPHASE, late, bvf, lambda p: 4.6)
+                if kind == "nan":
+                    with open(os.path.join(case, "bulk.csv")) as f:
+                        rows = list(csv.DictReader(f))
+                    for r in rows:
+                        r.update(BNS_se="nan", BVF_se="nan", u_surface_se="nan")
+                    write_csv(os.path.join(case, "bulk.csv"), rows)
+                if kind == "no network" and os.path.exists(os.path.join(case, "network.csv")):
+                    os.remove(os.path.join(case, "network.csv"))
+                rows = {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1")}
+            expected = {"nan": names + ["f = 0.1: surface velocity rises (by up to about 15 %)"], "one bin": names,
+                        "no network": ["f = 0.1: binary collisions dominate"]}[kind]
+            for name in expected:
+                self.assertEqual(rows.get(name), "not measured", (kind, name))
+
+    def test_a_bed_dilated_at_every_phase_is_lower_than_nv(self):
+        late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731
+        rows = self.verdicts_24(late, lambda p: 0.55)
+        self.assertEqual(rows["f = 0.1: phi lower than NV except at its peak"], "consistent")
+        self.assertEqual(rows["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4"], "not consistent")
+
     def out_of_phase_verdict(self, bns):
         with tempfile.TemporaryDirectory() as scene:
             stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)

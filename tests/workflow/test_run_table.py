@@ -71,6 +71,13 @@ class RunTable(unittest.TestCase):
             return self.row(d)
         self.assertIn("| flow | rest | 0.1 | steady within its error only |", check(0.25, 1.2))
         self.assertIn("| flow | rest | 0.1 | steady |", check(0.002, 1.2))
+        # KE drifting beyond its tolerance while u_x does not: the same
+        with open(os.path.join(d, "flow-check.json")) as fh:
+            record = json.load(fh)
+        record["thermo"]["ke"].update(relative_drift=0.05, tolerance=0.01)
+        with open(os.path.join(d, "flow-check.json"), "w") as fh:
+            json.dump(record, fh)
+        self.assertIn("| flow | rest | 0.1 | steady within its error only |", self.row(d))
 
 if __name__ == "__main__":
     unittest.main()

@@ -87,9 +87,22 @@ def fundamental(values, phases, harmonic=1):
     return R, R_se, peak, peak_se
 
 
+# A fundamental and where it peaks need this many phase bins at least
+MIN_PHASES = 4
+
+
+def phase_resolved(values):
+    """A phase series a harmonic fit can judge: MIN_PHASES bins or more, every SE a
+    number (a phase bin of a single block has none)."""
+    return len(values) >= MIN_PHASES and all(math.isfinite(v.se) for v in values)
+
+
 def peak_near(values, phases, target, tol):
     """Verdict and text: the fundamental's peak lies within tol (cycles) of target. A
-    series without a significant fundamental (R < 3 SE) has no peak to speak of: False."""
+    series without a significant fundamental (R < 3 SE) has no peak to speak of: False;
+    one too short or without SEs cannot tell: None (not measured)."""
+    if not phase_resolved(values):
+        return None, f"{len(values)} phase bins, SEs {'known' if all(math.isfinite(v.se) for v in values) else 'unknown'}"
     R, R_se, peak, peak_se = fundamental(values, phases)
     text = f"fundamental peak at phase {peak:.3g} +/- {peak_se:.2g} (amplitude {R:.3g} +/- {R_se:.2g})"
     if not R > 3 * R_se:

@@ -124,14 +124,15 @@ def flow_state(check, short=False):
         return "static"
     if not check["steady"]:
         return "NOT steady"
-    ux = thermo.get("u_x", {})
-    if not abs(ux.get("relative_drift", 0.0)) > ux.get("tolerance", float("inf")):
+    drifting = [(name, v) for name, v in thermo.items()
+                if abs(v.get("relative_drift", 0.0)) > v.get("tolerance", float("inf"))]
+    if not drifting:
         return "steady" if short else "steady flow"
     if short:
         return "steady within its error only"
-    return (f"steady within its error only (the u_x slope is {ux['slope_over_se']:+.1f} SE, the SE "
-            f"{ux['se_inflation']:.2g} times that of independent rows: the trend is not resolved, "
-            "not shown to be absent)")
+    return ("steady within its error only (" + "; ".join(
+        f"the {name} slope is {v['slope_over_se']:+.1f} SE, the SE {v['se_inflation']:.2g} times that of "
+        "independent rows" for name, v in drifting) + ": the trend is not resolved, not shown to be absent)")
 
 
 def nv_control(flow_stage):
