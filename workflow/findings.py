@@ -27,8 +27,9 @@ import math
 import os
 import sys
 
-from vibrochute.casedata import (MIN_PHASES, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value, both, cell,
-                                 fundamental, mean_of, near, peak_near, phase_distance, phase_resolved, ratio)
+from vibrochute.casedata import (STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value, both, cell,
+                                 fundamental, mean_of, near, peak_near, phase_distance, phase_resolved, ratio,
+                                 unresolved_text)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
 from vibrochute.window_scatter import choose, note, widened
@@ -253,7 +254,7 @@ def case_24(rep, f, c, nv):
 
 def unresolved(c, name):
     """The 'measured' text of a phase finding that cannot be judged."""
-    return f"{name}: {peak_near(c.series(name), c.phases(), 0.0, 0.0)[1]} (a fit needs {MIN_PHASES} with SEs)"
+    return f"{name}: {unresolved_text(c.series(name))}"
 
 
 def compression(rep, a, f, c, bvf_nv):

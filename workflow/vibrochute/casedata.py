@@ -97,12 +97,18 @@ def phase_resolved(values):
     return len(values) >= MIN_PHASES and all(math.isfinite(v.se) for v in values)
 
 
+def unresolved_text(values):
+    """Why a phase series cannot be fitted: its bins and whether their SEs are known."""
+    known = "known" if all(math.isfinite(v.se) for v in values) else "unknown"
+    return f"{len(values)} phase bins, SEs {known} (a fit needs {MIN_PHASES} with SEs)"
+
+
 def peak_near(values, phases, target, tol):
     """Verdict and text: the fundamental's peak lies within tol (cycles) of target. A
     series without a significant fundamental (R < 3 SE) has no peak to speak of: False;
     one too short or without SEs cannot tell: None (not measured)."""
     if not phase_resolved(values):
-        return None, f"{len(values)} phase bins, SEs {'known' if all(math.isfinite(v.se) for v in values) else 'unknown'}"
+        return None, unresolved_text(values)
     R, R_se, peak, peak_se = fundamental(values, phases)
     text = f"fundamental peak at phase {peak:.3g} +/- {peak_se:.2g} (amplitude {R:.3g} +/- {R_se:.2g})"
     if not R > 3 * R_se:
