@@ -122,11 +122,11 @@ class Plots(unittest.TestCase):
             check = os.path.join(ref, "flow", "flow-check.json")
             nv_unsteady = os.path.exists(check) and not json.load(open(check))["steady"]
         self.assertEqual(res.returncode, 0, res.stderr)
-        rule = {name: next(l.split("|")[12:14] for l in out.stdout.splitlines() if l.startswith("| fast | 24 deg, f = 10"))
+        rule = {name: next(l.split("|")[13:15] for l in out.stdout.splitlines() if l.startswith("| fast | 24 deg, f = 10"))
                 for name, out in (("same", res), ("soft", soft), ("soft, 10 % faster", soft_fast))}
         self.assertEqual([c.strip() for c in rule["same"]], ["valid", "agrees (confirmed)"])
         self.assertEqual([c.strip() for c in rule["soft"]], ["not valid", "agrees (CONTRADICTED)"])
-        nv_rule = next(l.split("|")[12:14] for l in res.stdout.splitlines() if l.startswith("| fast | 24 deg, NV"))
+        nv_rule = next(l.split("|")[13:15] for l in res.stdout.splitlines() if l.startswith("| fast | 24 deg, NV"))
         # a comparison of flows found not steady says so (the smoke flow's check, when one ran)
         self.assertEqual([c.strip() for c in nv_rule],
                          ["n/a (NV)", "agrees" + ("; preset: NOT steady, reference: NOT steady" if nv_unsteady else "")])
@@ -155,16 +155,16 @@ class Plots(unittest.TestCase):
             self.assertTrue(r[3].strip().startswith("+1.00 %"), r)  # u_surface
             self.assertTrue(r[4].strip().startswith("+1.00 %"), r)  # u_mean
             self.assertTrue(r[5].strip().startswith("+0.00 %"), r)  # BVF
-            self.assertTrue(r[7].strip().startswith("1.00 %"), r)   # u_x profile
-            self.assertTrue(r[8].strip().startswith("0.00 %"), r)   # sigma_zz profile
+            self.assertTrue(r[8].strip().startswith("1.00 %"), r)   # u_x profile
+            self.assertTrue(r[9].strip().startswith("0.00 %"), r)   # sigma_zz profile
         # sound crosses the bed (H: bulk.csv's surface, a depth already measured from the
         # base's top, SPEC 3) in H / sqrt(kn / m) = H / sqrt(2e5) t0, against the period
         # 0.1 t0 at f = 10; none for NV
         with open(os.path.join(CASE, "bulk.csv")) as f:
             height = float(next(csv.DictReader(f))["surface"])
         crossing = f"{height / math.sqrt(2e5) * 10:.3g}"
-        self.assertEqual(rows[1][9].strip(), f"{crossing} / {crossing}", rows[1])
-        self.assertEqual(rows[0][9].strip(), "", rows[0])
+        self.assertEqual(rows[1][10].strip(), f"{crossing} / {crossing}", rows[1])
+        self.assertEqual(rows[0][10].strip(), "", rows[0])
         self.assertIn("| balanced | 24 deg, NV | balanced: not run |", res.stdout)
 
 

@@ -2,7 +2,9 @@
 compared with the reference's over the whole cycle (cycle means of u_surface, u_mean and
 BVF, profile differences over every phase and depth bin), not at phase 0 alone: a fast
 case equal to the reference at phase 0 and 10 % faster at the other seven phases differs
-by 7/8 x 10 % = 8.75 % in its means and by sqrt(7/8) x 10 % = 9.35 % rms in u_x."""
+by 7/8 x 10 % = 8.75 % in its means and by sqrt(7/8) x 10 % = 9.35 % rms in u_x. And a
+preset that loses the dilation differs although its BVF is within 3 % of the reference's:
+the vibration effects are held to 3 % of the reference's effect."""
 import argparse
 import csv
 import json
@@ -24,8 +26,9 @@ def write_csv(path, rows):
         w.writerows(rows)
 
 
-def stage(d, nphase, speed):
-    """A finished, post-processed stage whose velocities at phase bin k are speed(k)."""
+def stage(d, nphase, speed, bvf=0.567):
+    """A finished, post-processed stage whose velocities at phase bin k are speed(k) and
+    whose BVF is bvf at every phase."""
     os.makedirs(d)
     vibrated = nphase > 1
     meta = {"stage": "vibrate" if vibrated else "flow", "status": "done", "final_step": 2000000, "dt": 1e-4,
@@ -44,7 +47,7 @@ def stage(d, nphase, speed):
         json.dump({"first_step": 0, "last_step": 2000000}, fh)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(d, "bulk.csv"), [
-        {"phase_bin": k, "phase": p, "BNS": 40.0, "BNS_se": 0.5, "BVF": 0.567, "BVF_se": 1e-4, "surface": BINS,
+        {"phase_bin": k, "phase": p, "BNS": 40.0, "BNS_se": 0.5, "BVF": bvf, "BVF_se": 1e-4, "surface": BINS,
          "u_surface": 4.0 * speed(k), "u_surface_se": 0.01} for k, p in enumerate(phases)])
     write_csv(os.path.join(d, "profiles.csv"), [
         {"phase_bin": k, "phase": p, "z_lo": j, "z_mid": j + 0.5, "z_hi": j + 1, "phi": 0.57, "rho": 0.6,
@@ -73,14 +76,27 @@ class PresetCompare(unittest.TestCase):
         self.assertTrue(r[2].startswith("+8.75 %"), r)   # u_surface, cycle mean
         self.assertTrue(r[3].startswith("+8.75 %"), r)   # u_mean, cycle mean
         self.assertTrue(r[4].startswith("+0.00 %"), r)   # BVF
-        self.assertTrue(r[6].startswith("9.35 %"), r)    # u_x, rms over phases and depths
-        self.assertTrue(r[7].startswith("0.00 %"), r)    # sigma_zz
-        self.assertIn("differs: u_surface, u_mean", r[12])
+        self.assertTrue(r[5].startswith("+8.75 +/-"), r)  # u_surface effect over its NV control
+        self.assertTrue(r[7].startswith("9.35 %"), r)    # u_x, rms over phases and depths
+        self.assertTrue(r[8].startswith("0.00 %"), r)    # sigma_zz
+        self.assertIn("differs: u_surface, u_mean, u_surface effect", r[13])
 
     def test_an_nv_flow_has_its_one_bin(self):
         r = self.row("24 deg, NV")
         self.assertTrue(r[2].startswith("+0.00 % (+0.0 SE)"), r)
-        self.assertEqual(r[12], "agrees")
+        self.assertEqual(r[13], "agrees")
+
+    def test_a_preset_that_loses_the_dilation_differs(self):
+        # the reference's bed dilates by 0.012 under vibration, the preset's by 0.002: its
+        # BVF is 1.8 % above the reference's (within 3 %), its dilation a sixth of it
+        for preset, bvf in (("", 0.555), ("-fast", 0.565)):
+            d = os.path.join(self.runs, f"paper-particles{preset}", "theta24", f"f10-G0.5-n{NPHASE}", "vibrate")
+            shutil.rmtree(d)
+            stage(d, NPHASE, lambda k: 1.0, bvf)
+        r = self.row("24 deg, f = 10")
+        self.assertTrue(r[4].startswith("+1.80 %"), r)
+        self.assertEqual(r[6], "-0.0020 +/- 0.0001 / -0.0120 +/- 0.0001", r)
+        self.assertEqual(r[13].split(" (")[0], "differs: BVF change", r)
 
 
 if __name__ == "__main__":

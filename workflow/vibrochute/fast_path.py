@@ -146,8 +146,8 @@ def lines(a, scatter):
            "measured comparison (the case's own, or its NV control's: the case starts from that flow), "
 
            f"else the reference; its numbers against the reference's (u_surface, u_mean, "
-           f"BVF within {AGREE:.0%} or 2 SE, the vibration effect within {100 * AGREE:.0f} percentage points "
-           "or 2 SE: the target), and the case's own cost. A choice stands only where its row says it agrees "
+           f"BVF within {AGREE:.0%} or 2 SE, the vibration effects (u_surface's rise, BVF's change) within "
+           f"{AGREE:.0%} of the reference's effect or 2 SE: the target), and the case's own cost. A choice stands only where its row says it agrees "
            "with the reference; \"not compared yet\" is the rule's choice, untested.", "",
            "| case | preset | why | against the reference | wall time h | atom-steps |", "|---|---|---|---|---|---|"]
     stages, chains = set(), []

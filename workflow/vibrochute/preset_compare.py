@@ -1,6 +1,7 @@
 """The accuracy presets against the reference on the cases a campaign ran: for each preset
 and case (angle, f; f = 0 is the NV control), the surface velocity, mean velocity, BVF,
-the vibration effect (cycle-mean u_surface over the NV control's, minus 1), the u_x and
+the vibration effects (cycle-mean u_surface over the NV control's, minus 1; cycle-mean
+BVF minus the NV control's: the dilation), the u_x and
 sigma_zz profile differences, each against the reference preset's same case with the
 combined standard error, the sound-crossing time over the period (the rule for a
 softened preset at high frequency), and the case's atom-steps and wall time. Reads
@@ -46,10 +47,13 @@ def measures(a, preset, theta, freq, scatter=None):
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
         nv0, nv_summary = bulk_at(nv, 0), stage_summary(nv)
-        # a vibration effect only over a flowing NV control (a static one has none)
+        if nv0 is not None and nv_summary is not None:
+            # the dilation: a static bed has one too
+            b_nv = Run(nv, scatter).cycle_mean("BVF")
+            out["bvf_effect"] = (bvf.v - b_nv.v, math.hypot(bvf.se, b_nv.se))
+        # a velocity effect only over a flowing NV control (a static one has none)
         if nv0 is not None and nv_summary is not None and abs(nv0["u_surface"]) >= STATIC_SPEED:
-            vib = Run(d, scatter).cycle_mean("u_surface")
-            v, sv = vib.v, vib.se
+            v, sv = u_surface.v, u_surface.se
             u, su = widened(scatter, (nv0["u_surface"], nv0["u_surface_se"]), nv)
             out["effect"] = (v / u - 1, math.hypot(sv / u, v * su / u ** 2))
     return out
@@ -72,12 +76,15 @@ def fmt(rel_z):
 
 
 # A preset agrees with the reference when each headline number (u_surface, u_mean, BVF,
-# the vibration effect) is within AGREE of it or within 2 combined SE (the reproduction's
-# target, issue "The study reproduced at its own scale"); the effect, itself a relative
-# change, within AGREE as a difference (3 percentage points of u_surface); two static
-# beds agree in their velocities. Whether a preset is expected to agree is the rule,
-# vibrochute.preset_rule.
+# the vibration effects) is within AGREE of it or within 2 combined SE (the reproduction's
+# target, issue "The study reproduced at its own scale"). An effect is held to AGREE of
+# the reference's effect itself, not of the quantity it changes: BVF's 3 % is 0.017, more
+# than the 24 degree dilation of about 0.012, so a preset could lose the dilation and
+# still agree in BVF; likewise 3 percentage points of u_surface against a rise of 19 %.
+# Two static beds agree in their velocities. Whether a preset is expected to agree is the
+# rule, vibrochute.preset_rule.
 AGREE = 0.03
+EFFECTS = (("effect", "u_surface effect"), ("bvf_effect", "BVF change"))
 
 
 def agreement(m, ref):
@@ -90,10 +97,11 @@ def agreement(m, ref):
         rel, z = scalar_difference(m[name], ref[name])
         if not abs(rel) <= AGREE and not abs(z) <= 2:
             off.append(name)
-    if "effect" in m or "effect" in ref:
-        (e, se), (r, sr) = m.get("effect", (math.nan, 0)), ref.get("effect", (math.nan, 0))
-        if not abs(e - r) <= AGREE and not abs(e - r) <= 2 * math.hypot(se, sr):
-            off.append("effect")
+    for key, label in EFFECTS:
+        if key in m or key in ref:
+            (e, se), (r, sr) = m.get(key, (math.nan, 0)), ref.get(key, (math.nan, 0))
+            if not abs(e - r) <= AGREE * abs(r) and not abs(e - r) <= 2 * math.hypot(se, sr):
+                off.append(label)
     return not off, off
 
 
@@ -135,15 +143,17 @@ def table(a):
              f"{preset_rule.SOUND_RULE:g} (H the reference bed's depth above the base's top); a preset with the "
              "study's contacts (reference, stiff) is valid at every f, whatever its t_sound / T, which is the "
              "reference's own. Measured: u_surface, u_mean and BVF (cycle means over the phase bins; profile "
-             f"differences rms over phases and depths) each within {AGREE:.0%} of the reference or within 2 SE, the vibration effect "
-             f"within {100 * AGREE:.0f} percentage points or 2 SE (two static beds agree). Costs: the "
+             f"differences rms over phases and depths) each within {AGREE:.0%} of the reference or within 2 SE; the vibration "
+             f"effects (u_surface's relative rise, BVF's change) within {AGREE:.0%} of the reference's effect or 2 SE "
+             "(two static beds agree in their velocities). Costs: the "
              "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "
              "made at different times, on a shared machine and at other rank counts, are only "
              "indicative; atom-steps are exact).", "",
-             "| preset | case | u_surface | u_mean | BVF | vibration effect (preset / reference) | "
+             "| preset | case | u_surface | u_mean | BVF | u_surface effect (preset / reference) | "
+             "BVF change (preset / reference) | "
              "u_x rms (rms of diff / SE) | sigma_zz rms (rms of diff / SE) | t_sound / T (preset / reference) | "
              "atom-steps (x ref per t0) | wall time h (x ref per t0) | rule | measured (the rule) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case in a.cases.split():
         theta, freq = case.split(":")
         ref = measures(a, "reference", theta, freq, scatter)
@@ -153,12 +163,16 @@ def table(a):
             if m is None or ref is None:
                 missing = "reference" if ref is None else preset
                 lines.append(f"| {preset} | {label} | {missing}: {not_finished(stage_of(a, missing, theta, freq))} "
-                             "| | | | | | | | | | |")
+                             "| | | | | | | | | | | |")
                 continue
             effect = ""
             if "effect" in m and "effect" in ref:
                 effect = (f"{100 * m['effect'][0]:+.2f} +/- {100 * m['effect'][1]:.2f} % / "
                           f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
+            dilation = ""
+            if "bvf_effect" in m and "bvf_effect" in ref:
+                dilation = (f"{m['bvf_effect'][0]:+.4f} +/- {m['bvf_effect'][1]:.4f} / "
+                            f"{ref['bvf_effect'][0]:+.4f} +/- {ref['bvf_effect'][1]:.4f}")
             pairs = phase_aligned(m, ref)
             ux = profile_difference(*pairs, "ux", (m["relative_scatter"], ref["relative_scatter"]))
             szz = profile_difference(*pairs, "s_zz")
@@ -168,7 +182,7 @@ def table(a):
             lines.append(
                 f"| {preset} | {label} | {fmt(scalar_difference(m['u_surface'], ref['u_surface']))} | "
                 f"{fmt(scalar_difference(m['u_mean'], ref['u_mean']))} | "
-                f"{fmt(scalar_difference(m['bvf'], ref['bvf']))} | {effect} | "
+                f"{fmt(scalar_difference(m['bvf'], ref['bvf']))} | {effect} | {dilation} | "
                 f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f}) | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps')}) | "
