@@ -130,6 +130,28 @@ TEST(Network, IsolatedPairIsABinaryCollision) {
   EXPECT_NEAR(value(f, "mean_fn"), 3.0, 1e-12);
 }
 
+// The picture's frame is the one whose total normal force is nearest the phase's mean,
+// not the last one: frames with f_n 4, 1, 10 (mean 5) give the first.
+TEST(Network, PictureFrameIsTheRepresentativeNotTheLast) {
+  NetworkAccumulator acc = accumulator();
+  std::vector<Scene> frames;
+  for (const double fn : {4.0, 1.0, 10.0}) {
+    Scene s(10, 10);
+    s.atoms.header.step = 100 * static_cast<std::int64_t>(frames.size() + 1);
+    s.atom(2.0, 2.0, 5.0);
+    s.atom(2.9, 2.0, 5.3);
+    s.contact(1, 2, fn);
+    acc.add(s.atoms, &s.contacts, nullptr);
+    frames.push_back(s);
+  }
+  ASSERT_EQ(acc.representative_steps(), std::vector<std::int64_t>{100});
+  acc.keep_picture(frames[0].atoms, &frames[0].contacts, nullptr);
+  const auto &pic = acc.pictures()[0];
+  EXPECT_EQ(pic.step, 100);
+  ASSERT_EQ(pic.contacts.size(), 1U);
+  EXPECT_NEAR(pic.contacts[0].fn, 4.0, 1e-12);
+}
+
 TEST(Network, ChainFromBaseToSurfaceSpansAndABrokenOneDoesNot) {
   Scene s(10, 10);
   s.atom(5, 5, -0.5, 1); // base sphere, id 1

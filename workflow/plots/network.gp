@@ -1,5 +1,6 @@
 # Force networks of one case (study figures 5 and 10): contacts of one frame at the
-# phases 0, T/4, T/2, 3T/4 projected on the x-z plane, line width proportional to f_n;
+# phases 0, T/4, T/2, 3T/4 (per phase the frame whose total f_n is nearest the phase's
+# mean: chutepost network) projected on the x-z plane, line width proportional to f_n;
 # and the distribution of f_n / <f_n> per phase.
 # gnuplot -e "dir='RUN/vibrate'; nphase=8; lx=20; title='...'" network.gp
 set datafile separator ','
@@ -11,7 +12,7 @@ stats seg using 'fn' nooutput
 fmax = STATS_max
 set terminal pngcairo size 1600,760 font ',11'
 set output out.'network.png'
-set multiplot layout 1,4 title title.' (line width proportional to f_n; largest f_n = '.sprintf('%.3g', fmax).' m g)'
+set multiplot layout 1,4 title title.' (per phase the frame nearest its mean total f_n; line width proportional to f_n; largest f_n = '.sprintf('%.3g', fmax).' m g)'
 set size ratio -1
 set xrange [0:lx]
 set yrange [0:*]

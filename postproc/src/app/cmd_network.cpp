@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <set>
 
 #include "app/commands.hpp"
 #include "app/frame_options.hpp"
@@ -25,6 +26,21 @@ struct NetworkOptions {
   std::string output;
   std::optional<double> mu;
 };
+
+// The pictures' frames (one per phase, NetworkAccumulator::representative_steps) are
+// known only once every frame has been seen: a second pass keeps their contacts rather
+// than every frame's in memory.
+void keep_pictures(const ResolvedInputs &r, const PhaseClock &clock, double from,
+                   NetworkAccumulator &acc) {
+  const std::vector<std::int64_t> steps = acc.representative_steps();
+  const std::set<std::int64_t> wanted(steps.begin(), steps.end());
+  for_each_paired_frame(r, clock, from, "network pictures",
+                        [&](const AtomFrame &af, const ContactFrame *cf, const ContactFrame *wf) {
+                          if (wanted.count(af.header.step) > 0) {
+                            acc.keep_picture(af, cf, wf);
+                          }
+                        });
+}
 
 int run_network(const NetworkOptions &o) {
   const ResolvedInputs r = resolve_inputs(o.in);
@@ -56,6 +72,7 @@ int run_network(const NetworkOptions &o) {
         r.atoms.front(),
         "no frame with contacts to analyse (all before --from / the steady start, or unpaired)");
   }
+  keep_pictures(r, clock, o.frame.first_time(), acc);
   const std::string out = o.in.output_path(o.output, "network.csv");
   const fs::path base = fs::path(out).replace_extension("");
   const int np = acc.nphase();
@@ -129,8 +146,8 @@ int run_network(const NetworkOptions &o) {
     auto &os = f.stream();
     CsvTable table(os, {"phase_bin", "phase", "x1", "z1", "x2", "z2", "fn"}, f.path());
     for (int p = 0; p < np; ++p) {
-      const auto &last = acc.last_frames()[static_cast<std::size_t>(p)];
-      for (const auto &g : network_segments(last.contacts, last.z0, last.box)) {
+      const auto &pic = acc.pictures()[static_cast<std::size_t>(p)];
+      for (const auto &g : network_segments(pic.contacts, pic.z0, pic.box)) {
         table << p << static_cast<double>(p) / np << g[0] << g[1] << g[2] << g[3] << g[4];
         table.end_row();
       }

@@ -156,7 +156,8 @@ NetworkAccumulator::NetworkAccumulator(NetworkSettings s, PhaseClock clock)
       hist_(static_cast<std::size_t>(clock.nphase()),
             std::vector<double>(static_cast<std::size_t>(s_.hist_bins), 0.0)),
       phase_frames_(static_cast<std::size_t>(clock.nphase()), 0.0),
-      last_(static_cast<std::size_t>(clock.nphase())) {}
+      loads_(static_cast<std::size_t>(clock.nphase())),
+      pictures_(static_cast<std::size_t>(clock.nphase())) {}
 
 FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFrame *contacts,
                                          const ContactFrame *walls, std::vector<double> *hist) {
@@ -168,7 +169,34 @@ FrameNetwork NetworkAccumulator::analyse(const AtomFrame &atoms, const ContactFr
   std::vector<bool> is_strong;
   FrameNetwork out = frame_statistics(cs, flow, hist, count, is_strong);
   add_depth_rows(cs, flow, count, is_strong);
-  last_[static_cast<std::size_t>(phase_)] = {std::move(cs), z0_, atoms.header.box};
+  return out;
+}
+
+void NetworkAccumulator::keep_picture(const AtomFrame &atoms, const ContactFrame *contacts,
+                                      const ContactFrame *walls) {
+  const double z0 = depth_origin(s_.profile, clock_, atoms);
+  const FlowSet flow = flow_set(atoms, s_.profile, z0);
+  pictures_[static_cast<std::size_t>(clock_.bin(atoms.header.step))] = {
+      atoms.header.step, frame_contacts(atoms, contacts, walls, flow, z0), z0, atoms.header.box};
+}
+
+std::vector<std::int64_t> NetworkAccumulator::representative_steps() const {
+  std::vector<std::int64_t> out;
+  for (const auto &frames : loads_) {
+    double mean = 0;
+    for (const auto &[step, load] : frames) {
+      mean += load / static_cast<double>(frames.size());
+    }
+    std::int64_t best = -1;
+    double off = 0;
+    for (const auto &[step, load] : frames) {
+      if (best < 0 || std::fabs(load - mean) < off) {
+        best = step;
+        off = std::fabs(load - mean);
+      }
+    }
+    out.push_back(best);
+  }
   return out;
 }
 
@@ -283,6 +311,9 @@ void NetworkAccumulator::add(const AtomFrame &atoms, const ContactFrame *contact
   ++frames_;
   const FrameNetwork f = analyse(atoms, contacts, walls, &hist_[static_cast<std::size_t>(phase_)]);
   phase_frames_[static_cast<std::size_t>(phase_)] += 1;
+  const double ncs = f.values[kContacts];
+  loads_[static_cast<std::size_t>(phase_)].emplace_back(step,
+                                                        ncs > 0 ? ncs * f.values[kMeanFn] : 0.0);
   auto &blk = blocks_[key];
   blk.resize(static_cast<std::size_t>(clock_.nphase()));
   auto &[n, sums] = blk[static_cast<std::size_t>(phase_)];

@@ -52,14 +52,24 @@ public:
   const std::vector<std::vector<DepthRow>> &depth() const { return depth_; }
   const std::vector<std::vector<double>> &histogram() const { return hist_; }
   double phase_frames(int p) const { return phase_frames_[static_cast<std::size_t>(p)]; }
-  // The contacts of the last frame of each phase, with its depth origin and box: what
-  // the picture of the study's figures 5 and 10 is drawn from (out/network_segments).
-  struct LastFrame {
+  // The picture of the study's figures 5 and 10 (out/network_segments) is one frame per
+  // phase, and a representative one: the frame whose total normal force is nearest the
+  // mean over that phase's frames. A single frame's contacts swing widely (the weakly
+  // damped bed rings: in the paper scene's 19 degree f = 0.1 case from 3000 to 19000
+  // contacts between frames of the same phase), so the last frame could show a network
+  // half empty at the phase that carries the largest mean force.
+  // Per phase the step of that frame, -1 where the phase has none; after every add().
+  std::vector<std::int64_t> representative_steps() const;
+  // Keeps a frame (one of representative_steps(), read again) for its phase's picture.
+  void keep_picture(const AtomFrame &atoms, const ContactFrame *contacts,
+                    const ContactFrame *walls);
+  struct PictureFrame {
+    std::int64_t step = -1;
     std::vector<NetworkContact> contacts;
     double z0 = 0;
     Box box;
   };
-  const std::vector<LastFrame> &last_frames() const { return last_; }
+  const std::vector<PictureFrame> &pictures() const { return pictures_; }
   const NetworkSettings &settings() const { return s_; }
   int nphase() const { return clock_.nphase(); }
 
@@ -73,7 +83,8 @@ private:
   std::vector<std::vector<DepthRow>> depth_; // [phase][bin]
   std::vector<std::vector<double>> hist_;    // [phase][bin] counts
   std::vector<double> phase_frames_;
-  std::vector<LastFrame> last_;
+  std::vector<std::vector<std::pair<std::int64_t, double>>> loads_; // [phase]: step, sum f_n
+  std::vector<PictureFrame> pictures_;
   double z0_ = 0; // depth origin of the frame being analysed
   int phase_ = 0;
 
