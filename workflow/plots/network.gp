@@ -10,12 +10,14 @@ out = dir.'/plots/'
 system('mkdir -p '.out)
 stats seg using 'fn' nooutput
 fmax = STATS_max
+stats seg using 'z1' nooutput
+ztop = ceil(STATS_max)
 set terminal pngcairo size 1600,760 font ',11'
 set output out.'network.png'
 set multiplot layout 1,4 title title.' (per phase the frame nearest its mean total f_n; line width proportional to f_n; largest f_n = '.sprintf('%.3g', fmax).' m g)'
 set size ratio -1
 set xrange [0:lx]
-set yrange [0:*]
+set yrange [0:ztop]  # the same depth axis in every panel
 set xlabel 'x / d'
 set ylabel 'z / d'
 unset key
