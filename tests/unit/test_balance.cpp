@@ -16,16 +16,19 @@ namespace {
 // A Bagnold profile in a bed of depth H and uniform phi, moving along z with u_z(phase)
 // and carrying the weight of what lies above under the acceleration a_z(phase):
 // s_zz = rho_p phi (cos(theta) + a_z) (H - z), s_zx = -rho_p phi sin(theta) (H - z).
+// With `gradients`, also chutepost profiles' stress gradients (dszz_dz, dszx_dz), their
+// errors 0.001 where the stresses' own are 0.01.
 std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
                            const std::function<double(double)> &uz,
-                           const std::function<double(double)> &az) {
+                           const std::function<double(double)> &az, bool gradients = false) {
   const double rho_p = 6 / std::numbers::pi, phi = 0.58, H = 20,
                th = theta * std::numbers::pi / 180;
   const std::string path = dir.file("profiles.csv");
   std::ofstream o(path);
   o.precision(17);
   o << "phase_bin,phase,z_lo,z_mid,z_hi,phi,phi_se,ux,ux_se,uz,uz_se,s_zz,s_zz_se,s_zx,s_zx_se,"
-       "mop_zz,mop_zz_se,sk_zz,sk_zz_se\n";
+       "mop_zz,mop_zz_se,sk_zz,sk_zz_se"
+    << (gradients ? ",dszz_dz,dszz_dz_se,dszx_dz,dszx_dz_se\n" : "\n");
   for (int p = 0; p < nphase; ++p) {
     const double phase = double(p) / nphase, weight = std::cos(th) + az(phase);
     for (int k = 0; k < 24; ++k) {
@@ -34,7 +37,13 @@ std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
       o << p << ',' << phase << ',' << k << ',' << z << ',' << k + 1 << ',' << ph << ",0.001,"
         << std::pow(H, 1.5) - std::pow(depth, 1.5) << ",0.01," << uz(phase) << ",0.001,"
         << rho_p * ph * weight * depth << ",0.01," << -rho_p * ph * std::sin(th) * depth << ",0.01,"
-        << rho_p * ph * weight * depth << ",0.01,0,0\n";
+        << rho_p * ph * weight * depth << ",0.01,0,0";
+      if (gradients) { // d/dz of (H - z) inside the bed
+        const double slope = k < H ? -1.0 : 0.0;
+        o << ',' << rho_p * ph * weight * slope << ",0.001," << -rho_p * ph * std::sin(th) * slope
+          << ",0.001";
+      }
+      o << '\n';
     }
   }
   return path;
@@ -59,6 +68,27 @@ TEST(Balance, HydrostaticBagnoldProfileGivesRatiosOfOne) {
       EXPECT_NEAR(r.A_over_B, 1.0, 1e-12) << r.z_mid;
       EXPECT_NEAR(r.C_over_D, 1.0, 1e-12) << r.z_mid;
       EXPECT_GT(r.A_over_B_se, 0.0);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 18);
+}
+
+// The stress gradients and their errors are chutepost profiles' own where the table
+// has them (their errors from the blocks), not differences of bins taken as independent.
+TEST(Balance, StressGradientsComeFromTheProfilesWhereGiven) {
+  test::TempDir dir;
+  const ProfileTable t(write_profiles(dir, 24, 1, none, none, true));
+  BalanceSettings s;
+  s.theta_deg = 24;
+  s.rho_p = 6 / std::numbers::pi;
+  int checked = 0;
+  for (const auto &r : momentum_balance(t, s)) {
+    if (r.z_mid > 1 && r.z_mid < 19) {
+      EXPECT_NEAR(r.A_over_B, 1.0, 1e-12) << r.z_mid;
+      EXPECT_NEAR(r.C_over_D, 1.0, 1e-12) << r.z_mid;
+      EXPECT_DOUBLE_EQ(r.A_se, 0.001) << r.z_mid; // independent bins: sqrt(2) 0.01 / 2
+      EXPECT_DOUBLE_EQ(r.C_se, 0.001) << r.z_mid;
       ++checked;
     }
   }

@@ -158,6 +158,39 @@ TEST(Profiles, BinnedContactStressSumsToTheTotalVirial) {
   EXPECT_NEAR(t.at(0, 1, t.field("coord")), 2.0, 1e-14);
 }
 
+// The stress gradient's error comes from its own blocks: a bed whose load swings as a
+// whole (every contact force times lambda = 1, 2, 3, 6 in four blocks) has a gradient as
+// uncertain, relatively, as lambda (3 +/- sqrt(14 / 12)); errors of the bins taken as
+// independent would give it sqrt(se_a^2 + se_b^2) / 2 dz, hypot(s_a, s_b) / |s_a - s_b|
+// times more: 1.6 here, tens of times in a deep bed, whose stress changes by a few
+// percent per bin.
+TEST(Profiles, StressGradientErrorsComeFromTheBlocks) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  const double lambda[4] = {1.0, 2.0, 3.0, 6.0};
+  for (int s = 0; s < 4; ++s) {
+    const auto atoms = column(s, {0.6, 1.4, 2.3, 3.2, 4.1});
+    ContactFrame c;
+    c.header.step = s;
+    for (int i = 1; i < 5; ++i) { // a chain carrying the weight above each contact
+      c.id_i.push_back(i + 1);
+      c.id_j.push_back(i);
+      c.pos_i.push_back({atoms.x[i], atoms.y[i], atoms.z[i]});
+      c.pos_j.push_back({atoms.x[i - 1], atoms.y[i - 1], atoms.z[i - 1]});
+      c.force.push_back({0.0, 0.0, lambda[s] * (5 - i)});
+    }
+    acc.add(atoms, &c, nullptr);
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  const auto zz = t.field("s_zz"), grad = t.field("dszz_dz");
+  const double d = (t.at(0, 3, zz) - t.at(0, 1, zz)) / 2.0;
+  ASSERT_NE(d, 0.0);
+  EXPECT_NEAR(t.at(0, 2, grad), d, 1e-12 * std::fabs(d));
+  EXPECT_NEAR(t.err(0, 2, grad) / std::fabs(d), std::sqrt(14.0 / 12.0) / 3.0, 1e-12);
+  const double independent = std::hypot(t.err(0, 3, zz), t.err(0, 1, zz)) / 2.0;
+  const double s1 = t.at(0, 1, zz), s3 = t.at(0, 3, zz);
+  EXPECT_NEAR(independent / t.err(0, 2, grad), std::hypot(s1, s3) / std::fabs(s3 - s1), 1e-9);
+}
+
 TEST(Profiles, PeriodicContactUsesTheMinimumImage) {
   ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
   auto atoms = column(0, {2.5, 2.5});

@@ -11,10 +11,17 @@ double sq(double x) {
   return x * x;
 }
 
-// Centred derivative along depth (one-sided at the ends) and its error, errors of the
-// bins taken as independent.
-void depth_derivative(const ProfileTable &t, const char *name, int p, std::size_t k, double &d,
-                      double &se) {
+// Depth derivative of a stress column: chutepost profiles' own (column `gradient`, its
+// error from the blocks) where the table has it; else, for a table written before it
+// did, a centred difference (one-sided at the ends) with the errors of the bins taken as
+// independent, which overstates the error where neighbouring bins move together.
+void depth_derivative(const ProfileTable &t, const char *name, const char *gradient, int p,
+                      std::size_t k, double &d, double &se) {
+  if (t.has(gradient)) {
+    d = t.at(gradient, p, k);
+    se = t.at(std::string(gradient) + "_se", p, k);
+    return;
+  }
   const std::size_t n = t.nbins();
   const std::size_t a = k > 0 ? k - 1 : k, b = k + 1 < n ? k + 1 : k;
   const double span = static_cast<double>(b - a) * t.dz();
@@ -88,8 +95,8 @@ std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSet
       }
       const double phi = t.at("phi", p, k), phi_se = t.at("phi_se", p, k);
       double dzz = 0, dzz_se = 0, dzx = 0, dzx_se = 0;
-      depth_derivative(t, "s_zz", p, k, dzz, dzz_se);
-      depth_derivative(t, "s_zx", p, k, dzx, dzx_se);
+      depth_derivative(t, "s_zz", "dszz_dz", p, k, dzz, dzz_se);
+      depth_derivative(t, "s_zx", "dszx_dz", p, k, dzx, dzx_se);
       r.A = -dzz;
       r.A_se = dzz_se;
       const double g_n = s.gravity * cos_t + r.a_z;

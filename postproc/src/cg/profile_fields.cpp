@@ -22,8 +22,9 @@ std::vector<std::string> field_names() {
       }
     }
   }
-  for (const char *x : {"P", "tau", "mu", "mu_zz", "Tg", "coord", "gammadot", "I", "mop_zx",
-                        "mop_zy", "mop_zz", "dmop_zx", "dmop_zy", "dmop_zz"}) {
+  for (const char *x :
+       {"P", "tau", "mu", "mu_zz", "Tg", "coord", "gammadot", "I", "mop_zx", "mop_zy", "mop_zz",
+        "dmop_zx", "dmop_zy", "dmop_zz", "dszz_dz", "dszx_dz"}) {
     n.emplace_back(x);
   }
   return n;
@@ -48,7 +49,9 @@ enum : std::size_t {
   kI,
   kMop,
   kDmop = kMop + 3,
-  kCount = kDmop + 3
+  kDszz = kDmop + 3,
+  kDszx,
+  kCount
 };
 
 // Fields of one phase from its bin sums over `frames` frames (contact data over
@@ -107,13 +110,20 @@ void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double 
       F[kDmop + b] = F[kSc + 6 + b] - F[kMop + b];
     }
   }
-  // shear rate du_x/dz (centred inside, one-sided at the ends) and inertial number
+  // depth derivatives (centred inside, one-sided at the ends): the shear rate du_x/dz and
+  // the stress gradients of the momentum balance (chutepost balance). Taken per block
+  // like every field, their errors come from the blocks: the stress of neighbouring bins
+  // rises and falls together (the bed's load swings from frame to frame), so errors of
+  // the bins taken as independent would overstate a gradient's error many times.
   for (std::size_t k = 0; k < nbins; ++k) {
     double *F = out + k * kCount;
     const std::size_t a = k > 0 ? k - 1 : k, b = k + 1 < nbins ? k + 1 : k;
     if (b > a) {
-      F[kGdot] =
-          (out[b * kCount + kUx] - out[a * kCount + kUx]) / (static_cast<double>(b - a) * dz);
+      const double span = static_cast<double>(b - a) * dz;
+      constexpr std::size_t kGradients[3][2] = {{kGdot, kUx}, {kDszz, kS + 8}, {kDszx, kS + 6}};
+      for (const auto &[to, from] : kGradients) {
+        F[to] = (out[b * kCount + from] - out[a * kCount + from]) / span;
+      }
     }
     const double d = S[k].count > 0 ? 2.0 * S[k].radius / S[k].count : kNaN;
     F[kI] = std::fabs(F[kGdot]) * d / std::sqrt(F[kP] / rho_p);
