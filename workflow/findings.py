@@ -28,7 +28,7 @@ import os
 import sys
 
 from vibrochute.casedata import (STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value, both, cell,
-                                 fundamental, mean_of, near, peak_near, phase_distance, phase_resolved, ratio,
+                                 fundamental, mean_of_correlated, near, peak_near, phase_distance, phase_resolved, ratio,
                                  unresolved_text)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
@@ -134,7 +134,7 @@ def case_19(rep, f, c, nv, gamma):
     if None in abs_:
         rep.missing(a, f"f = {f:g}: A/B close to 1", "bulk bins with A/B")
     else:
-        ab = mean_of(abs_)
+        ab = mean_of_correlated(abs_)
         rep.add(a, f"f = {f:g}: A/B close to 1", f"A/B (bulk bins, all phases) = {ab}", "|A/B - 1| < 0.1",
                 near(ab, 1.0, 0.1))
 
@@ -245,7 +245,7 @@ def case_24(rep, f, c, nv):
         top = max(range(len(binary)), key=lambda k: binary[k].v)
         low = min(range(len(binary)), key=lambda k: binary[k].v)
         rep.add(a, f"f = {f:g}: binary collisions dominate",
-                f"binary fraction of contacts: cycle mean {mean_of(binary)}, "
+                f"binary fraction of contacts: cycle mean {mean_of_correlated(binary)}, "
                 f"highest {binary[top]} at phase {c.network[top]['phase']:g}, "
                 f"lowest {binary[low]} at phase {c.network[low]['phase']:g}",
                 "the highest phase's binary fraction > 0.5 (most contacts isolated pairs)", binary[top].v > 0.5)

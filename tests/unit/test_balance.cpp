@@ -87,7 +87,7 @@ TEST(Balance, StressGradientsComeFromTheProfilesWhereGiven) {
     if (r.z_mid > 1 && r.z_mid < 19) {
       EXPECT_NEAR(r.A_over_B, 1.0, 1e-12) << r.z_mid;
       EXPECT_NEAR(r.C_over_D, 1.0, 1e-12) << r.z_mid;
-      EXPECT_DOUBLE_EQ(r.A_se, 0.001) << r.z_mid; // independent bins: sqrt(2) 0.01 / 2
+      EXPECT_DOUBLE_EQ(r.A_se, 0.001) << r.z_mid; // the column's (bins: sqrt(2) 0.01 / 2)
       EXPECT_DOUBLE_EQ(r.C_se, 0.001) << r.z_mid;
       ++checked;
     }
@@ -145,6 +145,7 @@ TEST(Balance, BulkSeriesFindsTheSurfaceAndTheBulkVolumeFraction) {
   const auto bulk = bulk_series(t);
   ASSERT_EQ(bulk.size(), 2u);
   EXPECT_NEAR(bulk[0].bvf, 0.58, 1e-12);
+  EXPECT_NEAR(bulk[0].bvf_se, 0.001, 1e-15); // the bins' 0.001, moving together
   EXPECT_NEAR(bulk[0].surface, 20.0, 1e-12);
   EXPECT_NEAR(bulk[0].bns,
               6 / std::numbers::pi * 0.58 * std::cos(24 * std::numbers::pi / 180) * 19.5, 1e-9);

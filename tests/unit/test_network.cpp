@@ -131,11 +131,12 @@ TEST(Network, IsolatedPairIsABinaryCollision) {
 }
 
 // The picture's frame is the one whose total normal force is nearest the phase's mean,
-// not the last one: frames with f_n 4, 1, 10 (mean 5) give the first.
+// neither the last one nor the median: frames with f_n 3, 0.5, 1, 2, 14 (mean 4.1,
+// median 2) give the first.
 TEST(Network, PictureFrameIsTheRepresentativeNotTheLast) {
   NetworkAccumulator acc = accumulator();
   std::vector<Scene> frames;
-  for (const double fn : {4.0, 1.0, 10.0}) {
+  for (const double fn : {3.0, 0.5, 1.0, 2.0, 14.0}) {
     Scene s(10, 10);
     s.atoms.header.step = 100 * static_cast<std::int64_t>(frames.size() + 1);
     s.atom(2.0, 2.0, 5.0);
@@ -149,7 +150,7 @@ TEST(Network, PictureFrameIsTheRepresentativeNotTheLast) {
   const auto &pic = acc.pictures()[0];
   EXPECT_EQ(pic.step, 100);
   ASSERT_EQ(pic.contacts.size(), 1U);
-  EXPECT_NEAR(pic.contacts[0].fn, 4.0, 1e-12);
+  EXPECT_NEAR(pic.contacts[0].fn, 3.0, 1e-12);
 }
 
 TEST(Network, ChainFromBaseToSurfaceSpansAndABrokenOneDoesNot) {

@@ -99,8 +99,10 @@ class Findings(unittest.TestCase):
             self.assertIn("f = 10: A/B close to 1", verdicts)
 
     def test_a_miss_within_two_standard_errors_is_told_apart(self):
-        # A/B = 0.85 misses the 0.1 band; the mean over 8 phases x 11 bins of SE s has SE s / sqrt(88)
-        for se, verdict in ((0.5, "undecided (missed by less than 2 SE)"), (0.05, "not consistent")):
+        # A/B = 0.85 misses the 0.1 band; the mean over 8 phases x 11 bins of SE s has SE s,
+        # their errors taken as moving together (the centred gradients of a depth mean
+        # telescope to its end stresses): s / sqrt(88) as independent would decide s = 0.05
+        for se, verdict in ((0.05, "undecided (missed by less than 2 SE)"), (0.01, "not consistent")):
             with tempfile.TemporaryDirectory() as scene:
                 stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
                 stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,

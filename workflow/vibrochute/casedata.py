@@ -59,6 +59,16 @@ def mean_of(values):
     return Value(sum(x.v for x in values) / n, math.sqrt(sum(x.se ** 2 for x in values)) / n)
 
 
+def mean_of_correlated(values):
+    """Mean of Values whose errors move together, with the mean of their SEs: the error
+    of a mean of positively correlated values is at most that, an upper bound. Depth bins
+    are such values (the stress and packing of neighbouring bins rise and fall with the
+    bed's load; the centred gradients of a depth mean of A telescope to the stresses at its
+    ends), and so are the phase bins of a cycle (their blocks are the same cycles)."""
+    n = len(values)
+    return Value(sum(x.v for x in values) / n, sum(x.se for x in values) / n)
+
+
 WITHIN_SE = "within 2 SE"
 # The verdict of a finding missed by less than 2 SE: the data neither show nor exclude it.
 # Its own verdict; never counted as holding.
@@ -174,12 +184,15 @@ class Run:
         return [r["phase"] for r in self.bulk]
 
     def cycle_mean(self, name):
-        """Mean over the phase bins (taken as independent), with the window-to-window
-        scatter, common to every phase of a window, added for a velocity."""
-        value = mean_of(self.series(name))
+        """Mean over the phase bins. A velocity's phases are taken as independent, with the
+        window-to-window scatter, common to every phase of a window, added; for every other
+        quantity (BVF, BNS), which has no measured scatter to add, the phases' errors are
+        taken as moving together (mean_of_correlated, an upper bound)."""
         if name in WINDOW_VELOCITIES:
+            value = mean_of(self.series(name))
             value.se = widened(self.scatter, (value.v, value.se), self.path)[1]
-        return value
+            return value
+        return mean_of_correlated(self.series(name))
 
     def bulk_bins(self, phase_bin, derivative=False):
         """Depth bins between the first above the base and the one under the surface; for
@@ -193,7 +206,7 @@ class Run:
         rows = [r for r in table if int(r["phase_bin"]) == phase_bin]
         sel = [Value(rows[k][name], rows[k][name + "_se"]) for k in self.bulk_bins(phase_bin, derivative)
                if k < len(rows) and math.isfinite(rows[k][name])]
-        return mean_of(sel) if sel else None
+        return mean_of_correlated(sel) if sel else None
 
 
 class Report:

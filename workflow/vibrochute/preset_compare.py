@@ -81,8 +81,9 @@ def fmt(rel_z):
 # the reference's effect itself, not of the quantity it changes: BVF's 3 % is 0.017, more
 # than the 24 degree dilation of about 0.012, so a preset could lose the dilation and
 # still agree in BVF; likewise 3 percentage points of u_surface against a rise of 19 %.
-# Two static beds agree in their velocities. Whether a preset is expected to agree is the
-# rule, vibrochute.preset_rule.
+# Where the reference's effect is about 0 (f = 1, 10 at 24 degrees) its 3 % is about 0
+# too and the 2 SE clause decides. Two static beds agree in their velocities. Whether a
+# preset is expected to agree is the rule, vibrochute.preset_rule.
 AGREE = 0.03
 EFFECTS = (("effect", "u_surface effect"), ("bvf_effect", "BVF change"))
 
@@ -98,7 +99,9 @@ def agreement(m, ref):
         if not abs(rel) <= AGREE and not abs(z) <= 2:
             off.append(name)
     for key, label in EFFECTS:
-        if key in m or key in ref:
+        # a velocity effect on one side only is a difference (one NV control static, the
+        # other flowing); a dilation is compared only where both NV controls were run
+        if (key in m or key in ref) if key == "effect" else (key in m and key in ref):
             (e, se), (r, sr) = m.get(key, (math.nan, 0)), ref.get(key, (math.nan, 0))
             if not abs(e - r) <= AGREE * abs(r) and not abs(e - r) <= 2 * math.hypot(se, sr):
                 off.append(label)

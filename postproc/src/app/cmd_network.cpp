@@ -60,8 +60,9 @@ int run_network(const NetworkOptions &o) {
                      "--mu for the sliding fraction");
   }
   NetworkAccumulator acc(s, clock);
+  const double from = o.frame.first_time(); // both passes skip the same frames
   const PairingReport report =
-      for_each_paired_frame(r, clock, o.frame.first_time(), "network",
+      for_each_paired_frame(r, clock, from, "network",
                             [&](const AtomFrame &af, const ContactFrame *cf,
                                 const ContactFrame *wf) { acc.add(af, cf, wf); });
   for (const auto &w : report.warnings) {
@@ -72,7 +73,7 @@ int run_network(const NetworkOptions &o) {
         r.atoms.front(),
         "no frame with contacts to analyse (all before --from / the steady start, or unpaired)");
   }
-  keep_pictures(r, clock, o.frame.first_time(), acc);
+  keep_pictures(r, clock, from, acc);
   const std::string out = o.in.output_path(o.output, "network.csv");
   const fs::path base = fs::path(out).replace_extension("");
   const int np = acc.nphase();

@@ -128,15 +128,18 @@ std::vector<BulkRow> bulk_series(const ProfileTable &t) {
     double bulk_phi = 0;
     std::size_t last = 0;
     free_surface(t, p, bulk_phi, last, r.surface);
-    double sum = 0, var = 0;
+    // BVF's error: the bins' errors taken as moving together (the mean of their SEs, an
+    // upper bound): the packing of neighbouring bins dilates and compacts with the bed,
+    // and taken as independent they gave an error about sqrt(bins) times smaller
+    double sum = 0, se_sum = 0;
     std::size_t n = 0;
     for (std::size_t k = 1; k + 1 <= last; ++k) { // below the surface bin
       sum += t.at("phi", p, k);
-      var += sq(t.at("phi_se", p, k));
+      se_sum += t.at("phi_se", p, k);
       ++n;
     }
     r.bvf = n > 0 ? sum / static_cast<double>(n) : std::nan("");
-    r.bvf_se = n > 0 ? std::sqrt(var) / static_cast<double>(n) : std::nan("");
+    r.bvf_se = n > 0 ? se_sum / static_cast<double>(n) : std::nan("");
     if (last > 0) {
       r.u_surface = t.at("ux", p, last - 1);
       r.u_surface_se = t.at("ux_se", p, last - 1);
