@@ -11,7 +11,9 @@ Reads, for every angle, the NV control (thetaT/flow) and the vibrated cases
 (stress ratio), balance.csv (A/B), network.csv (spanning cluster, binary fraction) and
 the NV flowcurve.json. Writes SCENE_DIR/findings.md and findings.csv (atomically): per
 finding the measured numbers with their standard errors (block averages of the
-post-processor; phases taken as independent when combined), the criterion that turns the
+post-processor; combined over phases, a velocity's as independent plus the window
+scatter, every other quantity's, and over depth bins, as moving together: the mean of
+their SEs, an upper bound), the criterion that turns the
 study's qualitative statement into a test, and the verdict: consistent, not consistent,
 or not measured (a case is missing). Every number in the report is computed here.
 --window-scatter: a scene's window-to-window scatter of the velocity

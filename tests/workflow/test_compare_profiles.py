@@ -56,10 +56,11 @@ class CompareProfiles(unittest.TestCase):
         self.assertEqual(rows["u_surface"][7].strip(), "+0.70")
         self.assertEqual(rows["u_mean (mass-weighted)"][7].strip(), "+0.70")
         self.assertEqual(rows["BVF"][7].strip(), "")
-        # the blocking SEs relative to the values, run / reference: the same relative SE
-        # of a profile scaled by 1.01
-        run_se, ref_se = rows["u_mean (mass-weighted)"][6].split("/")
-        self.assertEqual(run_se.strip(), ref_se.strip())
+        # the blocking SEs relative to the values, run / reference: the run's u_x is 1.01
+        # times the reference's, its SEs the same (scaled_profiles), so its relative SE is
+        # the reference's / 1.01 (as printed, each to half its last digit)
+        run_se, ref_se = (float(x.strip().rstrip("%")) for x in rows["u_mean (mass-weighted)"][6].split("/"))
+        self.assertAlmostEqual(run_se, ref_se / 1.01, delta=0.001)  # each printed to 0.0005
         # per bin at most 0.70: a bin's own blocking SE only adds to the widened one
         self.assertTrue(rows["ux"][6].strip().endswith("largest 0.70"), rows["ux"])
         self.assertIn("1.00% of the velocity per 200 t0 window", res.stdout)

@@ -49,11 +49,13 @@ def bulk_series(chutepost, profiles_csv, theta, phase_bin=0):
 
 def mean_ux(rows):
     """Mass-weighted mean u_x over the bins above the base (bin 0 left out) and an SE
-    from the bins' SEs taken as independent (a lower bound where bins are correlated)."""
+    from the bins' SEs taken as moving together (their weighted mean, an upper bound: the
+    whole profile speeds up and slows down together; as independent they gave a lower
+    bound)."""
     sel = [r for r in rows[1:] if r["rho"] > 0]
     mass = sum(r["rho"] for r in sel)
     mean = sum(r["rho"] * r["ux"] for r in sel) / mass
-    se = math.sqrt(sum((r["rho"] * r["ux_se"]) ** 2 for r in sel)) / mass
+    se = sum(r["rho"] * r["ux_se"] for r in sel) / mass
     return mean, se
 
 
