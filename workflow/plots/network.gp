@@ -12,6 +12,13 @@ stats seg using 'fn' nooutput
 fmax = STATS_max
 stats seg using 'z1' nooutput
 ztop = ceil(STATS_max)
+# the step of the frame drawn at each of the four phases (before any range is set:
+# stats honours the ranges)
+array drawn[4]
+do for [q=0:3] {
+  stats seg using (column('phase_bin') == q * nphase / 4 ? column('step') : -1) nooutput  # -1: none
+  drawn[q + 1] = STATS_max
+}
 set terminal pngcairo size 1600,760 font ',11'
 set output out.'network.png'
 set multiplot layout 1,4 title title.' (per phase the frame nearest its mean total f_n; line width proportional to f_n; largest f_n = '.sprintf('%.3g', fmax).' m g)'
@@ -25,7 +32,7 @@ unset key
 do for [i=1:12] { set style arrow i nohead lw 0.25 * i lc 'black' }
 do for [q=0:3] {
   k = q * nphase / 4
-  set title sprintf('phase %g T', k * 1.0 / nphase)
+  set title sprintf('phase %g T (step %.0f)', k * 1.0 / nphase, drawn[q + 1])
   plot seg using (column('phase_bin') == k ? column('x1') : NaN):'z1':(column('x2') - column('x1')):(column('z2') - column('z1')):(1 + int(11.99 * column('fn') / fmax)) \
        with vectors arrowstyle variable
 }

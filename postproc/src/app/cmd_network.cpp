@@ -145,11 +145,13 @@ int run_network(const NetworkOptions &o) {
   {
     AtomicFile f(base.string() + "_segments.csv");
     auto &os = f.stream();
-    CsvTable table(os, {"phase_bin", "phase", "x1", "z1", "x2", "z2", "fn"}, f.path());
+    // the frame's step beside its segments: the frame drawn can be found in the dumps
+    CsvTable table(os, {"phase_bin", "phase", "step", "x1", "z1", "x2", "z2", "fn"}, f.path());
     for (int p = 0; p < np; ++p) {
       const auto &pic = acc.pictures()[static_cast<std::size_t>(p)];
       for (const auto &g : network_segments(pic.contacts, pic.z0, pic.box)) {
-        table << p << static_cast<double>(p) / np << g[0] << g[1] << g[2] << g[3] << g[4];
+        table << p << static_cast<double>(p) / np << pic.step << g[0] << g[1] << g[2] << g[3]
+              << g[4];
         table.end_row();
       }
     }
