@@ -132,13 +132,29 @@ def case_19(rep, f, c, nv, gamma):
         dev = max(abs(m.v / mu_nv.v - 1) for m in mus)
         rep.add(a, f"f = {f:g}: stress ratio about the same",
                 f"tau/s_zz NV {mu_nv}; max relative change {dev:.3g}", "< 0.2 at every phase", dev < 0.2)
-    abs_ = [c.depth_mean(c.balance, "A_over_B", k, derivative=True) for k in range(len(c.bulk))]
+    abs_ = [balance_ratio(c, k) for k in range(len(c.bulk))]
     if None in abs_:
         rep.missing(a, f"f = {f:g}: A/B close to 1", "bulk bins with A/B")
     else:
         ab = mean_of_correlated(abs_)
-        rep.add(a, f"f = {f:g}: A/B close to 1", f"A/B (bulk bins, all phases) = {ab}", "|A/B - 1| < 0.1",
-                near(ab, 1.0, 0.1))
+        rep.add(a, f"f = {f:g}: A/B close to 1", f"A/B (sums over the bulk bins, mean over phases) = {ab}",
+                "|A/B - 1| < 0.1", near(ab, 1.0, 0.1))
+
+
+def balance_ratio(c, k):
+    """A/B of phase bin k as the ratio of its bulk bins' sums, sum A / sum B: the normal
+    momentum balance integrated over the bulk. A mean of the bins' own ratios is ruled by
+    the bins where B = rho_p phi (g cos theta + a_z) nears 0, a bed in free flight (19
+    degrees, f = 1: a_z = -0.99 g at 5T/8, bin ratios from -67 to 2), where the balance
+    itself holds (its sums' ratio 1.01). The bins' errors are taken as moving together
+    (sums of their SEs)."""
+    rows = [r for r in c.balance if int(r["phase_bin"]) == k]
+    sel = [rows[i] for i in c.bulk_bins(k, derivative=True)
+           if i < len(rows) and math.isfinite(rows[i]["A"]) and math.isfinite(rows[i]["B"])]
+    if not sel:
+        return None
+    total = {x: sum(r[x] for r in sel) for x in ("A", "A_se", "B", "B_se")}
+    return ratio(Value(total["A"], total["A_se"]), Value(total["B"], total["B_se"]))
 
 
 def rigid_bed_scaling(gamma, theta):

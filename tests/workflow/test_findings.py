@@ -24,9 +24,10 @@ def write_csv(path, rows):
 
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
-          spans=1.0, window=200):
+          spans=1.0, window=200, balance_b=lambda k, j: 1.0):
     """A post-processed stage: functions of the phase (and depth) give every column; its
-    profiles average over `window` t0."""
+    profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
+    balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight)."""
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
         {"phase_bin": k, "phase": p, "BNS": bns(p), "BNS_se": 0.01, "BVF": bvf(p), "BVF_se": 1e-4,
@@ -37,7 +38,10 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
             z = j + 0.5
             prof.append({"phase_bin": k, "phase": p, "z_lo": j, "z_mid": z, "z_hi": j + 1,
                          "ux": ux(min(z, H)), "ux_se": 0.01, "mu_zz": mu, "mu_zz_se": 0.005})
-            bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A_over_B": ab, "A_over_B_se": ab_se})
+            b = balance_b(k, j)
+            a = ab * b + (0.05 if b < 0.01 else 0.0)
+            bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A": a, "A_se": ab_se * b, "B": b, "B_se": 0.0,
+                        "A_over_B": a / b, "A_over_B_se": ab_se})
     write_csv(os.path.join(path, "profiles.csv"), prof)
     write_csv(os.path.join(path, "balance.csv"), bal)
     # the sample window in steps of 1e-4 t0
@@ -110,6 +114,19 @@ class Findings(unittest.TestCase):
                       lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), ab=0.85, ab_se=se)
                 verdicts = {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1")}
                 self.assertEqual(verdicts["f = 0.1: A/B close to 1"], verdict, se)
+
+    def test_a_bed_in_free_flight_still_balances(self):
+        # at phase 4 one bulk bin has B = 0.001 (g cos theta + a_z near 0) and A 0.05 above
+        # it: its own ratio is 51, the mean of the bins' ratios 5.5, while the bulk's sums
+        # balance (sum A / sum B = 1 + 0.05 / 11.001): A/B stays consistent
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+            stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
+                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)),
+                  balance_b=lambda k, j: 0.001 if (k, j) == (4, 5) else 1.0)
+            rows = {r["finding"]: r for r in run(scene, "19", "0.1")}
+            self.assertEqual(rows["f = 0.1: A/B close to 1"]["verdict"], "consistent", rows["f = 0.1: A/B close to 1"])
 
     def test_missing_case_is_not_measured(self):
         with tempfile.TemporaryDirectory() as scene:
