@@ -148,9 +148,7 @@ def balance_ratio(c, k):
     degrees, f = 1: a_z = -0.99 g at 5T/8, bin ratios from -67 to 2), where the balance
     itself holds (its sums' ratio 1.01). The bins' errors are taken as moving together
     (sums of their SEs)."""
-    rows = [r for r in c.balance if int(r["phase_bin"]) == k]
-    sel = [rows[i] for i in c.bulk_bins(k, derivative=True)
-           if i < len(rows) and math.isfinite(rows[i]["A"]) and math.isfinite(rows[i]["B"])]
+    sel = c.bulk_rows(c.balance, k, ("A", "B"), derivative=True)
     if not sel:
         return None
     total = {x: sum(r[x] for r in sel) for x in ("A", "A_se", "B", "B_se")}

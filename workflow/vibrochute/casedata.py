@@ -202,10 +202,15 @@ class Run:
         top = int(self.bulk[phase_bin]["surface"])
         return range(2, top - 1) if derivative else range(1, top)
 
-    def depth_mean(self, table, name, phase_bin, derivative=False):
+    def bulk_rows(self, table, phase_bin, names, derivative=False):
+        """The rows of a per-(phase, depth) table in the bulk bins of a phase (bulk_bins)
+        whose columns `names` are all finite."""
         rows = [r for r in table if int(r["phase_bin"]) == phase_bin]
-        sel = [Value(rows[k][name], rows[k][name + "_se"]) for k in self.bulk_bins(phase_bin, derivative)
-               if k < len(rows) and math.isfinite(rows[k][name])]
+        return [rows[k] for k in self.bulk_bins(phase_bin, derivative)
+                if k < len(rows) and all(math.isfinite(rows[k][n]) for n in names)]
+
+    def depth_mean(self, table, name, phase_bin, derivative=False):
+        sel = [Value(r[name], r[name + "_se"]) for r in self.bulk_rows(table, phase_bin, (name,), derivative)]
         return mean_of_correlated(sel) if sel else None
 
 

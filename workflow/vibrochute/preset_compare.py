@@ -11,7 +11,7 @@ import os
 
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
-from .stage_report import bulk_at, not_finished, stage_summary
+from .stage_report import not_finished, stage_summary
 from . import preset_rule
 from .casedata import STATIC_SPEED, Run, Value, mean_of
 from .window_scatter import choose, note, sample_window, widened
@@ -39,17 +39,18 @@ def measures(a, preset, theta, freq, scatter=None):
     u_mean = mean_of([Value(*mean_ux(phase_rows(rows, k))) for k in range(len(run.bulk))])
     out = {"dir": d, "rows": rows, "phase_bins": len(run.bulk),
            "relative_scatter": scatter.relative_for(sample_window(d)) if scatter else 0.0,
-           "u_surface": (u_surface.v, u_surface.se), "surface": bulk_at(d, 0)["surface"], "meta": summary["meta"],
+           "u_surface": (u_surface.v, u_surface.se), "surface": run.bulk[0]["surface"], "meta": summary["meta"],
            "u_mean": widened(scatter, (u_mean.v, u_mean.se), d), "bvf": (bvf.v, bvf.se),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"],
            "t0_integrated": summary["t0_integrated"],
            "steady": summary["steady"]}
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
-        nv0, nv_summary = bulk_at(nv, 0), stage_summary(nv)
+        nv_run, nv_summary = Run(nv, scatter), stage_summary(nv)
+        nv0 = nv_run.bulk[0] if nv_run.bulk else None
         if nv0 is not None and nv_summary is not None:
             # the dilation: a static bed has one too
-            b_nv = Run(nv, scatter).cycle_mean("BVF")
+            b_nv = nv_run.cycle_mean("BVF")
             out["bvf_effect"] = (bvf.v - b_nv.v, math.hypot(bvf.se, b_nv.se))
         # a velocity effect only over a flowing NV control (a static one has none)
         if nv0 is not None and nv_summary is not None and abs(nv0["u_surface"]) >= STATIC_SPEED:
