@@ -12,6 +12,7 @@ add_library(chutepost_core STATIC
   src/cg/phase.cpp
   src/cg/profile_sums.cpp
   src/cg/profile_fields.cpp
+  src/cg/phase_derivative.cpp
   src/cg/balance.cpp
   src/cg/network.cpp
   src/cg/flowcurve.cpp

@@ -17,10 +17,12 @@ namespace {
 // and carrying the weight of what lies above under the acceleration a_z(phase):
 // s_zz = rho_p phi (cos(theta) + a_z) (H - z), s_zx = -rho_p phi sin(theta) (H - z).
 // With `gradients`, also chutepost profiles' stress gradients (dszz_dz, dszx_dz), their
-// errors 0.001 where the stresses' own are 0.01.
+// errors 0.001 where the stresses' own are 0.01; with `accel`, their bed acceleration
+// (az = a_z(phase), error 0.0005).
 std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
                            const std::function<double(double)> &uz,
-                           const std::function<double(double)> &az, bool gradients = false) {
+                           const std::function<double(double)> &az, bool gradients = false,
+                           bool accel = false) {
   const double rho_p = 6 / std::numbers::pi, phi = 0.58, H = 20,
                th = theta * std::numbers::pi / 180;
   const std::string path = dir.file("profiles.csv");
@@ -28,7 +30,8 @@ std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
   o.precision(17);
   o << "phase_bin,phase,z_lo,z_mid,z_hi,phi,phi_se,ux,ux_se,uz,uz_se,s_zz,s_zz_se,s_zx,s_zx_se,"
        "mop_zz,mop_zz_se,sk_zz,sk_zz_se"
-    << (gradients ? ",dszz_dz,dszz_dz_se,dszx_dz,dszx_dz_se\n" : "\n");
+    << (gradients ? ",dszz_dz,dszz_dz_se,dszx_dz,dszx_dz_se" : "")
+    << (accel ? ",az,az_se\n" : "\n");
   for (int p = 0; p < nphase; ++p) {
     const double phase = double(p) / nphase, weight = std::cos(th) + az(phase);
     for (int k = 0; k < 24; ++k) {
@@ -42,6 +45,9 @@ std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
         const double slope = k < H ? -1.0 : 0.0;
         o << ',' << rho_p * ph * weight * slope << ",0.001," << -rho_p * ph * std::sin(th) * slope
           << ",0.001";
+      }
+      if (accel) {
+        o << ',' << az(phase) << ",0.0005";
       }
       o << '\n';
     }
@@ -112,6 +118,29 @@ TEST(Balance, BedAccelerationIsTheExactPhaseDerivativeOfUz) {
       EXPECT_NEAR(r.a_z, expected, 1e-12) << "nphase " << nphase << " phase " << r.phase;
     }
   }
+}
+
+// The bed's acceleration and its error are chutepost profiles' own where the table has
+// them (az, its error from the blocks), not the phase derivative of u_z with the phases'
+// errors taken as independent: here u_z = 0 at every phase, so a derivative would give 0.
+TEST(Balance, BedAccelerationComesFromTheProfilesWhereGiven) {
+  test::TempDir dir;
+  const auto az = [](double ph) { return -0.5 * std::sin(2 * std::numbers::pi * ph); };
+  const ProfileTable t(write_profiles(dir, 19, 8, none, az, false, true));
+  BalanceSettings s;
+  s.theta_deg = 19;
+  s.rho_p = 6 / std::numbers::pi;
+  s.period = 10.0;
+  int checked = 0;
+  for (const auto &r : momentum_balance(t, s)) {
+    EXPECT_DOUBLE_EQ(r.a_z, az(r.phase / 8.0)) << r.phase;
+    EXPECT_DOUBLE_EQ(r.a_z_se, 0.0005) << r.phase;
+    if (r.z_mid > 1 && r.z_mid < 19) {
+      EXPECT_NEAR(r.A_over_B, 1.0, 1e-12) << "phase " << r.phase << " z " << r.z_mid;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 8 * 18);
 }
 
 TEST(Balance, RigidBedMovingWithTheBaseIsBalancedAtEveryPhase) {

@@ -123,6 +123,64 @@ TEST(Profiles, KineticStressIsAboutThePhaseResolvedMean) {
   EXPECT_EQ(t.frames[0], 3.0);
 }
 
+// The bed's acceleration (az, the phase derivative of u_z) takes its error from the
+// cycles: a bed bouncing as a whole, u_z = U_c sin(2 pi phase) with U_c = 1, 2, 3, 6 in
+// four cycles, has a_z = 2 pi U cos(2 pi phase) / T as uncertain, relatively, as U
+// (3 +/- sqrt(14 / 12)) at every phase; the phases' errors taken as independent give an
+// error that does not follow cos(2 pi phase): sqrt(2) times too large at phase 0, and
+// 7.7 sqrt(14 / 12) at phase 2/8, where a_z = 0 in every cycle.
+TEST(Profiles, BedAccelerationErrorComesFromTheCycles) {
+  constexpr int kPhases = 8;
+  constexpr std::int64_t kPeriod = 10000; // steps at dt 1e-4: T = 1 t0
+  ProfileAccumulator acc(settings(), PhaseClock(1e-4, 1.0, kPhases, 0, kPeriod));
+  const double U[4] = {1.0, 2.0, 3.0, 6.0};
+  for (int c = 0; c < 4; ++c) {
+    for (int q = 0; q < kPhases; ++q) {
+      auto f = column(c * kPeriod + q * kPeriod / kPhases, {0.6, 1.4, 2.3, 3.2, 4.1});
+      for (auto &v : f.vz) {
+        v = U[c] * std::sin(2 * std::numbers::pi * q / kPhases);
+      }
+      acc.add(f, nullptr, nullptr);
+    }
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  const auto az = t.field("az"), uz = t.field("uz");
+  for (int q = 0; q < kPhases; ++q) {
+    const double amp = 2 * std::numbers::pi * std::cos(2 * std::numbers::pi * q / kPhases);
+    EXPECT_NEAR(t.at(q, 2, az), 3.0 * amp, 1e-9) << q;
+    EXPECT_NEAR(t.err(q, 2, az), std::sqrt(14.0 / 12.0) * std::fabs(amp), 1e-9) << q;
+    EXPECT_NEAR(t.err(q, 2, uz),
+                std::sqrt(14.0 / 12.0) * std::fabs(std::sin(2 * std::numbers::pi * q / kPhases)),
+                1e-9);
+  }
+  // the old estimate, for contrast: the exact derivative's weights (n = 8, T = 1) with the
+  // phases' errors taken as independent
+  const auto independent = [&](int p) {
+    double var = 0;
+    for (int q = 0; q < kPhases; ++q) {
+      double w = 0;
+      for (int k = 1; 2 * k < kPhases; ++k) {
+        w -= 4 * std::numbers::pi * k / kPhases *
+             std::sin(2 * std::numbers::pi * k * (p - q) / kPhases);
+      }
+      var += w * w * t.err(q, 2, uz) * t.err(q, 2, uz);
+    }
+    return std::sqrt(var);
+  };
+  EXPECT_NEAR(independent(0) / t.err(0, 2, az), std::sqrt(2.0), 1e-9);
+  EXPECT_GT(independent(2), 1.0);
+}
+
+// Unvibrated runs have no phase derivative: az is not a number, not a silent 0.
+TEST(Profiles, UnvibratedRunsHaveNoBedAcceleration) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  for (int s = 0; s < 4; ++s) {
+    acc.add(column(s, {0.6, 1.4}), nullptr, nullptr);
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  EXPECT_TRUE(std::isnan(t.at(0, 1, t.field("az"))));
+}
+
 TEST(Profiles, BinnedContactStressSumsToTheTotalVirial) {
   ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
   const auto atoms = column(0, {0.6, 1.4, 2.3, 3.9, 5.2});

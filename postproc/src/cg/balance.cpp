@@ -1,5 +1,7 @@
 #include "cg/balance.hpp"
 
+#include "cg/phase_derivative.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -30,20 +32,30 @@ void depth_derivative(const ProfileTable &t, const char *name, const char *gradi
   se = std::sqrt(sq(t.at(err, p, b)) + sq(t.at(err, p, a))) / span;
 }
 
-// Weights of the exact time derivative of a periodic series sampled at n phases over a
-// period T (its discrete Fourier series, harmonics 1 .. (n-1)/2; the Nyquist term has no
-// derivative and is left out): dx/dt at phase p = sum_q w[(p - q) mod n] x_q, with
-// w[m] = -(4 pi / (n T)) sum_k k sin(2 pi k m / n). A centred difference over +-T/n
-// would scale the fundamental by sin(2 pi/n) / (2 pi/n), 0.90 at n = 8 (SPEC.md 5).
-std::vector<double> spectral_derivative_weights(int n, double period) {
-  std::vector<double> w(static_cast<std::size_t>(n), 0.0);
-  for (int m = 0; m < n; ++m) {
-    for (int k = 1; 2 * k < n; ++k) {
-      w[static_cast<std::size_t>(m)] -=
-          4.0 * std::numbers::pi * k / (n * period) * std::sin(2.0 * std::numbers::pi * k * m / n);
-    }
+// The bed's acceleration at (p, k): chutepost profiles' own `az` (its error from the
+// blocks) where the table has it; else, for a table written before it did, the phase
+// derivative of the means of u_z with the phases' errors taken as independent, which
+// overstates the error where the bed's u_z moves together over a cycle (paper scene).
+void bed_acceleration(const ProfileTable &t, const std::vector<double> &w, int p, std::size_t k,
+                      double &a, double &se) {
+  a = se = 0;
+  if (w.empty()) {
+    return;
   }
-  return w;
+  if (t.has("az")) {
+    a = t.at("az", p, k);
+    se = t.at("az_se", p, k);
+    return;
+  }
+  const int np = t.nphase();
+  std::vector<double> uz(static_cast<std::size_t>(np));
+  double var = 0;
+  for (int q = 0; q < np; ++q) {
+    uz[static_cast<std::size_t>(q)] = t.at("uz", q, k);
+    var += sq(w[static_cast<std::size_t>((p - q + np) % np)] * t.at("uz_se", q, k));
+  }
+  a = phase_derivative(w, uz, p);
+  se = std::sqrt(var);
 }
 
 double ratio_se(double x, double xse, double y, double yse) {
@@ -77,22 +89,14 @@ std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSet
   const double cos_t = std::cos(th), sin_t = std::sin(th);
   const int np = t.nphase();
   const std::vector<double> w =
-      s.period > 0 && np >= 3 ? spectral_derivative_weights(np, s.period) : std::vector<double>{};
+      s.period > 0 ? phase_derivative_weights(np, s.period) : std::vector<double>{};
   std::vector<BalanceRow> out;
   for (int p = 0; p < np; ++p) {
     for (std::size_t k = 0; k < t.nbins(); ++k) {
       BalanceRow r;
       r.phase = p;
       r.z_mid = 0.5 * (t.at("z_lo", p, k) + t.at("z_hi", p, k));
-      if (!w.empty()) { // exact phase derivative of u_z (phases' errors independent)
-        double var = 0;
-        for (int q = 0; q < np; ++q) {
-          const double wq = w[static_cast<std::size_t>((p - q + np) % np)];
-          r.a_z += wq * t.at("uz", q, k);
-          var += sq(wq * t.at("uz_se", q, k));
-        }
-        r.a_z_se = std::sqrt(var);
-      }
+      bed_acceleration(t, w, p, k, r.a_z, r.a_z_se);
       const double phi = t.at("phi", p, k), phi_se = t.at("phi_se", p, k);
       double dzz = 0, dzz_se = 0, dzx = 0, dzx_se = 0;
       depth_derivative(t, "s_zz", "dszz_dz", p, k, dzz, dzz_se);

@@ -17,6 +17,8 @@ public:
 
   bool vibrated() const { return freq_ > 0.0; }
   int nphase() const { return nphase_; }
+  // Vibration period, t0 (0: unvibrated).
+  double period() const { return freq_ > 0.0 ? 1.0 / freq_ : 0.0; }
   // Time since the vibration start (or since start_step), t0.
   double time(std::int64_t step) const;
   // phi_v in [0, 1).

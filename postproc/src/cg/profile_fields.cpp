@@ -1,6 +1,7 @@
 #include "cg/profile_fields.hpp"
 
 #include "cg/block_stats.hpp"
+#include "cg/phase_derivative.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +25,7 @@ std::vector<std::string> field_names() {
   }
   for (const char *x :
        {"P", "tau", "mu", "mu_zz", "Tg", "coord", "gammadot", "I", "mop_zx", "mop_zy", "mop_zz",
-        "dmop_zx", "dmop_zy", "dmop_zz", "dszz_dz", "dszx_dz"}) {
+        "dmop_zx", "dmop_zy", "dmop_zz", "dszz_dz", "dszx_dz", "az"}) {
     n.emplace_back(x);
   }
   return n;
@@ -51,6 +52,7 @@ enum : std::size_t {
   kDmop = kMop + 3,
   kDszz = kDmop + 3,
   kDszx,
+  kAz,
   kCount
 };
 
@@ -130,16 +132,24 @@ void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double 
   }
 }
 
-// The whole units of phase p: blocks holding as many frames of that phase as the
-// fullest one (a run's first or last cycle may be cut), in time order.
-std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p) {
-  double most = 0;
+// Frames of phase p in the fullest block, per phase: a block holding as many is whole in
+// that phase (a run's first or last cycle may be cut).
+std::vector<double> fullest_blocks(const ProfileAccumulator &acc, std::size_t nphase) {
+  std::vector<double> most(nphase, 0.0);
   for (const auto &[key, b] : acc.blocks()) {
-    most = std::max(most, b.frames[p]);
+    for (std::size_t p = 0; p < nphase; ++p) {
+      most[p] = std::max(most[p], b.frames[p]);
+    }
   }
+  return most;
+}
+
+// The whole units of phase p, in time order.
+std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p) {
+  const std::vector<double> most = fullest_blocks(acc, p + 1);
   std::vector<const BlockSums *> units;
   for (const auto &[key, b] : acc.blocks()) {
-    if (most > 0 && b.frames[p] == most) {
+    if (most[p] > 0 && b.frames[p] == most[p]) {
       units.push_back(&b);
     }
   }
@@ -213,6 +223,56 @@ void blocking_errors(const ProfileAccumulator &acc,
   }
 }
 
+// The bed's acceleration a_z (SPEC.md 5): the phase derivative of each bin's mean u_z
+// (from the all-block means), with its error from a blocking analysis of the same
+// derivative taken per unit over the units whole in every phase. The bed's u_z at the
+// phases of one cycle moves together (the bed bounces as a whole, more in one cycle than
+// the next), so the phases' errors taken as independent, as chutepost balance did, can
+// overstate a_z's error many times. Unvibrated runs and fewer than 3 phases: NaN.
+void bed_acceleration(const ProfileAccumulator &acc, FieldTable &t) {
+  const std::vector<double> w = phase_derivative_weights(t.nphase, acc.clock().period());
+  if (w.empty()) {
+    return;
+  }
+  const auto np = static_cast<std::size_t>(t.nphase), nb = t.nbins;
+  std::vector<double> uz(np);
+  for (std::size_t k = 0; k < nb; ++k) {
+    for (std::size_t q = 0; q < np; ++q) {
+      uz[q] = t.at(static_cast<int>(q), k, kUz);
+    }
+    for (std::size_t p = 0; p < np; ++p) {
+      t.value[t.index(static_cast<int>(p), k, kAz)] = phase_derivative(w, uz, static_cast<int>(p));
+    }
+  }
+  const std::vector<double> most = fullest_blocks(acc, np);
+  std::vector<std::vector<double>> series(np * nb); // per unit, [phase * nb + bin]
+  for (const auto &[key, b] : acc.blocks()) {
+    bool whole = true;
+    for (std::size_t p = 0; p < np; ++p) {
+      whole = whole && most[p] > 0 && b.frames[p] == most[p];
+    }
+    for (std::size_t k = 0; whole && k < nb; ++k) {
+      for (std::size_t q = 0; q < np; ++q) {
+        const BinSums &s = b.bins[q * nb + k];
+        uz[q] = s.mass > 0 ? s.mv[2] / s.mass : kNaN;
+      }
+      for (std::size_t p = 0; p < np; ++p) {
+        series[p * nb + k].push_back(phase_derivative(w, uz, static_cast<int>(p)));
+      }
+    }
+  }
+  for (std::size_t p = 0; p < np; ++p) {
+    for (std::size_t k = 0; k < nb; ++k) {
+      const BlockingResult r = blocking_se(series[p * nb + k]);
+      const std::size_t g = t.index(static_cast<int>(p), k, kAz);
+      t.se[g] = r.se;
+      t.block_units[g] = r.block_len;
+      t.block_count[g] = r.blocks;
+      t.plateau[g] = r.plateau ? 1.0 : 0.0;
+    }
+  }
+}
+
 } // namespace
 
 std::size_t FieldTable::field(const std::string &name) const {
@@ -258,6 +318,7 @@ FieldTable compute_fields(const ProfileAccumulator &acc, double rho_p) {
                     t.value.data() + p * nb * kCount, &u[p]);
   }
   blocking_errors(acc, u, rho_p, t);
+  bed_acceleration(acc, t);
   for (std::size_t i = 0; i < np * nb; ++i) {
     t.samples[i] = total[i].samples;
   }
