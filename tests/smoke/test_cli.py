@@ -144,6 +144,42 @@ class Cli(unittest.TestCase):
         self.assertEqual(res.returncode, 2, res.stderr)
         self.assertIn("give --mu", res.stderr)
 
+    def network(self, name, *args):
+        out = os.path.join(self.tmp, name + ".csv")
+        res = chutepost("network", "-o", out, *args)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(out) as fh:
+            stats = list(csv.DictReader(fh))
+        with open(os.path.join(self.tmp, name + "_segments.csv")) as fh:
+            segments = list(csv.DictReader(fh))
+        return stats, segments
+
+    def test_network_picture_is_the_frame_nearest_the_mean_load(self):
+        # The picture is drawn in a second pass over the dumps: it must show the frame
+        # whose total f_n (contacts x mean f_n, each frame analysed alone) is nearest the
+        # mean of the frames analysed, with that frame's own contacts, and the second pass
+        # must skip what the first skipped (--from).
+        steps = S.dump_steps(FLOW, "contacts")
+        self.assertGreaterEqual(len(steps), 5)
+        loads, alone = {}, {}
+        for step in steps:
+            stats, segments = self.network(f"one{step}", "--meta", self.meta, "--contacts",
+                                           S.dump_path(FLOW, step, "contacts"), S.dump_path(FLOW, step))
+            loads[step] = float(stats[0]["contacts"]) * float(stats[0]["mean_fn"])
+            alone[step] = segments
+        self.assertGreater(max(loads.values()) - min(loads.values()), 0.01 * max(loads.values()))
+        dt = S.load_meta(FLOW)["dt"]
+        not_last = 0  # starts whose picture is not simply the last frame
+        for first in steps[:len(steps) // 2 + 1]:
+            used = [s for s in steps if s >= first]
+            mean = sum(loads[s] for s in used) / len(used)
+            nearest = min(used, key=lambda s: abs(loads[s] - mean))
+            not_last += nearest != used[-1]
+            _, segments = self.network(f"from{first}", "--from", repr(first * dt), "--run", FLOW)
+            self.assertEqual({int(r["step"]) for r in segments}, {nearest}, f"--from step {first}")
+            self.assertEqual([r["fn"] for r in segments], [r["fn"] for r in alone[nearest]])
+        self.assertGreater(not_last, 0, "the frames cannot tell the nearest-to-mean frame from the last")
+
     def test_profiles_and_network_start_at_the_steady_start(self):
         # --from-steady (what make passes a CYCLES=auto case) leaves out the frames before
         # the steady start in the networks as in the profiles: a transient must not enter
