@@ -132,13 +132,18 @@ def case_19(rep, f, c, nv, gamma):
         dev = max(abs(m.v / mu_nv.v - 1) for m in mus)
         rep.add(a, f"f = {f:g}: stress ratio about the same",
                 f"tau/s_zz NV {mu_nv}; max relative change {dev:.3g}", "< 0.2 at every phase", dev < 0.2)
+    # the study's Fig. 7 shows the balance at the phases of the cycle: a balance broken at
+    # T/4 and at 3T/4 in opposite senses has a cycle mean of 1, so each phase is held to it
     abs_ = [balance_ratio(c, k) for k in range(len(c.bulk))]
-    if None in abs_:
+    if None in abs_ or not abs_:
         rep.missing(a, f"f = {f:g}: A/B close to 1", "bulk bins with A/B")
     else:
-        ab = mean_of_correlated(abs_)
-        rep.add(a, f"f = {f:g}: A/B close to 1", f"A/B (sums over the bulk bins, mean over phases) = {ab}",
-                "|A/B - 1| < 0.1", near(ab, 1.0, 0.1))
+        worst = max(range(len(abs_)), key=lambda k: abs(abs_[k].v - 1))
+        rep.add(a, f"f = {f:g}: A/B close to 1",
+                f"A/B (sums over the bulk bins) per phase {min(x.v for x in abs_):.3g} to "
+                f"{max(x.v for x in abs_):.3g}, farthest at phase {c.phases()[worst]:g}: {abs_[worst]}; "
+                f"mean over phases {mean_of_correlated(abs_)}",
+                "|A/B - 1| < 0.1 at every phase", both(*(near(x, 1.0, 0.1) for x in abs_)))
 
 
 def balance_ratio(c, k):

@@ -27,7 +27,9 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
           spans=1.0, window=200, balance_b=lambda k, j: 1.0):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
-    balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight)."""
+    balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
+    number or a function of the phase bin."""
+    ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
         {"phase_bin": k, "phase": p, "BNS": bns(p), "BNS_se": 0.01, "BVF": bvf(p), "BVF_se": 1e-4,
@@ -39,7 +41,7 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
             prof.append({"phase_bin": k, "phase": p, "z_lo": j, "z_mid": z, "z_hi": j + 1,
                          "ux": ux(min(z, H)), "ux_se": 0.01, "mu_zz": mu, "mu_zz_se": 0.005})
             b = balance_b(k, j)
-            a = ab * b + (0.05 if b < 0.01 else 0.0)
+            a = ab_of(k) * b + (0.05 if b < 0.01 else 0.0)
             bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A": a, "A_se": ab_se * b, "B": b, "B_se": 0.0,
                         "A_over_B": a / b, "A_over_B_se": ab_se})
     write_csv(os.path.join(path, "profiles.csv"), prof)
@@ -103,9 +105,9 @@ class Findings(unittest.TestCase):
             self.assertIn("f = 10: A/B close to 1", verdicts)
 
     def test_a_miss_within_two_standard_errors_is_told_apart(self):
-        # A/B = 0.85 misses the 0.1 band; the mean over 8 phases x 11 bins of SE s has SE s,
-        # their errors taken as moving together (the centred gradients of a depth mean
-        # telescope to its end stresses): s / sqrt(88) as independent would decide s = 0.05
+        # A/B = 0.85 misses the 0.1 band; each phase's sums over 11 bins of SE s have SE s,
+        # their errors taken as moving together (the centred gradients of a depth sum
+        # telescope to its end stresses): s / sqrt(11) as independent would decide s = 0.05
         for se, verdict in ((0.05, "undecided (missed by less than 2 SE)"), (0.01, "not consistent")):
             with tempfile.TemporaryDirectory() as scene:
                 stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
@@ -114,6 +116,19 @@ class Findings(unittest.TestCase):
                       lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), ab=0.85, ab_se=se)
                 verdicts = {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1")}
                 self.assertEqual(verdicts["f = 0.1: A/B close to 1"], verdict, se)
+
+    def test_a_balance_broken_at_two_phases_is_not_consistent(self):
+        # A/B = 1.3 at T/4 and 0.75 at 3T/4 (1 elsewhere): the mean over the cycle is 1.006, the
+        # balance is broken; each phase is held to the finding
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+            stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
+                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)),
+                  ab=lambda k: {2: 1.3, 6: 0.75}.get(k, 1.0))
+            row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
+            self.assertEqual(row["verdict"], "not consistent", row)
+            self.assertIn("farthest at phase 0.25", str(row))
 
     def test_a_bed_in_free_flight_still_balances(self):
         # at phase 4 one bulk bin has B = 0.001 (g cos theta + a_z near 0) and A 0.05 above
