@@ -157,8 +157,8 @@ class Cli(unittest.TestCase):
     def test_network_picture_is_the_frame_nearest_the_mean_load(self):
         # The picture is drawn in a second pass over the dumps: it must show the frame
         # whose total f_n (contacts x mean f_n, each frame analysed alone) is nearest the
-        # mean of the frames analysed, with that frame's own contacts, and the second pass
-        # must skip what the first skipped (--from).
+        # mean of the frames analysed (those from --from on), with that frame's own
+        # contacts.
         steps = S.dump_steps(FLOW, "contacts")
         self.assertGreaterEqual(len(steps), 5)
         loads, alone = {}, {}

@@ -123,44 +123,71 @@ TEST(Profiles, KineticStressIsAboutThePhaseResolvedMean) {
   EXPECT_EQ(t.frames[0], 3.0);
 }
 
-// The bed's acceleration (az, the phase derivative of u_z) takes its error from the
-// cycles: a bed bouncing as a whole, u_z = U_c sin(2 pi phase) with U_c = 1, 2, 3, 6 in
-// four cycles, has a_z = 2 pi U cos(2 pi phase) / T as uncertain, relatively, as U
-// (3 +/- sqrt(14 / 12)) at every phase; the phases' errors taken as independent give an
-// error that does not follow cos(2 pi phase): sqrt(2) times too large at phase 0, and
-// 7.7 sqrt(14 / 12) at phase 2/8, where a_z = 0 in every cycle.
-TEST(Profiles, BedAccelerationErrorComesFromTheCycles) {
-  constexpr int kPhases = 8;
-  constexpr std::int64_t kPeriod = 10000; // steps at dt 1e-4: T = 1 t0
-  ProfileAccumulator acc(settings(), PhaseClock(1e-4, 1.0, kPhases, 0, kPeriod));
-  const double U[4] = {1.0, 2.0, 3.0, 6.0};
-  for (int c = 0; c < 4; ++c) {
-    for (int q = 0; q < kPhases; ++q) {
-      auto f = column(c * kPeriod + q * kPeriod / kPhases, {0.6, 1.4, 2.3, 3.2, 4.1});
-      for (auto &v : f.vz) {
-        v = U[c] * std::sin(2 * std::numbers::pi * q / kPhases);
+namespace {
+
+constexpr int kPhases = 8;
+constexpr std::int64_t kPeriod = 1000; // steps at dt 1e-4: T = 0.1 t0, f = 10
+
+// A bed bouncing as a whole, u_z = U_c sin(2 pi phase) in cycle c, one frame per phase;
+// `cut`: a last cycle with only phases 0-3 and U = 50; `twice`: cycle 1's phase 3 dumped
+// twice (uneven frame counts).
+FieldTable bouncing_bed(bool cut, bool twice) {
+  ProfileAccumulator acc(settings(), PhaseClock(1e-4, 10.0, kPhases, 0, kPeriod));
+  const double U[5] = {1.0, 2.0, 3.0, 6.0, 50.0};
+  for (int c = 0; c < (cut ? 5 : 4); ++c) {
+    for (int q = 0; q < (c == 4 ? 4 : kPhases); ++q) {
+      for (int n = 0; n < (twice && c == 1 && q == 3 ? 2 : 1); ++n) {
+        auto f = column(c * kPeriod + q * kPeriod / kPhases, {0.6, 1.4, 2.3, 3.2, 4.1});
+        for (auto &v : f.vz) {
+          v = U[c] * std::sin(2 * std::numbers::pi * q / kPhases);
+        }
+        acc.add(f, nullptr, nullptr);
       }
-      acc.add(f, nullptr, nullptr);
     }
   }
-  const FieldTable t = compute_fields(acc, 1.0);
-  const auto az = t.field("az"), uz = t.field("uz");
+  return compute_fields(acc, 1.0);
+}
+
+// d/dt at phase p of the phase series x, through its discrete Fourier series written
+// out (harmonics 1-3 of 8 phases over the period T = 0.1), x_q given by the table
+double fourier_derivative(const FieldTable &t, std::size_t f, int p) {
+  double d = 0;
   for (int q = 0; q < kPhases; ++q) {
-    const double amp = 2 * std::numbers::pi * std::cos(2 * std::numbers::pi * q / kPhases);
+    for (int k = 1; 2 * k < kPhases; ++k) {
+      d -= 4 * std::numbers::pi * k / (kPhases * 0.1) *
+           std::sin(2 * std::numbers::pi * k * (p - q) / kPhases) * t.at(q, 2, f);
+    }
+  }
+  return d;
+}
+
+} // namespace
+
+// The bed's acceleration (az, the phase derivative of u_z) takes its error from the
+// cycles: a bed bouncing as a whole, u_z = U_c sin(2 pi phase) with U_c = 1, 2, 3, 6 in
+// four cycles of T = 0.1, has a_z = 2 pi U cos(2 pi phase) / T as uncertain, relatively,
+// as U (3 +/- sqrt(14 / 12)) at every phase; the phases' errors taken as independent give
+// an error that does not follow cos(2 pi phase): sqrt(2) times too large at phase 0, and
+// 7.7 sqrt(14 / 12) / T at phase 2/8, where a_z = 0 in every cycle.
+TEST(Profiles, BedAccelerationErrorComesFromTheCycles) {
+  const FieldTable t = bouncing_bed(false, false);
+  const auto az = t.field("az"), uz = t.field("uz");
+  const double omega = 2 * std::numbers::pi / 0.1;
+  for (int q = 0; q < kPhases; ++q) {
+    const double amp = omega * std::cos(2 * std::numbers::pi * q / kPhases);
     EXPECT_NEAR(t.at(q, 2, az), 3.0 * amp, 1e-9) << q;
     EXPECT_NEAR(t.err(q, 2, az), std::sqrt(14.0 / 12.0) * std::fabs(amp), 1e-9) << q;
     EXPECT_NEAR(t.err(q, 2, uz),
                 std::sqrt(14.0 / 12.0) * std::fabs(std::sin(2 * std::numbers::pi * q / kPhases)),
                 1e-9);
   }
-  // the old estimate, for contrast: the exact derivative's weights (n = 8, T = 1) with the
-  // phases' errors taken as independent
+  // the old estimate, for contrast: the same weights, the phases' errors independent
   const auto independent = [&](int p) {
     double var = 0;
     for (int q = 0; q < kPhases; ++q) {
       double w = 0;
       for (int k = 1; 2 * k < kPhases; ++k) {
-        w -= 4 * std::numbers::pi * k / kPhases *
+        w -= 4 * std::numbers::pi * k / (kPhases * 0.1) *
              std::sin(2 * std::numbers::pi * k * (p - q) / kPhases);
       }
       var += w * w * t.err(q, 2, uz) * t.err(q, 2, uz);
@@ -168,7 +195,19 @@ TEST(Profiles, BedAccelerationErrorComesFromTheCycles) {
     return std::sqrt(var);
   };
   EXPECT_NEAR(independent(0) / t.err(0, 2, az), std::sqrt(2.0), 1e-9);
-  EXPECT_GT(independent(2), 1.0);
+  EXPECT_GT(independent(2), omega);
+}
+
+// A cut last cycle (phases 0-3 only, U = 50) enters the value, not the error; a phase
+// dumped twice in one cycle (uneven frame counts) leaves that cycle in the error.
+TEST(Profiles, BedAccelerationErrorTakesEveryCycleWithAllPhases) {
+  const FieldTable clean = bouncing_bed(false, false), t = bouncing_bed(true, true);
+  const auto az = t.field("az"), uz = t.field("uz");
+  for (int q = 0; q < kPhases; ++q) {
+    EXPECT_NEAR(t.at(q, 2, az), fourier_derivative(t, uz, q), 1e-9) << q;
+    EXPECT_NEAR(t.err(q, 2, az), clean.err(q, 2, az), 1e-9) << q;
+  }
+  EXPECT_GT(std::fabs(t.at(1, 2, az) - clean.at(1, 2, az)), 1.0); // the cut cycle is in
 }
 
 // Unvibrated runs have no phase derivative: az is not a number, not a silent 0.

@@ -33,16 +33,17 @@ void depth_derivative(const ProfileTable &t, const char *name, const char *gradi
 }
 
 // The bed's acceleration at (p, k): chutepost profiles' own `az` (its error from the
-// blocks) where the table has it; else, for a table written before it did, the phase
-// derivative of the means of u_z with the phases' errors taken as independent, which
-// overstates the error where the bed's u_z moves together over a cycle (paper scene).
+// blocks) where the table has it with an error; else (a table written before it had
+// `az`, or a bin without a unit to take the error from) the phase derivative of the
+// means of u_z with the phases' errors taken as independent, which overstates the error
+// where the bed's u_z moves together over a cycle (paper scene).
 void bed_acceleration(const ProfileTable &t, const std::vector<double> &w, int p, std::size_t k,
                       double &a, double &se) {
   a = se = 0;
   if (w.empty()) {
     return;
   }
-  if (t.has("az")) {
+  if (t.has("az") && std::isfinite(t.at("az_se", p, k))) {
     a = t.at("az", p, k);
     se = t.at("az_se", p, k);
     return;

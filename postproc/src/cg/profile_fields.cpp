@@ -132,24 +132,16 @@ void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double 
   }
 }
 
-// Frames of phase p in the fullest block, per phase: a block holding as many is whole in
-// that phase (a run's first or last cycle may be cut).
-std::vector<double> fullest_blocks(const ProfileAccumulator &acc, std::size_t nphase) {
-  std::vector<double> most(nphase, 0.0);
-  for (const auto &[key, b] : acc.blocks()) {
-    for (std::size_t p = 0; p < nphase; ++p) {
-      most[p] = std::max(most[p], b.frames[p]);
-    }
-  }
-  return most;
-}
-
-// The whole units of phase p, in time order.
+// The whole units of phase p: blocks holding as many frames of that phase as the
+// fullest one (a run's first or last cycle may be cut), in time order.
 std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p) {
-  const std::vector<double> most = fullest_blocks(acc, p + 1);
+  double most = 0;
+  for (const auto &[key, b] : acc.blocks()) {
+    most = std::max(most, b.frames[p]);
+  }
   std::vector<const BlockSums *> units;
   for (const auto &[key, b] : acc.blocks()) {
-    if (most[p] > 0 && b.frames[p] == most[p]) {
+    if (most > 0 && b.frames[p] == most) {
       units.push_back(&b);
     }
   }
@@ -225,10 +217,17 @@ void blocking_errors(const ProfileAccumulator &acc,
 
 // The bed's acceleration a_z (SPEC.md 5): the phase derivative of each bin's mean u_z
 // (from the all-block means), with its error from a blocking analysis of the same
-// derivative taken per unit over the units whole in every phase. The bed's u_z at the
-// phases of one cycle moves together (the bed bounces as a whole, more in one cycle than
-// the next), so the phases' errors taken as independent, as chutepost balance did, can
-// overstate a_z's error many times. Unvibrated runs and fewer than 3 phases: NaN.
+// derivative taken per unit over the units with frames at every phase (the derivative is
+// linear in the unit's phase means; a cut first or last cycle is left out of the error,
+// kept in the value). The bed's u_z at the phases of one cycle moves together (the bed
+// bounces as a whole, more in one cycle than the next), so the phases' errors taken as
+// independent, as chutepost balance did, can overstate a_z's error many times. A unit
+// where the bin is empty at some phase (a surface bin) gives no derivative and is left
+// out. Where the frames of a unit are consecutive in time (at f = 10 the decks dump one
+// cycle's phases at a time, every 54 cycles) a slow motion of the bed, not periodic over
+// the cycle, enters each unit's derivative at the wrap from the last phase to the first:
+// it averages out over units, and its scatter is in the error (largest next to the wrap).
+// Unvibrated runs and fewer than 3 phases: NaN.
 void bed_acceleration(const ProfileAccumulator &acc, FieldTable &t) {
   const std::vector<double> w = phase_derivative_weights(t.nphase, acc.clock().period());
   if (w.empty()) {
@@ -244,13 +243,10 @@ void bed_acceleration(const ProfileAccumulator &acc, FieldTable &t) {
       t.value[t.index(static_cast<int>(p), k, kAz)] = phase_derivative(w, uz, static_cast<int>(p));
     }
   }
-  const std::vector<double> most = fullest_blocks(acc, np);
   std::vector<std::vector<double>> series(np * nb); // per unit, [phase * nb + bin]
   for (const auto &[key, b] : acc.blocks()) {
-    bool whole = true;
-    for (std::size_t p = 0; p < np; ++p) {
-      whole = whole && most[p] > 0 && b.frames[p] == most[p];
-    }
+    const bool whole =
+        std::all_of(b.frames.begin(), b.frames.end(), [](double n) { return n > 0; });
     for (std::size_t k = 0; whole && k < nb; ++k) {
       for (std::size_t q = 0; q < np; ++q) {
         const BinSums &s = b.bins[q * nb + k];
@@ -266,7 +262,7 @@ void bed_acceleration(const ProfileAccumulator &acc, FieldTable &t) {
       const BlockingResult r = blocking_se(series[p * nb + k]);
       const std::size_t g = t.index(static_cast<int>(p), k, kAz);
       t.se[g] = r.se;
-      t.block_units[g] = r.block_len;
+      t.block_units[g] = std::isfinite(r.se) ? r.block_len : kNaN;
       t.block_count[g] = r.blocks;
       t.plateau[g] = r.plateau ? 1.0 : 0.0;
     }
