@@ -42,6 +42,11 @@ int run_balance(const BalanceOptions &o) {
   if (f > 0 && table.nphase() < 3) {
     std::cerr << "chutepost balance: warning: fewer than 3 phase bins: a_z is taken as 0\n";
   }
+  if (o.freq && f > 0 && table.has("az")) {
+    std::cerr << "chutepost balance: warning: " << o.profiles
+              << " has the bed's acceleration (az, from the run's own vibration clock): --freq "
+                 "is used only where az has no error\n";
+  }
   const std::string out = beside(o.output, o.profiles, "balance.csv");
   AtomicFile file(out);
   auto &os = file.stream();
