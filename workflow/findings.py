@@ -139,25 +139,31 @@ def case_19(rep, f, c, nv, gamma):
         rep.missing(a, f"f = {f:g}: A/B close to 1", "bulk bins with A/B")
     else:
         worst = max(range(len(abs_)), key=lambda k: abs(abs_[k].v - 1))
+        forces = [balance_ratio(c, k, "B_force") for k in range(len(c.bulk))]
+        beside = ("" if None in forces else
+                  f"; with a_z from the particles' forces (B_force) {min(x.v for x in forces):.4g} to "
+                  f"{max(x.v for x in forces):.4g}")
         rep.add(a, f"f = {f:g}: A/B close to 1",
                 f"A/B (sums over the bulk bins) per phase {min(x.v for x in abs_):.3g} to "
                 f"{max(x.v for x in abs_):.3g}, farthest at phase {c.phases()[worst]:g}: {abs_[worst]}; "
-                f"mean over phases {mean_of_correlated(abs_)}",
+                f"mean over phases {mean_of_correlated(abs_)}{beside}",
                 "|A/B - 1| < 0.1 at every phase", both(*(near(x, 1.0, 0.1) for x in abs_)))
 
 
-def balance_ratio(c, k):
+def balance_ratio(c, k, b="B"):
     """A/B of phase bin k as the ratio of its bulk bins' sums, sum A / sum B: the normal
     momentum balance integrated over the bulk. A mean of the bins' own ratios is ruled by
     the bins where B = rho_p phi (g cos theta + a_z) nears 0, a bed in free flight (19
     degrees, f = 1: a_z = -0.99 g at 5T/8, bin ratios from -67 to 2), where the balance
     itself holds (its sums' ratio 1.01). The bins' errors are taken as moving together
     (sums of their SEs)."""
-    sel = c.bulk_rows(c.balance, k, ("A", "B"), derivative=True)
+    if c.balance and b not in c.balance[0]:
+        return None  # a balance.csv written before chutepost balance had B_force
+    sel = c.bulk_rows(c.balance, k, ("A", b), derivative=True)
     if not sel:
         return None
-    total = {x: sum(r[x] for r in sel) for x in ("A", "A_se", "B", "B_se")}
-    return ratio(Value(total["A"], total["A_se"]), Value(total["B"], total["B_se"]))
+    total = {x: sum(r[x] for r in sel) for x in ("A", "A_se", b, b + "_se")}
+    return ratio(Value(total["A"], total["A_se"]), Value(total[b], total[b + "_se"]))
 
 
 def rigid_bed_scaling(gamma, theta):

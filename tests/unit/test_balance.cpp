@@ -18,7 +18,7 @@ namespace {
 // s_zz = rho_p phi (cos(theta) + a_z) (H - z), s_zx = -rho_p phi sin(theta) (H - z).
 // With `gradients`, also chutepost profiles' stress gradients (dszz_dz, dszx_dz), their
 // errors 0.001 where the stresses' own are 0.01; with `accel`, their bed acceleration
-// (az = a_z(phase), error 0.0005).
+// (az = a_z(phase), error 0.0005) and the same from the forces (az_force, error 0.002).
 std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
                            const std::function<double(double)> &uz,
                            const std::function<double(double)> &az, bool gradients = false,
@@ -31,7 +31,7 @@ std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
   o << "phase_bin,phase,z_lo,z_mid,z_hi,phi,phi_se,ux,ux_se,uz,uz_se,s_zz,s_zz_se,s_zx,s_zx_se,"
        "mop_zz,mop_zz_se,sk_zz,sk_zz_se"
     << (gradients ? ",dszz_dz,dszz_dz_se,dszx_dz,dszx_dz_se" : "")
-    << (accel ? ",az,az_se\n" : "\n");
+    << (accel ? ",az,az_se,az_force,az_force_se\n" : "\n");
   for (int p = 0; p < nphase; ++p) {
     const double phase = double(p) / nphase, weight = std::cos(th) + az(phase);
     for (int k = 0; k < 24; ++k) {
@@ -47,7 +47,7 @@ std::string write_profiles(const test::TempDir &dir, double theta, int nphase,
           << ",0.001";
       }
       if (accel) {
-        o << ',' << az(phase) << ",0.0005";
+        o << ',' << az(phase) << ",0.0005," << az(phase) << ",0.002";
       }
       o << '\n';
     }
@@ -95,6 +95,7 @@ TEST(Balance, StressGradientsComeFromTheProfilesWhereGiven) {
       EXPECT_NEAR(r.C_over_D, 1.0, 1e-12) << r.z_mid;
       EXPECT_DOUBLE_EQ(r.A_se, 0.001) << r.z_mid; // the column's (bins: sqrt(2) 0.01 / 2)
       EXPECT_DOUBLE_EQ(r.C_se, 0.001) << r.z_mid;
+      EXPECT_TRUE(std::isnan(r.A_over_B_force)) << r.z_mid; // no az_force in this table
       ++checked;
     }
   }
@@ -135,8 +136,10 @@ TEST(Balance, BedAccelerationComesFromTheProfilesWhereGiven) {
   for (const auto &r : momentum_balance(t, s)) {
     EXPECT_DOUBLE_EQ(r.a_z, az(r.phase / 8.0)) << r.phase;
     EXPECT_DOUBLE_EQ(r.a_z_se, 0.0005) << r.phase;
+    EXPECT_DOUBLE_EQ(r.a_z_force_se, 0.002) << r.phase;
     if (r.z_mid > 1 && r.z_mid < 19) {
       EXPECT_NEAR(r.A_over_B, 1.0, 1e-12) << "phase " << r.phase << " z " << r.z_mid;
+      EXPECT_NEAR(r.A_over_B_force, 1.0, 1e-12) << "phase " << r.phase << " z " << r.z_mid;
       ++checked;
     }
   }

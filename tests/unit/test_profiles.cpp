@@ -210,6 +210,23 @@ TEST(Profiles, BedAccelerationErrorTakesEveryCycleWithAllPhases) {
   EXPECT_GT(std::fabs(t.at(1, 2, az) - clean.at(1, 2, az)), 1.0); // the cut cycle is in
 }
 
+// The bin's acceleration straight from the particles' forces (gravity in): mean F_z / m of
+// the particles centred in the bin, here 2.5 and -0.5 on unit masses in bin 2; a run
+// whose dumps carry no forces has none (not a number, not 0).
+TEST(Profiles, BinAccelerationComesFromTheForces) {
+  ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));
+  auto f = column(0, {0.6, 2.2, 2.8});
+  f.fz = {7.0, 2.5, -0.5};
+  acc.add(f, nullptr, nullptr);
+  const FieldTable t = compute_fields(acc, 1.0);
+  EXPECT_NEAR(t.at(0, 2, t.field("az_force")), 1.0, 1e-14);
+  EXPECT_NEAR(t.at(0, 0, t.field("az_force")), 7.0, 1e-14);
+  ProfileAccumulator bare(settings(), PhaseClock::none(1e-4));
+  f.has_force = false;
+  bare.add(f, nullptr, nullptr);
+  EXPECT_TRUE(std::isnan(compute_fields(bare, 1.0).at(0, 2, t.field("az_force"))));
+}
+
 // Unvibrated runs have no phase derivative: az is not a number, not a silent 0.
 TEST(Profiles, UnvibratedRunsHaveNoBedAcceleration) {
   ProfileAccumulator acc(settings(), PhaseClock::none(1e-4));

@@ -24,11 +24,12 @@ def write_csv(path, rows):
 
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
-          spans=1.0, window=200, balance_b=lambda k, j: 1.0):
+          spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
     balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
-    number or a function of the phase bin."""
+    number or a function of the phase bin; b_force(phase bin): B_force over B (None: a
+    balance.csv without B_force)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
@@ -44,6 +45,8 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
             a = ab_of(k) * b + (0.05 if b < 0.01 else 0.0)
             bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A": a, "A_se": ab_se * b, "B": b, "B_se": 0.0,
                         "A_over_B": a / b, "A_over_B_se": ab_se})
+            if b_force is not None:
+                bal[-1].update({"B_force": b * b_force(k), "B_force_se": 0.0})
     write_csv(os.path.join(path, "profiles.csv"), prof)
     write_csv(os.path.join(path, "balance.csv"), bal)
     # the sample window in steps of 1e-4 t0
@@ -129,6 +132,19 @@ class Findings(unittest.TestCase):
             row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
             self.assertEqual(row["verdict"], "not consistent", row)
             self.assertIn("farthest at phase 0.25", str(row))
+
+    def test_the_balance_with_the_forces_acceleration_is_shown_beside(self):
+        # A/B with a_z from the phase derivative misses at T/4 (1.3); with a_z from the
+        # forces (B_force = 1.3 B there) it is 1 at every phase: shown, the verdict is A/B's
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+            stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
+                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)),
+                  ab=lambda k: 1.3 if k == 2 else 1.0, b_force=lambda k: 1.3 if k == 2 else 1.0)
+            row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
+            self.assertEqual(row["verdict"], "not consistent", row)
+            self.assertIn("with a_z from the particles' forces (B_force) 1 to 1", str(row))
 
     def test_a_bed_in_free_flight_still_balances(self):
         # at phase 4 one bulk bin has B = 0.001 (g cos theta + a_z near 0) and A 0.05 above

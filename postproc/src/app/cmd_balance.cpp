@@ -51,14 +51,16 @@ int run_balance(const BalanceOptions &o) {
   AtomicFile file(out);
   auto &os = file.stream();
   CsvTable bal(os,
-               CsvTable::concat(
-                   {"phase_bin", "phase", "z_mid"},
-                   CsvTable::expand({"a_z", "A", "B", "A_over_B", "C", "D", "C_over_D"}, kWithSe)),
+               CsvTable::concat({"phase_bin", "phase", "z_mid"},
+                                CsvTable::expand({"a_z", "A", "B", "A_over_B", "C", "D", "C_over_D",
+                                                  "a_z_force", "B_force", "A_over_B_force"},
+                                                 kWithSe)),
                out);
   for (const auto &r : momentum_balance(table, s)) {
     bal << r.phase << static_cast<double>(r.phase) / table.nphase() << r.z_mid << r.a_z << r.a_z_se
         << r.A << r.A_se << r.B << r.B_se << r.A_over_B << r.A_over_B_se << r.C << r.C_se << r.D
-        << r.D_se << r.C_over_D << r.C_over_D_se;
+        << r.D_se << r.C_over_D << r.C_over_D_se << r.a_z_force << r.a_z_force_se << r.B_force
+        << r.B_force_se << r.A_over_B_force << r.A_over_B_force_se;
     bal.end_row();
   }
   file.commit();

@@ -109,6 +109,14 @@ std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSet
       r.B_se = s.rho_p * std::sqrt(sq(phi_se * g_n) + sq(phi * r.a_z_se));
       r.A_over_B = r.A / r.B;
       r.A_over_B_se = ratio_se(r.A, r.A_se, r.B, r.B_se);
+      const bool forces = t.has("az_force");
+      r.a_z_force = forces ? t.at("az_force", p, k) : std::nan("");
+      r.a_z_force_se = forces ? t.at("az_force_se", p, k) : std::nan("");
+      const double g_f = s.gravity * cos_t + r.a_z_force;
+      r.B_force = s.rho_p * phi * g_f;
+      r.B_force_se = s.rho_p * std::sqrt(sq(phi_se * g_f) + sq(phi * r.a_z_force_se));
+      r.A_over_B_force = r.A / r.B_force;
+      r.A_over_B_force_se = ratio_se(r.A, r.A_se, r.B_force, r.B_force_se);
       r.C = dzx;
       r.C_se = dzx_se;
       r.D = s.rho_p * phi * s.gravity * sin_t;

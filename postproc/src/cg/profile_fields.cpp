@@ -25,7 +25,7 @@ std::vector<std::string> field_names() {
   }
   for (const char *x :
        {"P", "tau", "mu", "mu_zz", "Tg", "coord", "gammadot", "I", "mop_zx", "mop_zy", "mop_zz",
-        "dmop_zx", "dmop_zy", "dmop_zz", "dszz_dz", "dszx_dz", "az"}) {
+        "dmop_zx", "dmop_zy", "dmop_zz", "dszz_dz", "dszx_dz", "az", "az_force"}) {
     n.emplace_back(x);
   }
   return n;
@@ -53,6 +53,7 @@ enum : std::size_t {
   kDszz = kDmop + 3,
   kDszx,
   kAz,
+  kAzForce,
   kCount
 };
 
@@ -81,6 +82,9 @@ void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double 
     }
     for (int a = 0; a < 3; ++a) {
       F[kUx + a] = u[a];
+    }
+    if (s.force_mass > 0) {
+      F[kAzForce] = s.fz / s.force_mass;
     }
     const std::array<double, 3> &uk = u_ref != nullptr ? (*u_ref)[k] : u;
     if (s.mass > 0) {

@@ -34,6 +34,8 @@ void BinSums::add(const BinSums &o) {
   add_to(mvv, o.mvv);
   add_to(contact, o.contact);
   add_to(mop, o.mop);
+  fz += o.fz;
+  force_mass += o.force_mass;
 }
 
 ProfileAccumulator::ProfileAccumulator(ProfileSettings s, PhaseClock clock)
@@ -175,6 +177,10 @@ void ProfileAccumulator::add(const AtomFrame &atoms, const ContactFrame *contact
       }
     }
     if (atoms.has_force) {
+      // the bin's acceleration straight from the forces (gravity included): no phase
+      // derivative of u_z, whose 8 samples a cycle miss an impulsive response
+      c.fz += atoms.fz[i] * invV;
+      c.force_mass += m * invV;
       // method of planes: the contact force on i, F_i - m_i g, pushes every plane below
       const Vec3 f{atoms.fx[i] - m * g[0], atoms.fy[i] - m * g[1], atoms.fz[i] - m * g[2]};
       const double w = (zd - bins.lo(kc)) / bins.dz;

@@ -25,8 +25,9 @@ struct BinSums {
   std::array<double, 9> mvv{};            // sum m v_a v_b / V
   std::array<double, 9> contact{};        // sum w b_a f_b / V (branch split)
   std::array<double, 3> mop{};            // plane-averaged traction sum (F - m g)_b / (Lx Ly)
-  double contacts = 0;                    // contacts of the flow particles centred here
-  double samples = 0;                     // particle centres (not divided by V)
+  double fz = 0, force_mass = 0; // sum F_z / V (gravity in) and sum m / V, centres with forces
+  double contacts = 0;           // contacts of the flow particles centred here
+  double samples = 0;            // particle centres (not divided by V)
   void add(const BinSums &o);
 };
 
