@@ -70,6 +70,15 @@ def study_like_19(scene, break_stress=False):
               lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
 
 
+def balance_case_19(scene, **balance):
+    """An NV control and one f = 0.1 case at 19 degrees whose momentum balance is given by
+    `balance` (stage's ab, ab_se, balance_b, b_force)."""
+    stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+    stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+          lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
+          lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), **balance)
+
+
 def scatter_file(scene, relative, window):
     """A window-scatter JSON (workflow/window_scatter.py's keys) in the scene folder."""
     path = os.path.join(scene, "scatter.json")
@@ -113,10 +122,7 @@ class Findings(unittest.TestCase):
         # telescope to its end stresses): s / sqrt(11) as independent would decide s = 0.05
         for se, verdict in ((0.05, "undecided (missed by less than 2 SE)"), (0.01, "not consistent")):
             with tempfile.TemporaryDirectory() as scene:
-                stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
-                stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
-                      lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
-                      lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), ab=0.85, ab_se=se)
+                balance_case_19(scene, ab=0.85, ab_se=se)
                 verdicts = {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1")}
                 self.assertEqual(verdicts["f = 0.1: A/B close to 1"], verdict, se)
 
@@ -124,11 +130,7 @@ class Findings(unittest.TestCase):
         # A/B = 1.3 at T/4 and 0.75 at 3T/4 (1 elsewhere): the mean over the cycle is 1.006, the
         # balance is broken; each phase is held to the finding
         with tempfile.TemporaryDirectory() as scene:
-            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
-            stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
-                  lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
-                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)),
-                  ab=lambda k: {2: 1.3, 6: 0.75}.get(k, 1.0))
+            balance_case_19(scene, ab=lambda k: {2: 1.3, 6: 0.75}.get(k, 1.0))
             row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
             self.assertEqual(row["verdict"], "not consistent", row)
             self.assertIn("farthest at phase 0.25", str(row))
@@ -137,11 +139,7 @@ class Findings(unittest.TestCase):
         # A/B with a_z from the phase derivative misses at T/4 (1.3); with a_z from the
         # forces (B_force = 1.3 B there) it is 1 at every phase: shown, the verdict is A/B's
         with tempfile.TemporaryDirectory() as scene:
-            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
-            stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
-                  lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
-                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)),
-                  ab=lambda k: 1.3 if k == 2 else 1.0, b_force=lambda k: 1.3 if k == 2 else 1.0)
+            balance_case_19(scene, ab=lambda k: 1.3 if k == 2 else 1.0, b_force=lambda k: 1.3 if k == 2 else 1.0)
             row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
             self.assertEqual(row["verdict"], "not consistent", row)
             self.assertIn("with a_z from the particles' forces (B_force) 1 to 1", str(row))
@@ -151,11 +149,7 @@ class Findings(unittest.TestCase):
         # it: its own ratio is 51, the mean of the bins' ratios 5.5, while the bulk's sums
         # balance (sum A / sum B = 1 + 0.05 / 11.001): A/B stays consistent
         with tempfile.TemporaryDirectory() as scene:
-            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
-            stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
-                  lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
-                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)),
-                  balance_b=lambda k, j: 0.001 if (k, j) == (4, 5) else 1.0)
+            balance_case_19(scene, balance_b=lambda k, j: 0.001 if (k, j) == (4, 5) else 1.0)
             rows = {r["finding"]: r for r in run(scene, "19", "0.1")}
             self.assertEqual(rows["f = 0.1: A/B close to 1"]["verdict"], "consistent", rows["f = 0.1: A/B close to 1"])
 
