@@ -7,7 +7,8 @@ docs/pipeline.md "Default flow duration", applied to the last nv_sample_time t0:
    analysis of the residuals, since the flow remembers its state far longer than a
    thermo interval) is within --t-max standard errors of zero, or changes the quantity
    by less than --u-tol (u_x) or --ke-tol (KE) of its mean over the sample window (a bed
-   at rest, u_x below 1e-3 and KE below 1e-5 throughout, is steady as "static"); the
+   at rest, u_x below 1e-3 and KE below 1e-5 throughout, is steady as "static", and its
+   dumps are tested without their KE, which decays as the last contact vibrations die out); the
    window must hold at least 4 windows of --every t0. A window shorter than the flow's
    memory has no plateau in its blocking analysis: its SE is a lower bound, the report
    says so, and only the drift tolerance can then be trusted;
@@ -28,7 +29,7 @@ import subprocess
 import sys
 
 from vibrochute.files import load_json, write_atomic
-from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, thermo_criterion
+from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, dumps_verdict, thermo_criterion
 from vibrochute.layout import ROOT
 from vibrochute.thermo import stage_thermo
 
@@ -61,7 +62,9 @@ def report(stage_dir, result):
                      f"{v['relative_drift']:+.2%} | {v['tolerance']:.2%} | "
                      f"{'static' if v['static'] else 'yes' if v['steady'] else 'no'} |")
     d = result["dumps"]
-    lines += ["", f"NV dumps (`{d['command']}`): {'steady' if d['steady'] else 'NOT steady'}.", "",
+    dumps = ("steady" if d["steady"] else "at rest (its KE's decay not tested)"
+             if dumps_verdict(result["thermo"], d) else "NOT steady")
+    lines += ["", f"NV dumps (`{d['command']}`): {dumps}.", "",
               f"Verdict: **{'steady' if result['steady'] else 'NOT steady'}** over the NV sample window."]
     return "\n".join(lines) + "\n"
 
@@ -97,7 +100,8 @@ def main(argv=None):
     if error:
         print(f"flow_check: {a.stage_dir}: {error}", file=sys.stderr)
         return 2
-    steady = all(v["steady"] for v in verdicts.values()) and dumps["steady"]
+    dumps["at_rest"] = all(v["static"] for v in verdicts.values())
+    steady = all(v["steady"] for v in verdicts.values()) and dumps_verdict(verdicts, dumps)
     result = {"stage_dir": os.path.abspath(a.stage_dir), "window": [t_from, t_to], "every": every,
               "t_max": a.t_max, "thermo": verdicts, "dumps": dumps, "steady": steady,
               "command": "python3 workflow/flow_check.py " + " ".join(argv or sys.argv[1:])}

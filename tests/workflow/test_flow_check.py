@@ -118,3 +118,21 @@ class Criterion(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class DumpsVerdict(unittest.TestCase):
+    """Criterion 2: a bed at rest by the thermo passes on its BVF and velocities, without
+    its decaying KE; a flowing bed's KE counts; a resting bed whose velocity drifts fails."""
+    def dumps(self, failing):
+        tests = {name: {"steady": name not in failing} for name in ("bvf", "ke", "u_mean", "u_surface")}
+        return {"steady": not failing, "tests": tests}
+
+    def test_a_resting_beds_decaying_ke_does_not_count(self):
+        at_rest = {"u_x": {"static": True}, "ke": {"static": True}}
+        self.assertTrue(FC.dumps_verdict(at_rest, self.dumps({"ke"})))
+        self.assertFalse(FC.dumps_verdict(at_rest, self.dumps({"ke", "u_mean"})))
+
+    def test_a_flowing_beds_ke_counts(self):
+        flowing = {"u_x": {"static": False}, "ke": {"static": True}}
+        self.assertFalse(FC.dumps_verdict(flowing, self.dumps({"ke"})))
+        self.assertTrue(FC.dumps_verdict(flowing, self.dumps(set())))

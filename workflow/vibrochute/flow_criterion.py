@@ -56,3 +56,14 @@ def thermo_criterion(rows, t_from, t_to, every, t_max, u_tol, ke_tol):
     ke = [(t, k) for t, k, _ in inside]
     return {"u_x": trend_verdict(ux, len(sel), width, t_max, u_tol, STATIC_U),
             "ke": trend_verdict(ke, len(sel), width, t_max, ke_tol, STATIC_KE)}, None
+
+
+def dumps_verdict(thermo, dumps):
+    """Criterion 2's verdict from chutepost steady's tests on the NV dumps. A bed at rest by
+    criterion 1 (every thermo series static) passes it on its other series without its KE:
+    a resting bed's KE, 1e-9 of a flow's, decays as its last contact vibrations die out (paper
+    scene, stiff preset, 19 degrees: KE 6e-9 m g d falling by 2.6 SE over 352-552 t0, u_mean
+    3e-6, BVF flat) and has no flow to be steady in."""
+    if thermo and all(v["static"] for v in thermo.values()):
+        return all(v["steady"] for name, v in dumps["tests"].items() if name != "ke")
+    return dumps["steady"]
