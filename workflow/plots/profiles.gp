@@ -43,13 +43,16 @@ plot for [k=0:nphase-1] prof using (sel(k, abs(column('mu_zz')))):'z_mid':'mu_zz
 unset xrange
 unset multiplot
 
-set terminal pngcairo size 1500,560 font ',11'
+set terminal pngcairo size 2100,560 font ',11'
 set output out.'balance.png'
-set multiplot layout 1,2 title title
+set multiplot layout 1,3 title title
 # the balance is read against the profiles' volume fraction (a bin inside the bed)
 set xrange [0:2.5]
-set xlabel 'A / B = -d{/Symbol s}_{zz}/dz / ({/Symbol r}_p {/Symbol f} (g cos{/Symbol q} + a_z))'
+set xlabel 'A / B = -d{/Symbol s}_{zz}/dz / ({/Symbol r}_p {/Symbol f} (g cos{/Symbol q} + a_z)), a_z = du_z/dt'
 plot for [k=0:nphase-1] bal using (column('phase_bin') == k ? column('A_over_B') : NaN):'z_mid':'A_over_B_se' with xerrorlines title phase_label(k)
+# beside it, a_z straight from the particles' forces (no phase derivative of u_z)
+set xlabel 'A / B with a_z = <F_z / m> from the forces'
+plot for [k=0:nphase-1] bal using (column('phase_bin') == k ? column('A_over_B_force') : NaN):'z_mid':'A_over_B_force_se' with xerrorlines title phase_label(k)
 set xlabel 'C / D = d{/Symbol s}_{zx}/dz / ({/Symbol r}_p {/Symbol f} g sin{/Symbol q})'
 plot for [k=0:nphase-1] bal using (column('phase_bin') == k ? column('C_over_D') : NaN):'z_mid':'C_over_D_se' with xerrorlines title phase_label(k)
 unset xrange
