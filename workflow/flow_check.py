@@ -100,7 +100,6 @@ def main(argv=None):
     if error:
         print(f"flow_check: {a.stage_dir}: {error}", file=sys.stderr)
         return 2
-    dumps["at_rest"] = all(v["static"] for v in verdicts.values())
     steady = all(v["steady"] for v in verdicts.values()) and dumps_verdict(verdicts, dumps)
     result = {"stage_dir": os.path.abspath(a.stage_dir), "window": [t_from, t_to], "every": every,
               "t_max": a.t_max, "thermo": verdicts, "dumps": dumps, "steady": steady,

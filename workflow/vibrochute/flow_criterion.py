@@ -62,8 +62,8 @@ def dumps_verdict(thermo, dumps):
     """Criterion 2's verdict from chutepost steady's tests on the NV dumps. A bed at rest by
     criterion 1 (every thermo series static) passes it on its other series without its KE:
     a resting bed's KE, 1e-9 of a flow's, decays as its last contact vibrations die out (paper
-    scene, stiff preset, 19 degrees: KE 6e-9 m g d falling by 2.6 SE over 352-552 t0, u_mean
-    3e-6, BVF flat) and has no flow to be steady in."""
+    scene, stiff preset, 19 degrees: KE 6e-9 m g d falling by 2.6 SE over 352-552 t0, u_x
+    -3e-8, BVF flat) and has no flow to be steady in."""
     if thermo and all(v["static"] for v in thermo.values()):
         return all(v["steady"] for name, v in dumps["tests"].items() if name != "ke")
     return dumps["steady"]

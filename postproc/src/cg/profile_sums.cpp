@@ -177,8 +177,8 @@ void ProfileAccumulator::add(const AtomFrame &atoms, const ContactFrame *contact
       }
     }
     if (atoms.has_force) {
-      // the bin's acceleration straight from the forces (gravity included): no phase
-      // derivative of u_z, whose 8 samples a cycle miss an impulsive response
+      // the bin's acceleration straight from the forces (gravity included), beside the
+      // phase derivative of u_z (chutepost balance compares the two)
       c.fz += atoms.fz[i] * invV;
       c.force_mass += m * invV;
       // method of planes: the contact force on i, F_i - m_i g, pushes every plane below
