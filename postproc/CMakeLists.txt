@@ -14,6 +14,7 @@ add_library(chutepost_core STATIC
   src/cg/profile_fields.cpp
   src/cg/phase_derivative.cpp
   src/cg/balance.cpp
+  src/cg/bulk.cpp
   src/cg/network.cpp
   src/cg/flowcurve.cpp
   src/cg/steady.cpp
@@ -24,6 +25,7 @@ add_library(chutepost_core STATIC
   src/out/atomic_file.cpp
   src/out/progress.cpp
   src/out/profile_csv.cpp
+  src/out/bulk_csv.cpp
   src/out/vtk_writer.cpp
   src/app/inputs.cpp
   src/app/paired_frames.cpp

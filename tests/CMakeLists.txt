@@ -8,6 +8,7 @@ add_executable(unit_tests
   unit/test_parser.cpp
   unit/test_profiles.cpp
   unit/test_balance.cpp
+  unit/test_bulk.cpp
   unit/test_network.cpp
   unit/test_vtk.cpp
   unit/test_flowcurve.cpp

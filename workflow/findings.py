@@ -7,13 +7,15 @@
         --replicas RUNS/paper-particles-replicas.md     (independent replicas side by side)
 
 Reads, for every angle, the NV control (thetaT/flow) and the vibrated cases
-(thetaT/fF-GG-nN/vibrate): bulk.csv (BNS, BVF, surface velocity per phase), profiles.csv
-(stress ratio), balance.csv (A/B), network.csv (spanning cluster, binary fraction) and
+(thetaT/fF-GG-nN/vibrate): bulk.csv and bulk-cycle.csv (BNS, BVF, surface velocity, stress
+ratio per phase and over the cycle), profiles.csv, balance.csv (A/B), network.csv (spanning cluster, binary fraction) and
 the NV flowcurve.json. Writes SCENE_DIR/findings.md and findings.csv (atomically): per
 finding the measured numbers with their standard errors (block averages of the
-post-processor; combined over phases, a velocity's as independent plus the window
-scatter, every other quantity's, and over depth bins, as moving together: the mean of
-their SEs, an upper bound), the criterion that turns the
+post-processor: bulk.csv's depth means and bulk-cycle.csv's cycle means from blocks of
+whole cycles, the correlation of bins and phases in them; a velocity's cycle mean
+widened by the window scatter; where outputs lack bulk-cycle.csv, and for A/B's sums
+over depth, the phases' or bins' errors as independent for a velocity, else as moving
+together: the mean of their SEs, an upper bound), the criterion that turns the
 study's qualitative statement into a test, and the verdict: consistent, not consistent,
 or not measured (a case is missing). Every number in the report is computed here.
 --window-scatter: a scene's window-to-window scatter of the velocity
@@ -124,8 +126,8 @@ def case_19(rep, f, c, nv, gamma):
         # at f = 10 (nearly static) sound crosses the bed in about a period: no rigid-bed
         # scaling is claimed or expected there
         stress_scaling(rep, a, f, c, nv, gamma)
-    mu_nv = nv.depth_mean(nv.profiles, "mu_zz", 0)
-    mus = [c.depth_mean(c.profiles, "mu_zz", k) for k in range(len(c.bulk))]
+    mu_nv = nv.bulk_stress_ratio(0)
+    mus = [c.bulk_stress_ratio(k) for k in range(len(c.bulk))]
     if mu_nv is None or mu_nv.v == 0 or None in mus:
         rep.missing(a, f"f = {f:g}: stress ratio about the same", "bulk bins with a stress ratio")
     else:

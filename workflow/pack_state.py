@@ -180,7 +180,7 @@ def files_to_pack(stage_dir, with_dumps=False, chutepost=None):
 # NV control's profiles, balance and flow curves; a neighbour's, for VIB_FROM) and a
 # report of a finished case: they travel in place of the dumps, with the marker
 # (dumps/PRUNED.txt, as make prune-dumps leaves) that tells make they cannot be rebuilt.
-RESULTS = ("profiles.*", "balance.csv", "bulk.csv", "flowcurve*", "network*", "flow-check*",
+RESULTS = ("profiles.*", "balance.csv", "bulk.csv", "bulk-cycle.csv", "flowcurve*", "network*", "flow-check*",
            "steady.*", BULK_SERIES)
 
 

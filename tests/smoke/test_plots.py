@@ -19,7 +19,7 @@ CASE = os.path.join(S.scene_dir(), "theta24", "f10-G0.5-n8", "vibrate")
 class Plots(unittest.TestCase):
     def test_plots_of_a_case(self):
         S.make("plots", extra=["THETA=24", "FREQ=10", "CYCLES=3"])
-        for name in ("profiles.csv", "balance.csv", "bulk.csv", "network.csv", "network_segments.csv",
+        for name in ("profiles.csv", "balance.csv", "bulk.csv", "bulk-cycle.csv", "network.csv", "network_segments.csv",
                      "flowcurve.csv", "flowcurve_master.csv"):
             self.assertGreater(os.path.getsize(os.path.join(CASE, name)), 100, name)
         for name in ("velocity_phi.png", "stress.png", "balance.png", "bulk.png", "network.png",

@@ -165,4 +165,26 @@ void write_binary(const std::string &path, const std::vector<chutepost::AtomFram
   }
 }
 
+chutepost::AtomFrame column(std::int64_t step, const std::vector<double> &z) {
+  chutepost::AtomFrame f;
+  f.header.step = step;
+  f.header.box.lo = {0, 0, -3};
+  f.header.box.hi = {6, 4, 40};
+  f.header.box.periodic = {true, true, false};
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    f.id.push_back(static_cast<std::int64_t>(i + 1));
+    f.type.push_back(2);
+    f.x.push_back(0.5 + static_cast<double>(i % 5));
+    f.y.push_back(1.0);
+    f.z.push_back(z[i]);
+    for (auto *v : {&f.vx, &f.vy, &f.vz, &f.fx, &f.fy, &f.fz}) {
+      v->push_back(0.0);
+    }
+    f.radius.push_back(0.5);
+    f.mass.push_back(1.0);
+  }
+  f.has_velocity = f.has_force = true;
+  return f;
+}
+
 } // namespace test

@@ -26,6 +26,10 @@ struct TempDir {
 // positions and velocities; masses 1, radii 0.5.
 chutepost::AtomFrame random_frame(std::int64_t step, std::size_t n, unsigned seed);
 
+// Flow atoms (type 2, masses 1, radii 0.5, at rest) at the given heights in a 6 x 4 box,
+// x spread over 5 columns.
+chutepost::AtomFrame column(std::int64_t step, const std::vector<double> &z);
+
 struct TextOptions {
   std::vector<std::string> columns{"id", "type", "x",  "y",  "z",      "vx",  "vy",
                                    "vz", "fx",   "fy", "fz", "radius", "mass"};

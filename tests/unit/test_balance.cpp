@@ -170,15 +170,3 @@ TEST(Balance, RigidBedMovingWithTheBaseIsBalancedAtEveryPhase) {
     EXPECT_EQ(checked, 8 * 18);
   }
 }
-
-TEST(Balance, BulkSeriesFindsTheSurfaceAndTheBulkVolumeFraction) {
-  test::TempDir dir;
-  const ProfileTable t(write_profiles(dir, 24, 2, none, none));
-  const auto bulk = bulk_series(t);
-  ASSERT_EQ(bulk.size(), 2u);
-  EXPECT_NEAR(bulk[0].bvf, 0.58, 1e-12);
-  EXPECT_NEAR(bulk[0].bvf_se, 0.001, 1e-15); // the bins' 0.001, moving together
-  EXPECT_NEAR(bulk[0].surface, 20.0, 1e-12);
-  EXPECT_NEAR(bulk[0].bns,
-              6 / std::numbers::pi * 0.58 * std::cos(24 * std::numbers::pi / 180) * 19.5, 1e-9);
-}

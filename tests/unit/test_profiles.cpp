@@ -10,6 +10,7 @@
 #include "synthetic.hpp"
 
 using namespace chutepost;
+using test::column;
 
 namespace {
 
@@ -21,29 +22,6 @@ ProfileSettings settings() {
   s.flow_types = {2};
   s.frames_per_block = 1;
   return s;
-}
-
-// Flow atoms on a line of heights; base atoms (type 1) below z = 0.
-AtomFrame column(std::int64_t step, const std::vector<double> &z) {
-  AtomFrame f;
-  f.header.step = step;
-  f.header.box.lo = {0, 0, -3};
-  f.header.box.hi = {6, 4, 40};
-  f.header.box.periodic = {true, true, false};
-  for (std::size_t i = 0; i < z.size(); ++i) {
-    f.id.push_back(static_cast<std::int64_t>(i + 1));
-    f.type.push_back(2);
-    f.x.push_back(0.5 + static_cast<double>(i % 5));
-    f.y.push_back(1.0);
-    f.z.push_back(z[i]);
-    for (auto *v : {&f.vx, &f.vy, &f.vz, &f.fx, &f.fy, &f.fz}) {
-      v->push_back(0.0);
-    }
-    f.radius.push_back(0.5);
-    f.mass.push_back(1.0);
-  }
-  f.has_velocity = f.has_force = true;
-  return f;
 }
 
 constexpr double kArea = 24.0; // 6 x 4

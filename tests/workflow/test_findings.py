@@ -24,17 +24,24 @@ def write_csv(path, rows):
 
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
-          spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None):
+          spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
     balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
     number or a function of the phase bin; b_force(phase bin): B_force over B (None: a
-    balance.csv without B_force)."""
+    balance.csv without B_force); cycle_se: a bulk-cycle.csv (the cycle means, as chutepost
+    profiles writes them from its blocks) with that SE for every value (None: none)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
         {"phase_bin": k, "phase": p, "BNS": bns(p), "BNS_se": 0.01, "BVF": bvf(p), "BVF_se": 1e-4,
          "surface": H, "u_surface": u_surf(p), "u_surface_se": 0.005} for k, p in enumerate(phases)])
+    if cycle_se is not None:
+        means = {name: sum(fn(p) for p in phases) / nphase for name, fn in
+                 (("BNS", bns), ("BVF", bvf), ("u_surface", u_surf))}
+        write_csv(os.path.join(path, "bulk-cycle.csv"), [dict(
+            {"cycles": 64, "surface": H, "mu_zz": mu, "mu_zz_se": cycle_se},
+            **{n: v for name, m in means.items() for n, v in ((name, m), (name + "_se", cycle_se))})])
     prof, bal = [], []
     for k, p in enumerate(phases):
         for j in range(H + 2):
@@ -322,6 +329,22 @@ class Findings(unittest.TestCase):
         # windows, which scatters twice as much over the stages' 200 t0
         self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.02, 200)), "undecided (missed by less than 2 SE)")
         self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 800)), "undecided (missed by less than 2 SE)")
+
+    def test_cycle_means_take_their_errors_from_the_cycles(self):
+        # 0.003 apart: undecided with the phases' SEs (0.005 each, taken as independent:
+        # 0.0018 per cycle mean), consistent with the cycles' own 0.0005 (bulk-cycle.csv)
+        def verdict(cycle_se):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+                for f, u in {0.1: 2.003, 0.2: 2.0}.items():
+                    stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                          lambda p: 10.0, lambda p: 0.59, lambda p, u=u: u, cycle_se=cycle_se)
+                rows = run(scene, "19", "0.1 0.2")
+                return {r["finding"]: r for r in rows}["faster as f falls"]
+        self.assertEqual(verdict(None)["verdict"], "undecided (missed by less than 2 SE)")
+        row = verdict(0.0005)
+        self.assertEqual(row["verdict"], "consistent")
+        self.assertIn("0.0005", row["measured"])
 
     def test_surface_velocity_rise_against_the_window_scatter(self):
         # The study's "increased by up to 15 %": the highest phase's rise within 0.05 of

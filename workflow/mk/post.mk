@@ -1,6 +1,7 @@
 # Post-processing of each stage that dumps (flow = NV control, vibrate), by chutepost:
-# profiles.csv (+ profiles.json), then balance.csv, bulk.csv and flowcurve.csv (+
-# _master.csv, .json) from the profiles;
+# profiles.csv (+ profiles.json, and the bulk series bulk.csv, bulk-cycle.csv, whose
+# errors come from the same blocks), then balance.csv and flowcurve.csv (+ _master.csv,
+# .json) from the profiles;
 # network.csv (+ _depth, _hist, _segments) from the contact dumps.
 # With CYCLES=auto a vibrated case averages only its steady cycles (steady.json), in its
 # profiles and its networks alike.
@@ -12,7 +13,7 @@ define post_rules
 $(1)/profiles.csv: $(2) $(call post_tool,$(1))
 	$$(CHUTEPOST) profiles --run $(1) -o $$@ $(3)
 $(1)/balance.csv: $(1)/profiles.csv $$(CHUTEPOST)
-	$$(CHUTEPOST) balance $$< -o $$@ --bulk $(1)/bulk.csv
+	$$(CHUTEPOST) balance $$< -o $$@
 $(1)/flowcurve.csv: $(1)/profiles.csv $$(CHUTEPOST)
 	$$(CHUTEPOST) flowcurve $$< -o $$@ $$(FLOWCURVE_ARGS)
 $(1)/network.csv: $(2) $(call post_tool,$(1))

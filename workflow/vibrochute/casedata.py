@@ -165,6 +165,10 @@ class Run:
     def __init__(self, path, scatter=None):
         self.path, self.scatter = path, scatter
         self.bulk = read_rows(os.path.join(path, "bulk.csv"))
+        # the cycle means, their errors from the profiles' blocks (chutepost profiles
+        # since bulk-cycle.csv exists; older outputs lack it)
+        cycle = read_rows(os.path.join(path, "bulk-cycle.csv"))
+        self.cycle = cycle[0] if cycle else None
         self.profiles = read_rows(os.path.join(path, "profiles.csv"))
         self.balance = read_rows(os.path.join(path, "balance.csv"))
         self.network = read_rows(os.path.join(path, "network.csv"))
@@ -184,15 +188,30 @@ class Run:
         return [r["phase"] for r in self.bulk]
 
     def cycle_mean(self, name):
-        """Mean over the phase bins. A velocity's phases are taken as independent, with the
-        window-to-window scatter, common to every phase of a window, added; for every other
-        quantity (BVF, BNS), which has no measured scatter to add, the phases' errors are
-        taken as moving together (mean_of_correlated, an upper bound)."""
-        if name in WINDOW_VELOCITIES:
+        """Mean over the phase bins: bulk-cycle.csv's, whose error comes from blocks of
+        whole cycles (the phases' correlation in it as it is), where the outputs have it;
+        else from the phases' errors, a velocity's taken as independent and every other
+        quantity's (BVF, BNS) as moving together (mean_of_correlated, an upper bound). A
+        velocity's error is widened by the window-to-window scatter, which no block within
+        one window sees."""
+        if self.cycle is not None and name in self.cycle:
+            value = Value(self.cycle[name], self.cycle[name + "_se"])
+        elif name in WINDOW_VELOCITIES:
             value = mean_of(self.series(name))
+        else:
+            return mean_of_correlated(self.series(name))
+        if name in WINDOW_VELOCITIES:
             value.se = widened(self.scatter, (value.v, value.se), self.path)[1]
-            return value
-        return mean_of_correlated(self.series(name))
+        return value
+
+    def bulk_stress_ratio(self, phase_bin):
+        """tau / sigma_zz, the mean over the bulk bins of a phase: bulk.csv's, its error
+        from the blocks, where the outputs have it; else the depth mean of the profiles,
+        the bins' errors taken as moving together."""
+        if self.bulk and "mu_zz" in self.bulk[phase_bin]:
+            r = self.bulk[phase_bin]
+            return Value(r["mu_zz"], r["mu_zz_se"]) if math.isfinite(r["mu_zz"]) else None
+        return self.depth_mean(self.profiles, "mu_zz", phase_bin)
 
     def bulk_bins(self, phase_bin, derivative=False):
         """Depth bins between the first above the base and the one under the surface; for

@@ -35,7 +35,8 @@ def phase_rows(rows, phase_bin=0):
 
 def bulk_series(chutepost, profiles_csv, theta, phase_bin=0):
     """chutepost balance's bulk values of a profiles CSV at one phase bin: u_surface, BVF
-    and BNS, each (value, SE) (the one definition of the free surface, cg/balance.cpp)."""
+    and BNS, each (value, SE) (the one definition of the free surface, cg/bulk.cpp; from
+    the CSV alone, BVF's SE is the bins' mean SE, an upper bound)."""
     with tempfile.TemporaryDirectory() as tmp:
         bulk = os.path.join(tmp, "bulk.csv")
         cmd = [chutepost, "balance", profiles_csv, "--theta", repr(float(theta)),

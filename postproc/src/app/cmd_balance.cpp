@@ -1,13 +1,16 @@
-// chutepost balance: momentum balance and bulk series from a profiles CSV (SPEC.md 5).
+// chutepost balance: momentum balance from a profiles CSV (SPEC.md 5); on request the
+// bulk series from the CSV alone.
 #include <filesystem>
 #include <iostream>
 
 #include "app/commands.hpp"
 #include "app/inputs.hpp"
 #include "cg/balance.hpp"
+#include "cg/bulk.hpp"
 #include "io/errors.hpp"
 #include "io/run_meta.hpp"
 #include "out/atomic_file.hpp"
+#include "out/bulk_csv.hpp"
 #include "out/csv_table.hpp"
 
 namespace fs = std::filesystem;
@@ -16,7 +19,7 @@ namespace chutepost {
 namespace {
 
 struct BalanceOptions {
-  std::string profiles, meta, output, bulk;
+  std::string profiles, meta, output, bulk, bulk_cycle;
   std::optional<double> theta, density, freq, gravity;
 };
 
@@ -64,33 +67,30 @@ int run_balance(const BalanceOptions &o) {
     bal.end_row();
   }
   file.commit();
-  const std::string bulk = beside(o.bulk, out, "bulk.csv");
-  AtomicFile bf(bulk);
-  CsvTable bt(bf.stream(),
-              {"phase_bin", "phase", "BNS", "BNS_se", "BVF", "BVF_se", "surface", "u_surface",
-               "u_surface_se"},
-              bulk);
-  for (const auto &r : bulk_series(table)) {
-    bt << r.phase << static_cast<double>(r.phase) / table.nphase() << r.bns << r.bns_se << r.bvf
-       << r.bvf_se << r.surface << r.u_surface << r.u_surface_se;
-    bt.end_row();
+  std::cerr << "chutepost balance: -> " << out << '\n';
+  if (!o.bulk.empty()) {
+    // a profiles CSV alone has no blocks: errors as bulk_from_table says
+    const std::string cycle = beside(o.bulk_cycle, o.bulk, "bulk-cycle.csv");
+    write_bulk_csv(o.bulk, cycle, bulk_from_table(table), table.nphase());
+    std::cerr << "chutepost balance: -> " << o.bulk << ", " << cycle << '\n';
   }
-  bf.commit();
-  std::cerr << "chutepost balance: -> " << out << ", " << bulk << '\n';
   return kOk;
 }
 
 } // namespace
 
 Action add_balance_command(CLI::App &app) {
-  auto *cmd = app.add_subcommand("balance",
-                                 "momentum balance A/B, C/D and bulk series (docs/definitions.md)");
+  auto *cmd = app.add_subcommand("balance", "momentum balance A/B, C/D (docs/definitions.md)");
   auto o = std::make_shared<BalanceOptions>();
   cmd->add_option("profiles", o->profiles, "profiles CSV of chutepost profiles")->required();
   cmd->add_option("--meta", o->meta, "the run's meta.json (default: beside the CSV)");
   cmd->add_option("-o,--output", o->output,
                   "balance CSV (default: balance.csv beside the profiles)");
-  cmd->add_option("--bulk", o->bulk, "bulk series CSV (default: bulk.csv beside the output)");
+  cmd->add_option("--bulk", o->bulk,
+                  "also the bulk series from the CSV alone, errors of the bins taken as moving "
+                  "together, an upper bound (chutepost profiles writes them from its blocks)");
+  cmd->add_option("--bulk-cycle", o->bulk_cycle,
+                  "with --bulk, their cycle means (default: bulk-cycle.csv beside --bulk)");
   cmd->add_option("--theta", o->theta, "inclination, degrees (default: meta.json)");
   cmd->add_option("--density", o->density,
                   "particle density rho_p (default: meta.json, else 6/pi)");

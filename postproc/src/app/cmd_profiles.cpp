@@ -11,10 +11,12 @@
 #include "app/frame_options.hpp"
 #include "app/inputs.hpp"
 #include "app/paired_frames.hpp"
+#include "cg/bulk.hpp"
 #include "cg/profile_fields.hpp"
 #include "io/dump_series.hpp"
 #include "io/errors.hpp"
 #include "out/atomic_file.hpp"
+#include "out/bulk_csv.hpp"
 #include "out/profile_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -25,7 +27,7 @@ namespace {
 struct ProfileOptions {
   InputOptions in;
   FrameOptions frame{1}; // NV blocking units of one frame
-  std::string output, summary;
+  std::string output, summary, bulk, bulk_cycle;
   double zmax = std::numeric_limits<double>::infinity();
 };
 
@@ -67,10 +69,17 @@ int run_profiles(const ProfileOptions &o) {
   const FieldTable table = compute_fields(acc, rho_p);
   const std::string out = o.in.output_path(o.output, "profiles.csv");
   write_profiles_csv(out, table, acc.settings().bins, o.zmax);
+  const std::string bulk = beside(o.bulk, out, "bulk.csv");
+  const std::string bulk_cycle = beside(o.bulk_cycle, out, "bulk-cycle.csv");
+  write_bulk_csv(bulk, bulk_cycle,
+                 bulk_by_phase(acc, table, shown_bins(table, acc.settings().bins, o.zmax), rho_p),
+                 table.nphase);
   const std::string summary_path =
       !o.summary.empty() ? o.summary : (fs::path(out).replace_extension(".json")).string();
   nlohmann::json j;
   j["output"] = out;
+  j["bulk"] = bulk;
+  j["bulk_cycle"] = bulk_cycle;
   j["frames_used"] = acc.frames();
   j["frames_skipped_before_from"] = report.skipped_before_from;
   j["first_step"] = report.first_step;
@@ -120,7 +129,7 @@ int run_profiles(const ProfileOptions &o) {
   sf.stream() << j.dump(2) << '\n';
   sf.commit();
   std::cerr << "chutepost profiles: " << acc.frames() << " frames, " << table.nblocks
-            << " blocks -> " << out << '\n';
+            << " blocks -> " << out << ", " << bulk << ", " << bulk_cycle << '\n';
   return kOk;
 }
 
@@ -134,6 +143,11 @@ Action add_profiles_command(CLI::App &app) {
   cmd->add_option("-o,--output", o->output,
                   "profiles CSV (default: RUN/profiles.csv or ./profiles.csv)");
   cmd->add_option("--summary", o->summary, "summary JSON (default: the CSV's name with .json)");
+  cmd->add_option("--bulk", o->bulk,
+                  "bulk series per phase bin: BNS, BVF, surface, u_surface, mu_zz (default: "
+                  "bulk.csv beside the profiles)");
+  cmd->add_option("--bulk-cycle", o->bulk_cycle,
+                  "their means over the cycle (default: bulk-cycle.csv beside the profiles)");
   cmd->add_option("--zmax", o->zmax, "leave out bins starting at or above this depth, d");
   o->frame.add_to(*cmd);
   return [o] { return run_profiles(*o); };

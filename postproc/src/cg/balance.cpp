@@ -2,7 +2,6 @@
 
 #include "cg/phase_derivative.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -63,26 +62,6 @@ double ratio_se(double x, double xse, double y, double yse) {
   return std::fabs(x / y) * std::sqrt(sq(xse / x) + sq(yse / y));
 }
 
-// Highest bin below the free surface and the surface height, for one phase.
-void free_surface(const ProfileTable &t, int p, double &bulk_phi, std::size_t &last,
-                  double &surface) {
-  std::vector<double> phi;
-  for (std::size_t k = 1; k < t.nbins(); ++k) {
-    phi.push_back(t.at("phi", p, k));
-  }
-  std::vector<double> sorted(phi);
-  std::sort(sorted.begin(), sorted.end());
-  bulk_phi = sorted.empty() ? 0.0 : sorted[sorted.size() * 3 / 4]; // robust to the surface's tail
-  last = 0;
-  surface = t.dz();
-  for (std::size_t k = 1; k < t.nbins(); ++k) {
-    if (t.at("phi", p, k) >= 0.5 * bulk_phi) {
-      last = k;
-      surface = t.at("z_hi", p, k);
-    }
-  }
-}
-
 } // namespace
 
 std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSettings &s) {
@@ -125,39 +104,6 @@ std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSet
       r.C_over_D_se = ratio_se(r.C, r.C_se, r.D, r.D_se);
       out.push_back(r);
     }
-  }
-  return out;
-}
-
-std::vector<BulkRow> bulk_series(const ProfileTable &t) {
-  std::vector<BulkRow> out;
-  for (int p = 0; p < t.nphase(); ++p) {
-    BulkRow r;
-    r.phase = p;
-    // the base: the method-of-planes traction of the lowest bin (exact, and unaffected by
-    // base-contact branches that reach below z = 0) plus its kinetic stress
-    r.bns = t.at("mop_zz", p, 0) + t.at("sk_zz", p, 0);
-    r.bns_se = std::sqrt(sq(t.at("mop_zz_se", p, 0)) + sq(t.at("sk_zz_se", p, 0)));
-    double bulk_phi = 0;
-    std::size_t last = 0;
-    free_surface(t, p, bulk_phi, last, r.surface);
-    // BVF's error: the bins' errors taken as moving together (the mean of their SEs, an
-    // upper bound): the packing of neighbouring bins dilates and compacts with the bed,
-    // and taken as independent they gave an error about sqrt(bins) times smaller
-    double sum = 0, se_sum = 0;
-    std::size_t n = 0;
-    for (std::size_t k = 1; k + 1 <= last; ++k) { // below the surface bin
-      sum += t.at("phi", p, k);
-      se_sum += t.at("phi_se", p, k);
-      ++n;
-    }
-    r.bvf = n > 0 ? sum / static_cast<double>(n) : std::nan("");
-    r.bvf_se = n > 0 ? se_sum / static_cast<double>(n) : std::nan("");
-    if (last > 0) {
-      r.u_surface = t.at("ux", p, last - 1);
-      r.u_surface_se = t.at("ux_se", p, last - 1);
-    }
-    out.push_back(r);
   }
   return out;
 }

@@ -2,9 +2,8 @@
 // normal  A = -d sigma_zz / dz  against  B = rho_p phi (g cos theta + a_z),
 // tangential  C = d sigma_zx / dz  against  D = rho_p phi g sin theta,
 // with a_z the exact (Fourier) phase derivative of the bin's mean u_z (and, beside it, B
-// with the bin's acceleration from the particles' forces); and bulk series
-// over the cycle:
-// the normal stress at the base (BNS) and the bulk volume fraction (BVF).
+// with the bin's acceleration from the particles' forces). The bulk series over the
+// cycle (BNS, BVF) are chutepost profiles' (cg/bulk), whose blocks they need.
 #pragma once
 
 #include <vector>
@@ -31,15 +30,6 @@ struct BalanceRow {
   double A_over_B_force = 0, A_over_B_force_se = 0;
 };
 
-struct BulkRow {
-  int phase = 0;
-  double bns = 0, bns_se = 0; // normal stress on the planes of the lowest bin: mop_zz + sk_zz
-  double bvf = 0, bvf_se = 0; // mean phi of the bins below the free surface (bin 0 excluded)
-  double surface = 0;         // free surface: where phi falls below half the bulk value
-  double u_surface = 0, u_surface_se = 0; // ux of the highest bin below the surface
-};
-
 std::vector<BalanceRow> momentum_balance(const ProfileTable &t, const BalanceSettings &s);
-std::vector<BulkRow> bulk_series(const ProfileTable &t);
 
 } // namespace chutepost

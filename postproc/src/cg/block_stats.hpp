@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -34,6 +35,18 @@ struct BlockingResult {
   double blocks = 0;    // blocks it was taken from
   bool plateau = false; // false: no block length qualified; the series is too short
 };
+
+// The values of one block: the L consecutive units from `first` (oldest first) pooled,
+// written to out[0 .. count); a value that the block cannot give is not finite.
+using BlockValues = std::function<void(std::size_t first, std::size_t len, double *out)>;
+
+// Blocking analysis of `count` values, each a function of pooled units (a field computed
+// from summed sums, a bulk mean over bins or phases): blocks of L = 1, 2, 4, ...
+// consecutive units (the oldest units mod L left out) while at least kMinBlocks remain;
+// per value the SE at the smallest L that reaches the plateau, else the largest L with
+// an SE, flagged. Blocks whose value is not finite are left out of that value's SE.
+std::vector<BlockingResult> blocking_analysis(std::size_t units, std::size_t count,
+                                              const BlockValues &values);
 
 // SE of the mean of a time series: blocks of L = 1, 2, 4, ... consecutive values (the
 // oldest n mod L left out) while at least kMinBlocks remain; the SE at the smallest L

@@ -136,85 +136,37 @@ void fields_of_phase(const BinSums *S, std::size_t nbins, double frames, double 
   }
 }
 
-// The whole units of phase p: blocks holding as many frames of that phase as the
-// fullest one (a run's first or last cycle may be cut), in time order.
-std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p) {
-  double most = 0;
-  for (const auto &[key, b] : acc.blocks()) {
-    most = std::max(most, b.frames[p]);
-  }
-  std::vector<const BlockSums *> units;
-  for (const auto &[key, b] : acc.blocks()) {
-    if (most > 0 && b.frames[p] == most) {
-      units.push_back(&b);
-    }
-  }
-  return units;
-}
-
 // Blocking analysis (Flyvbjerg and Petersen 1989), per value: the units of a phase (one
 // cycle, or frames_per_block frames, each) are grouped into equal blocks of L = 1, 2, 4,
-// ... consecutive units (the oldest N mod L left out) while at least kMinBlocks remain;
-// each block's field is computed from its summed sums, and SE(L) is the scatter of the
-// block values over sqrt(blocks). The SE reported is SE(L) at the smallest L with
-// L^3 > 2 N (SE(L) / SE(1))^4 (Lee, Needs and others, Phys. Rev. E 83, 066706 (2011);
-// (SE(L)/SE(1))^2 estimates 2 tau / unit, so this asks for blocks well beyond the
-// correlation time); when no L qualifies the largest L is reported and flagged
-// (plateau = 0): the series is too short for its memory.
-void blocking_errors(const ProfileAccumulator &acc,
-                     const std::vector<std::vector<std::array<double, 3>>> &u, double rho_p,
-                     FieldTable &t) {
-  const auto np = static_cast<std::size_t>(t.nphase), nb = t.nbins;
-  const double dz = acc.settings().bins.dz;
-  const std::size_t per_phase = nb * kCount;
+// ... consecutive units (blocking_analysis); each block's field is computed from its
+// summed sums, and SE(L) is the scatter of the block values over sqrt(blocks). The SE
+// reported is SE(L) at the smallest L with L^3 > 2 N (SE(L) / SE(1))^4 (Lee, Needs and
+// others, Phys. Rev. E 83, 066706 (2011); (SE(L)/SE(1))^2 estimates 2 tau / unit, so this
+// asks for blocks well beyond the correlation time); when no L qualifies the largest L
+// is reported and flagged (plateau = 0): the series is too short for its memory.
+void blocking_errors(const ProfileAccumulator &acc, double rho_p, FieldTable &t) {
+  const auto np = static_cast<std::size_t>(t.nphase);
+  const std::size_t per_phase = t.nbins * kCount;
   t.block_units.assign(t.value.size(), kNaN);
   t.block_count.assign(t.value.size(), 0.0);
   t.plateau.assign(t.value.size(), 0.0);
-  std::vector<double> one(per_phase);
+  std::vector<double> fields;
   for (std::size_t p = 0; p < np; ++p) {
     const auto units = whole_units(acc, p);
-    const std::size_t n = units.size();
-    std::vector<double> se1(per_phase, kNaN), n1(per_phase, 0.0);
-    std::vector<bool> chosen(per_phase, false);
-    for (std::size_t len = 1; n / len >= kMinBlocks; len *= 2) {
-      const std::size_t blocks = n / len, skip = n - blocks * len;
-      std::vector<RunningStats> stats(per_phase);
-      for (std::size_t j = 0; j < blocks; ++j) {
-        std::vector<BinSums> sums(nb);
-        double frames = 0, cframes = 0;
-        for (std::size_t k = 0; k < len; ++k) {
-          const BlockSums &b = *units[skip + j * len + k];
-          for (std::size_t i = 0; i < nb; ++i) {
-            sums[i].add(b.bins[p * nb + i]);
-          }
-          frames += b.frames[p];
-          cframes += b.contact_frames[p];
-        }
-        fields_of_phase(sums.data(), nb, frames, cframes, &u[p], rho_p, dz, one.data(), nullptr);
-        for (std::size_t i = 0; i < per_phase; ++i) {
-          if (std::isfinite(one[i])) {
-            stats[i].add(one[i]);
-          }
-        }
+    const auto results = blocking_analysis(
+        units.size(), per_phase, [&](std::size_t first, std::size_t len, double *out) {
+          pooled_fields(acc, t, {units.data() + first, len}, p, rho_p, fields);
+          std::copy(fields.begin(), fields.end(), out);
+        });
+    for (std::size_t i = 0; i < per_phase; ++i) {
+      if (!std::isfinite(results[i].se)) {
+        continue;
       }
-      for (std::size_t i = 0; i < per_phase; ++i) {
-        const double se = stats[i].se();
-        if (!std::isfinite(se) || chosen[i]) {
-          continue;
-        }
-        if (len == 1) {
-          se1[i] = se;
-          n1[i] = stats[i].n;
-        }
-        const std::size_t g = p * per_phase + i;
-        t.se[g] = se;
-        t.block_units[g] = static_cast<double>(len);
-        t.block_count[g] = stats[i].n;
-        if (blocking_plateau(static_cast<double>(len), n1[i], se, se1[i])) {
-          chosen[i] = true;
-          t.plateau[g] = 1.0;
-        }
-      }
+      const std::size_t g = p * per_phase + i;
+      t.se[g] = results[i].se;
+      t.block_units[g] = results[i].block_len;
+      t.block_count[g] = results[i].blocks;
+      t.plateau[g] = results[i].plateau ? 1.0 : 0.0;
     }
   }
 }
@@ -248,12 +200,10 @@ void bed_acceleration(const ProfileAccumulator &acc, FieldTable &t) {
     }
   }
   std::vector<std::vector<double>> series(np * nb); // per unit, [phase * nb + bin]
-  for (const auto &[key, b] : acc.blocks()) {
-    const bool whole =
-        std::all_of(b.frames.begin(), b.frames.end(), [](double n) { return n > 0; });
-    for (std::size_t k = 0; whole && k < nb; ++k) {
+  for (const BlockSums *b : whole_cycles(acc)) {
+    for (std::size_t k = 0; k < nb; ++k) {
       for (std::size_t q = 0; q < np; ++q) {
-        const BinSums &s = b.bins[q * nb + k];
+        const BinSums &s = b->bins[q * nb + k];
         uz[q] = s.mass > 0 ? s.mv[2] / s.mass : kNaN;
       }
       for (std::size_t p = 0; p < np; ++p) {
@@ -274,6 +224,70 @@ void bed_acceleration(const ProfileAccumulator &acc, FieldTable &t) {
 }
 
 } // namespace
+
+std::size_t shown_bins(const FieldTable &t, const DepthBins &bins, double zmax) {
+  std::size_t last = 0;
+  for (int p = 0; p < t.nphase; ++p) {
+    for (std::size_t k = 0; k < t.nbins; ++k) {
+      if (t.at(p, k, kPhi) > 0) {
+        last = std::max(last, k + 1);
+      }
+    }
+  }
+  std::size_t shown = 0;
+  while (shown < last && bins.lo(static_cast<long>(shown)) < zmax) {
+    ++shown;
+  }
+  return shown;
+}
+
+std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p) {
+  double most = 0;
+  for (const auto &[key, b] : acc.blocks()) {
+    most = std::max(most, b.frames[p]);
+  }
+  std::vector<const BlockSums *> units;
+  for (const auto &[key, b] : acc.blocks()) {
+    if (most > 0 && b.frames[p] == most) {
+      units.push_back(&b);
+    }
+  }
+  return units;
+}
+
+std::vector<const BlockSums *> whole_cycles(const ProfileAccumulator &acc) {
+  std::vector<const BlockSums *> units;
+  for (const auto &[key, b] : acc.blocks()) {
+    if (std::all_of(b.frames.begin(), b.frames.end(), [](double n) { return n > 0; })) {
+      units.push_back(&b);
+    }
+  }
+  return units;
+}
+
+void pooled_fields(const ProfileAccumulator &acc, const FieldTable &t,
+                   std::span<const BlockSums *const> units, std::size_t p, double rho_p,
+                   std::vector<double> &out) {
+  const std::size_t nb = t.nbins;
+  std::vector<BinSums> sums(nb);
+  double frames = 0, cframes = 0;
+  for (const BlockSums *b : units) {
+    for (std::size_t i = 0; i < nb; ++i) {
+      sums[i].add(b->bins[p * nb + i]);
+    }
+    frames += b->frames[p];
+    cframes += b->contact_frames[p];
+  }
+  std::vector<std::array<double, 3>> u(nb);
+  for (std::size_t k = 0; k < nb; ++k) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      u[k][a] = t.at(static_cast<int>(p), k, kUx + a);
+    }
+  }
+  out.resize(nb * kCount);
+  fields_of_phase(sums.data(), nb, frames, cframes, &u, rho_p, acc.settings().bins.dz, out.data(),
+                  nullptr);
+}
 
 std::size_t FieldTable::field(const std::string &name) const {
   for (std::size_t f = 0; f < names.size(); ++f) {
@@ -312,12 +326,11 @@ FieldTable compute_fields(const ProfileAccumulator &acc, double rho_p) {
   t.value.assign(np * nb * kCount, kNaN);
   t.se.assign(np * nb * kCount, kNaN);
   t.samples.assign(np * nb, 0.0);
-  std::vector<std::vector<std::array<double, 3>>> u(np, std::vector<std::array<double, 3>>(nb));
   for (std::size_t p = 0; p < np; ++p) {
     fields_of_phase(total.data() + p * nb, nb, frames[p], cframes[p], nullptr, rho_p, dz,
-                    t.value.data() + p * nb * kCount, &u[p]);
+                    t.value.data() + p * nb * kCount, nullptr);
   }
-  blocking_errors(acc, u, rho_p, t);
+  blocking_errors(acc, rho_p, t);
   bed_acceleration(acc, t);
   for (std::size_t i = 0; i < np * nb; ++i) {
     t.samples[i] = total[i].samples;

@@ -5,6 +5,7 @@
 // length, the number of blocks and whether a plateau was reached are kept beside it.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,5 +38,21 @@ struct FieldTable {
 
 // rho_p: particle material density, for the inertial number.
 FieldTable compute_fields(const ProfileAccumulator &acc, double rho_p);
+
+// The bins a profile shows: up to the highest holding particle volume at some phase, and
+// below zmax (bins whose lower edge is at or above it left out).
+std::size_t shown_bins(const FieldTable &t, const DepthBins &bins, double zmax);
+
+// The blocking units of phase p: the accumulator's blocks holding as many frames of that
+// phase as the fullest one (a run's first or last cycle may be cut), in time order.
+std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p);
+// The units with frames at every phase (a cut first or last cycle left out): the cycles
+// a quantity combining phases (a phase derivative, a cycle mean) is blocked over.
+std::vector<const BlockSums *> whole_cycles(const ProfileAccumulator &acc);
+// Fields of phase p from the summed sums of `units`, as the blocking analysis computes
+// them per block (kinetic stress about t's all-block mean velocity); out[k * t.nfields + f].
+void pooled_fields(const ProfileAccumulator &acc, const FieldTable &t,
+                   std::span<const BlockSums *const> units, std::size_t p, double rho_p,
+                   std::vector<double> &out);
 
 } // namespace chutepost

@@ -9,15 +9,7 @@ namespace chutepost {
 
 void write_profiles_csv(const std::string &path, const FieldTable &t, const DepthBins &bins,
                         double zmax) {
-  const std::size_t phi = t.field("phi");
-  std::size_t last = 0;
-  for (int p = 0; p < t.nphase; ++p) {
-    for (std::size_t k = 0; k < t.nbins; ++k) {
-      if (t.at(p, k, phi) > 0) {
-        last = std::max(last, k + 1);
-      }
-    }
-  }
+  const std::size_t shown = shown_bins(t, bins, zmax);
   AtomicFile file(path);
   std::ostream &o = file.stream();
   CsvTable table(o,
@@ -26,11 +18,8 @@ void write_profiles_csv(const std::string &path, const FieldTable &t, const Dept
                      CsvTable::expand(t.names, kWithBlocking)),
                  path);
   for (int p = 0; p < t.nphase; ++p) {
-    for (std::size_t k = 0; k < last; ++k) {
+    for (std::size_t k = 0; k < shown; ++k) {
       const long kk = static_cast<long>(k);
-      if (bins.lo(kk) >= zmax) {
-        break;
-      }
       table << p << static_cast<double>(p) / t.nphase << bins.lo(kk)
             << 0.5 * (bins.lo(kk) + bins.hi(kk)) << bins.hi(kk) << t.frames[p] << t.blocks_used[p]
             << t.samples[p * t.nbins + k];

@@ -8,8 +8,7 @@
 
 namespace chutepost {
 
-// Writes atomically. zmax: bins whose lower edge is at or above it are left out; bins
-// above the highest one holding any particle volume are left out too.
+// Writes atomically the bins shown_bins(t, bins, zmax) keeps.
 void write_profiles_csv(const std::string &path, const FieldTable &t, const DepthBins &bins,
                         double zmax);
 

@@ -1,0 +1,32 @@
+#include "out/bulk_csv.hpp"
+
+#include "out/atomic_file.hpp"
+#include "out/csv_table.hpp"
+
+namespace chutepost {
+
+void write_bulk_csv(const std::string &phases_path, const std::string &cycle_path,
+                    const BulkByPhase &b, int nphase) {
+  const std::vector<std::string> values = CsvTable::expand({"BNS", "BVF"}, kWithSe);
+  const std::vector<std::string> rest = {"surface", "u_surface", "u_surface_se", "mu_zz",
+                                         "mu_zz_se"};
+  AtomicFile pf(phases_path);
+  CsvTable pt(pf.stream(), CsvTable::concat(CsvTable::concat({"phase_bin", "phase"}, values), rest),
+              phases_path);
+  for (const auto &r : b.phases) {
+    pt << r.phase << static_cast<double>(r.phase) / nphase << r.bns << r.bns_se << r.bvf << r.bvf_se
+       << r.surface << r.u_surface << r.u_surface_se << r.mu_zz << r.mu_zz_se;
+    pt.end_row();
+  }
+  pf.commit();
+  AtomicFile cf(cycle_path);
+  CsvTable ct(cf.stream(), CsvTable::concat(CsvTable::concat({"cycles"}, values), rest),
+              cycle_path);
+  const BulkRow &r = b.cycle;
+  ct << static_cast<double>(b.cycles) << r.bns << r.bns_se << r.bvf << r.bvf_se << r.surface
+     << r.u_surface << r.u_surface_se << r.mu_zz << r.mu_zz_se;
+  ct.end_row();
+  cf.commit();
+}
+
+} // namespace chutepost

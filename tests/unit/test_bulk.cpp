@@ -1,0 +1,122 @@
+// Bulk series (cg/bulk): the free surface, and errors of depth and cycle means taken from
+// the blocks, with the correlation of the bins and phases in them as it is.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "cg/bulk.hpp"
+#include "out/profile_csv.hpp"
+#include "synthetic.hpp"
+
+using namespace chutepost;
+
+namespace {
+
+constexpr std::int64_t kPeriod = 10000;                        // steps at dt 1e-4: f = 1
+constexpr double kSphere = std::numbers::pi / 6, kArea = 24.0; // volume, box 6 x 4
+
+ProfileSettings settings() {
+  ProfileSettings s;
+  s.bins = DepthBins{0.0, 1.0};
+  s.base_top = 0.0;
+  s.flow_types = {2};
+  return s;
+}
+
+// n particles wholly inside bin k (centre k + 0.5, radius 0.5).
+void put(std::vector<double> &z, int k, int n) {
+  z.insert(z.end(), static_cast<std::size_t>(n), k + 0.5);
+}
+
+// Eight cycles of two phases, one frame each, of a bed of bins 0-4 (4 particles each)
+// under a sparse bin 5 (1 particle): in cycle c, bin 1 holds 4 + s_c at phase 0 and
+// 4 - s_c at phase 1 (the bed compacts at one phase as it dilates at the other); bin 2
+// holds 4 - s_c at both phases if `with_bin2`, else 4.
+BulkByPhase trading_bed(bool with_bin2, FieldTable *fields = nullptr) {
+  const int s[8] = {1, -1, 2, 0, -2, 1, 0, -1};
+  ProfileAccumulator acc(settings(), PhaseClock(1e-4, 1.0, 2, 0, kPeriod));
+  for (int c = 0; c < 8; ++c) {
+    for (int q = 0; q < 2; ++q) {
+      std::vector<double> z;
+      put(z, 0, 4);
+      put(z, 1, q == 0 ? 4 + s[c] : 4 - s[c]);
+      put(z, 2, with_bin2 ? 4 - s[c] : 4);
+      put(z, 3, 4);
+      put(z, 4, 4);
+      put(z, 5, 1);
+      acc.add(test::column(c * kPeriod + q * kPeriod / 2, z), nullptr, nullptr);
+    }
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  if (fields != nullptr) {
+    *fields = t;
+  }
+  return bulk_by_phase(acc, t, shown_bins(t, acc.settings().bins, 1e9), 1.0);
+}
+
+double phi_of(double n) {
+  return n * kSphere / kArea;
+}
+
+} // namespace
+
+// The surface: the highest bin with phi at least half the bulk's (bin 4; bin 5 holds a
+// quarter of it); BVF the mean of bins 1-3 (the highest bulk bin left out); the cycle
+// mean over the two phases.
+TEST(Bulk, FindsTheSurfaceAndTheBulkVolumeFraction) {
+  const BulkByPhase b = trading_bed(false);
+  ASSERT_EQ(b.phases.size(), 2u);
+  for (const auto &r : b.phases) {
+    EXPECT_NEAR(r.surface, 5.0, 1e-12);
+    EXPECT_NEAR(r.bvf, phi_of(12.0) / 3, 1e-12); // the s_c sum to 0 over the cycles
+  }
+  EXPECT_NEAR(b.cycle.bvf, phi_of(12.0) / 3, 1e-12);
+  EXPECT_EQ(b.cycles, 8u);
+}
+
+// Bin 1 at phase 0 and at phase 1 swing against each other: the cycle mean of BVF does
+// not move (error 0), though each phase's BVF does, and the mean of the two phases'
+// errors (what the findings took, "an upper bound") is far from 0.
+TEST(Bulk, CycleMeanErrorComesFromTheCycles) {
+  const BulkByPhase b = trading_bed(false);
+  const double se = b.phases[0].bvf_se;
+  EXPECT_GT(se, 1e-3);
+  EXPECT_NEAR(b.phases[1].bvf_se, se, 1e-12);
+  EXPECT_LT(b.cycle.bvf_se, 1e-12);
+}
+
+// With bin 2 at 4 - s_c: at phase 0 bins 1 and 2 trade particles, BVF does not move
+// (error 0, where the mean of the bins' SEs says 2/3 of a bin's); at phase 1 they move
+// together and bin 3 not at all, BVF's error is 2/3 of a bin's, not the sqrt(2)/3 of the
+// bins taken as independent.
+TEST(Bulk, DepthMeanErrorComesFromTheBlocks) {
+  FieldTable t;
+  const BulkByPhase b = trading_bed(true, &t);
+  const std::size_t phi = t.field("phi");
+  for (int q = 0; q < 2; ++q) {
+    EXPECT_GT(t.err(q, 1, phi), 1e-3);
+    EXPECT_NEAR(t.err(q, 2, phi), t.err(q, 1, phi), 1e-12);
+  }
+  EXPECT_LT(b.phases[0].bvf_se, 1e-12);
+  EXPECT_NEAR(b.phases[1].bvf_se, 2.0 / 3.0 * t.err(1, 1, phi), 1e-12);
+}
+
+// A profiles CSV alone (chutepost balance --bulk) gives the same values and surface; its
+// errors, without the blocks, are the mean of the bins' SEs: 2/3 of a bin's at phase 0,
+// where the blocks say 0.
+TEST(Bulk, ProfilesCsvAloneGivesTheSameValues) {
+  test::TempDir dir;
+  FieldTable t;
+  const BulkByPhase blocks = trading_bed(true, &t);
+  write_profiles_csv(dir.file("profiles.csv"), t, settings().bins, 1e9);
+  const BulkByPhase csv = bulk_from_table(ProfileTable(dir.file("profiles.csv")));
+  ASSERT_EQ(csv.phases.size(), 2u);
+  for (int q = 0; q < 2; ++q) {
+    const BulkRow &a = blocks.phases[q], &b = csv.phases[q];
+    EXPECT_NEAR(b.bvf, a.bvf, 1e-9); // the CSV's 10 digits
+    EXPECT_NEAR(b.bns, a.bns, 1e-9);
+    EXPECT_EQ(b.surface, a.surface);
+  }
+  EXPECT_NEAR(csv.phases[0].bvf_se, 2.0 / 3.0 * t.err(0, 1, t.field("phi")), 1e-9);
+}
