@@ -157,8 +157,13 @@ def balance_ratio(c, k, b="B"):
     momentum balance integrated over the bulk. A mean of the bins' own ratios is ruled by
     the bins where B = rho_p phi (g cos theta + a_z) nears 0, a bed in free flight (19
     degrees, f = 1: a_z = -0.99 g at 5T/8, bin ratios from -67 to 2), where the balance
-    itself holds (its sums' ratio 1.01). The bins' errors are taken as moving together
-    (sums of their SEs)."""
+    itself holds (its sums' ratio 1.01). bulk.csv's (chutepost profiles: its error from
+    blocks of whole cycles) where the outputs have it; else from balance.csv, the bins'
+    errors taken as moving together (sums of their SEs, an upper bound)."""
+    column = {"B": "A_over_B", "B_force": "A_over_B_force"}[b]
+    if c.bulk and column in c.bulk[k]:
+        r = c.bulk[k]
+        return Value(r[column], r[column + "_se"]) if math.isfinite(r[column]) else None
     if c.balance and b not in c.balance[0]:
         return None  # a balance.csv written before chutepost balance had B_force
     sel = c.bulk_rows(c.balance, k, ("A", b), derivative=True)

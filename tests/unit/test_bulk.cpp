@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cg/block_stats.hpp"
 #include "cg/bulk.hpp"
 #include "out/profile_csv.hpp"
 #include "synthetic.hpp"
@@ -119,4 +120,68 @@ TEST(Bulk, ProfilesCsvAloneGivesTheSameValues) {
     EXPECT_EQ(b.surface, a.surface);
   }
   EXPECT_NEAR(csv.phases[0].bvf_se, 2.0 / 3.0 * t.err(0, 1, t.field("phi")), 1e-9);
+}
+
+namespace {
+
+constexpr int kPhases = 8;
+constexpr std::int64_t kShortPeriod = 1000; // f = 10 at dt 1e-4
+const double kSpread[8] = {1.0, 1.2, 0.9, 1.1, 1.3, 0.8, 1.0, 1.05};
+
+// Eight cycles of 8 phases of a bed of bins 0-5 (4 particles each) under a sparse bin 6,
+// bouncing as a whole (u_z = U sin(2 pi phase)), the particles of bin k spread in v_z by
+// +-s_c 0.1 k in cycle c: a kinetic stress, no contacts (an empty contact frame, so that
+// stresses are defined), the same a_z in every cycle, A scaling as s_c^2.
+BulkByPhase spread_bed(FieldTable &t) {
+  ProfileAccumulator acc(settings(), PhaseClock(1e-4, 10.0, kPhases, 0, kShortPeriod));
+  const ContactFrame none;
+  for (int c = 0; c < 8; ++c) {
+    for (int q = 0; q < kPhases; ++q) {
+      std::vector<double> z;
+      for (int k = 0; k <= 5; ++k) {
+        put(z, k, 4);
+      }
+      put(z, 6, 1);
+      auto f = test::column(c * kShortPeriod + q * kShortPeriod / kPhases, z);
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        const double k = std::floor(f.z[i]);
+        f.vz[i] = 1e-3 * std::sin(2 * std::numbers::pi * q / kPhases) +
+                  (i % 2 ? 1.0 : -1.0) * kSpread[c] * 0.1 * k;
+      }
+      acc.add(f, &none, nullptr);
+    }
+  }
+  t = compute_fields(acc, 1.0);
+  return bulk_by_phase(acc, t, shown_bins(t, acc.settings().bins, 1e9), 1.0);
+}
+
+} // namespace
+
+// The normal balance over the bulk, sum A / sum B over bins 2-4, is the table's own
+// (A = -d sigma_zz/dz, B = rho_p phi (g cos theta + a_z)); its error comes from the
+// cycles: each cycle's ratio is s_c^2 / mean(s^2) times the whole run's, and the error is
+// that series' blocking error (a mean of the bins' or phases' errors is not).
+TEST(Bulk, MomentumBalanceOverTheBulkTakesItsErrorFromTheCycles) {
+  FieldTable t;
+  const BulkByPhase b = spread_bed(t);
+  double mean_s2 = 0;
+  for (double s : kSpread) {
+    mean_s2 += s * s / 8;
+  }
+  for (int q = 0; q < kPhases; ++q) {
+    double a = 0, B = 0;
+    for (std::size_t k = 2; k <= 4; ++k) {
+      a -= t.at(q, k, t.field("dszz_dz"));
+      B += t.at(q, k, t.field("phi")) * (1.0 + t.at(q, k, t.field("az")));
+    }
+    const BulkRow &r = b.phases[static_cast<std::size_t>(q)];
+    ASSERT_GT(std::fabs(a), 1e-3);
+    EXPECT_NEAR(r.a_over_b, a / B, 1e-12) << q;
+    std::vector<double> cycles;
+    for (double s : kSpread) {
+      cycles.push_back(a / B * s * s / mean_s2);
+    }
+    EXPECT_NEAR(r.a_over_b_se, blocking_se(cycles).se, 1e-9) << q;
+    EXPECT_GT(r.a_over_b_se, 1e-3) << q;
+  }
 }

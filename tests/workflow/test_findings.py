@@ -24,18 +24,23 @@ def write_csv(path, rows):
 
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
-          spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None):
+          spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None, bulk_ab=None):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
     balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
     number or a function of the phase bin; b_force(phase bin): B_force over B (None: a
     balance.csv without B_force); cycle_se: a bulk-cycle.csv (the cycle means, as chutepost
-    profiles writes them from its blocks) with that SE for every value (None: none)."""
+    profiles writes them from its blocks) with that SE for every value (None: none);
+    bulk_ab: (A/B, SE) of every phase in bulk.csv, as chutepost profiles writes the bulk's
+    balance from its blocks (None: bulk.csv without it, as before)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
         {"phase_bin": k, "phase": p, "BNS": bns(p), "BNS_se": 0.01, "BVF": bvf(p), "BVF_se": 1e-4,
-         "surface": H, "u_surface": u_surf(p), "u_surface_se": 0.005} for k, p in enumerate(phases)])
+         "surface": H, "u_surface": u_surf(p), "u_surface_se": 0.005,
+         **({} if bulk_ab is None else {"A_over_B": bulk_ab[0], "A_over_B_se": bulk_ab[1],
+                                        "A_over_B_force": 1.0, "A_over_B_force_se": 0.001})}
+        for k, p in enumerate(phases)])
     if cycle_se is not None:
         means = {name: sum(fn(p) for p in phases) / nphase for name, fn in
                  (("BNS", bns), ("BVF", bvf), ("u_surface", u_surf))}
@@ -79,7 +84,7 @@ def study_like_19(scene, break_stress=False):
 
 def balance_case_19(scene, **balance):
     """An NV control and one f = 0.1 case at 19 degrees whose momentum balance is given by
-    `balance` (stage's ab, ab_se, balance_b, b_force)."""
+    `balance` (stage's ab, ab_se, balance_b, b_force, bulk_ab)."""
     stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
     stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
           lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
@@ -132,6 +137,15 @@ class Findings(unittest.TestCase):
                 balance_case_19(scene, ab=0.85, ab_se=se)
                 verdicts = {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1")}
                 self.assertEqual(verdicts["f = 0.1: A/B close to 1"], verdict, se)
+
+    def test_the_bulk_balance_from_the_blocks_is_the_one_judged(self):
+        # balance.csv's sums say A/B = 0.85 +/- 0.05 (undecided); bulk.csv's, from the
+        # cycles, 0.85 +/- 0.01: not consistent, with that error shown
+        with tempfile.TemporaryDirectory() as scene:
+            balance_case_19(scene, ab=0.85, ab_se=0.05, bulk_ab=(0.85, 0.01))
+            row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
+            self.assertEqual(row["verdict"], "not consistent", row)
+            self.assertIn("0.85 +/- 0.01", row["measured"])
 
     def test_a_balance_broken_at_two_phases_is_not_consistent(self):
         # A/B = 1.3 at T/4 and 0.75 at 3T/4 (1 elsewhere): the mean over the cycle is 1.006, the

@@ -1,6 +1,7 @@
 #include "cg/bulk.hpp"
 
 #include "cg/block_stats.hpp"
+#include "cg/phase_derivative.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,15 +32,42 @@ void bulk_values(const BulkColumns &at, const BulkBins &b, double *out) {
 }
 
 BulkBins bulk_bins(const BulkColumns &at, const std::function<double(std::size_t)> &z_hi,
-                   std::size_t shown) {
+                   std::size_t shown, bool vibrated) {
   BulkBins b;
   b.top = free_surface(at, z_hi, shown);
+  const auto finite = [&](std::size_t k, std::initializer_list<BulkColumn> cs) {
+    return std::all_of(cs.begin(), cs.end(), [&](BulkColumn c) { return std::isfinite(at(k, c)); });
+  };
   for (std::size_t k = 1; k <= b.top.last; ++k) {
-    if (std::isfinite(at(k, BulkColumn::MuZZ))) {
+    if (finite(k, {BulkColumn::MuZZ})) {
       b.with_mu.push_back(k);
+    }
+    if (k >= 2 && k < b.top.last && finite(k, {BulkColumn::DszzDz, BulkColumn::Phi})) {
+      if (!vibrated || finite(k, {BulkColumn::Az})) {
+        b.with_balance.push_back(k);
+      }
+      if (finite(k, {BulkColumn::AzForce})) {
+        b.with_force.push_back(k);
+      }
     }
   }
   return b;
+}
+
+// The normal momentum balance over a phase's bulk (SPEC.md 5; the findings' "A/B close
+// to 1"): sum A / sum B over `bins`, A = -d sigma_zz / dz, B = rho_p phi (g_n + a_z),
+// a_z the phase derivative of u_z (0 without vibration) or, with `force`, the bins'
+// acceleration from the particles' forces. Summed over the bulk, not a mean of the bins'
+// ratios: B nears 0 in a bed in free flight, where the balance itself holds.
+double balance_ratio(const BulkColumns &at, const std::vector<std::size_t> &bins, double rho_p,
+                     double g_n, bool vibrated, bool force) {
+  double a = 0, b = 0;
+  for (std::size_t k : bins) {
+    const double az = force ? at(k, BulkColumn::AzForce) : vibrated ? at(k, BulkColumn::Az) : 0.0;
+    a -= at(k, BulkColumn::DszzDz);
+    b += rho_p * at(k, BulkColumn::Phi) * (g_n + az);
+  }
+  return bins.empty() ? kNaN : a / b;
 }
 
 BulkRow row_of(int phase, double surface, const double *value, const double *se) {
@@ -59,8 +87,9 @@ BulkRow row_of(int phase, double surface, const double *value, const double *se)
 
 // The columns of a FieldTable's phase, or of fields laid out as pooled_fields'.
 BulkColumns field_columns(const FieldTable &t, const double *F) {
-  const std::size_t idx[] = {t.field("phi"), t.field("ux"), t.field("mop_zz"), t.field("sk_zz"),
-                             t.field("mu_zz")};
+  const std::size_t idx[] = {t.field("phi"),   t.field("ux"),      t.field("mop_zz"),
+                             t.field("sk_zz"), t.field("mu_zz"),   t.field("dszz_dz"),
+                             t.field("az"),    t.field("az_force")};
   return [=, n = t.nfields](std::size_t k, BulkColumn c) {
     return F[k * n + idx[static_cast<std::size_t>(c)]];
   };
@@ -86,6 +115,59 @@ FreeSurface free_surface(const BulkColumns &at, const std::function<double(std::
   return s;
 }
 
+namespace {
+
+// A/B over each phase's bulk (balance_ratio), with a_z from u_z and from the forces, and
+// its error from blocks of whole cycles: a block's a_z is the phase derivative of its own
+// u_z (the derivative needs every phase), its A and B from its own sums.
+void balance_over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
+                         const std::vector<BulkBins> &where, double rho_p,
+                         const std::vector<const BlockSums *> &cycles, BulkByPhase &out) {
+  const auto np = static_cast<std::size_t>(t.nphase);
+  const bool vibrated = acc.clock().vibrated();
+  const double g_n = -acc.settings().gravity[2];
+  const std::vector<double> w = phase_derivative_weights(t.nphase, acc.clock().period());
+  const std::size_t uz = t.field("uz"), az = t.field("az"), nf = t.nfields;
+  const auto ratios = [&](const std::vector<std::vector<double>> &F, double *v) {
+    for (std::size_t p = 0; p < np; ++p) {
+      const BulkColumns at = field_columns(t, F[p].data());
+      v[2 * p] = balance_ratio(at, where[p].with_balance, rho_p, g_n, vibrated, false);
+      v[2 * p + 1] = balance_ratio(at, where[p].with_force, rho_p, g_n, vibrated, true);
+    }
+  };
+  std::vector<std::vector<double>> F(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    F[p].assign(t.value.begin() + static_cast<std::ptrdiff_t>(p * t.nbins * nf),
+                t.value.begin() + static_cast<std::ptrdiff_t>((p + 1) * t.nbins * nf));
+  }
+  std::vector<double> value(2 * np), series(np);
+  ratios(F, value.data());
+  const auto err =
+      blocking_analysis(cycles.size(), 2 * np, [&](std::size_t first, std::size_t len, double *v) {
+        for (std::size_t p = 0; p < np; ++p) {
+          pooled_fields(acc, t, {cycles.data() + first, len}, p, rho_p, F[p]);
+        }
+        for (std::size_t k = 0; !w.empty() && k < t.nbins; ++k) {
+          for (std::size_t q = 0; q < np; ++q) {
+            series[q] = F[q][k * nf + uz];
+          }
+          for (std::size_t p = 0; p < np; ++p) {
+            F[p][k * nf + az] = phase_derivative(w, series, static_cast<int>(p));
+          }
+        }
+        ratios(F, v);
+      });
+  for (std::size_t p = 0; p < np; ++p) {
+    BulkRow &r = out.phases[p];
+    r.a_over_b = value[2 * p];
+    r.a_over_b_se = err[2 * p].se;
+    r.a_over_b_force = value[2 * p + 1];
+    r.a_over_b_force_se = err[2 * p + 1].se;
+  }
+}
+
+} // namespace
+
 BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, std::size_t shown,
                           double rho_p) {
   const auto np = static_cast<std::size_t>(t.nphase);
@@ -95,7 +177,7 @@ BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, st
   std::vector<double> value(np * kValues), fields;
   for (std::size_t p = 0; p < np; ++p) {
     const BulkColumns at = field_columns(t, t.value.data() + p * t.nbins * t.nfields);
-    where[p] = bulk_bins(at, z_hi, shown);
+    where[p] = bulk_bins(at, z_hi, shown, acc.clock().vibrated());
     bulk_values(at, where[p], value.data() + p * kValues);
   }
   // the bulk values of phase p from a block's pooled sums
@@ -140,11 +222,13 @@ BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, st
   }
   out.cycle = row_of(-1, surface, mean.data(), se.data());
   out.cycles = cycles.size();
+  balance_over_cycles(acc, t, where, rho_p, cycles, out);
   return out;
 }
 
 BulkByPhase bulk_from_table(const ProfileTable &t) {
-  static const char *const kNames[] = {"phi", "ux", "mop_zz", "sk_zz", "mu_zz"};
+  static const char *const kNames[] = {"phi",   "ux",      "mop_zz", "sk_zz",
+                                       "mu_zz", "dszz_dz", "az",     "az_force"};
   const int np = t.nphase();
   BulkByPhase out;
   std::vector<double> value(kValues), se(kValues), mean(kValues, 0.0), mean_se(kValues, 0.0);
@@ -152,14 +236,14 @@ BulkByPhase bulk_from_table(const ProfileTable &t) {
   for (int p = 0; p < np; ++p) {
     const BulkColumns at = [&](std::size_t k, BulkColumn c) {
       const std::string name = kNames[static_cast<std::size_t>(c)];
-      return name == "mu_zz" && !t.has(name) ? kNaN : t.at(name, p, k);
+      return t.has(name) ? t.at(name, p, k) : kNaN; // a column of older profiles: none
     };
     const BulkColumns err = [&](std::size_t k, BulkColumn c) {
       const std::string name = std::string(kNames[static_cast<std::size_t>(c)]) + "_se";
       return !t.has(name) ? kNaN : t.at(name, p, k);
     };
     const BulkBins b = bulk_bins(
-        at, [&](std::size_t k) { return t.at("z_hi", p, k); }, t.nbins());
+        at, [&](std::size_t k) { return t.at("z_hi", p, k); }, t.nbins(), false);
     bulk_values(at, b, value.data());
     // the errors of the bins, and of the phases below, taken as moving together (the
     // mean of their SEs: an upper bound), for want of the blocks

@@ -9,6 +9,7 @@
 // small an error) nor assumed to move together (the mean of the SEs, an upper bound).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct BulkRow {
   double surface = 0;         // free surface: where phi falls below half the bulk value
   double u_surface = 0, u_surface_se = 0; // ux of bin last - 1
   double mu_zz = 0, mu_zz_se = 0;         // mean tau / sigma_zz of bins 1 .. last
+  // sum A / sum B of the normal momentum balance over bins 2 .. last - 1 (SPEC.md 5), with
+  // a_z from u_z and from the forces; from blocks only (not a number from a CSV alone)
+  double a_over_b = NAN, a_over_b_se = NAN, a_over_b_force = NAN, a_over_b_force_se = NAN;
 };
 
 struct BulkByPhase {
@@ -33,7 +37,7 @@ struct BulkByPhase {
 };
 
 // The columns a bulk value reads, at(bin, column), of one phase.
-enum class BulkColumn { Phi, Ux, MopZZ, SkZZ, MuZZ };
+enum class BulkColumn { Phi, Ux, MopZZ, SkZZ, MuZZ, DszzDz, Az, AzForce };
 using BulkColumns = std::function<double(std::size_t, BulkColumn)>;
 
 // Highest bin below the free surface (phi at least half the bulk value, the bulk value
@@ -46,11 +50,13 @@ struct FreeSurface {
 FreeSurface free_surface(const BulkColumns &at, const std::function<double(std::size_t)> &z_hi,
                          std::size_t shown);
 
-// Where a phase's bulk is: its highest bulk bin and the bulk bins whose stress ratio the
-// all-block fields have.
+// Where a phase's bulk is: its highest bulk bin, the bulk bins whose stress ratio the
+// all-block fields have, and the bins of its momentum balance (2 .. last - 1, whose
+// centred depth derivative stays in the bulk) with the balance's fields, a_z from u_z
+// or from the forces.
 struct BulkBins {
   FreeSurface top;
-  std::vector<std::size_t> with_mu;
+  std::vector<std::size_t> with_mu, with_balance, with_force;
 };
 
 // From the profiles' blocks (chutepost profiles): shown, the bins the profile shows

@@ -11,11 +11,15 @@ void write_bulk_csv(const std::string &phases_path, const std::string &cycle_pat
   const std::vector<std::string> rest = {"surface", "u_surface", "u_surface_se", "mu_zz",
                                          "mu_zz_se"};
   AtomicFile pf(phases_path);
-  CsvTable pt(pf.stream(), CsvTable::concat(CsvTable::concat({"phase_bin", "phase"}, values), rest),
-              phases_path);
+  CsvTable pt(
+      pf.stream(),
+      CsvTable::concat(CsvTable::concat(CsvTable::concat({"phase_bin", "phase"}, values), rest),
+                       CsvTable::expand({"A_over_B", "A_over_B_force"}, kWithSe)),
+      phases_path);
   for (const auto &r : b.phases) {
     pt << r.phase << static_cast<double>(r.phase) / nphase << r.bns << r.bns_se << r.bvf << r.bvf_se
-       << r.surface << r.u_surface << r.u_surface_se << r.mu_zz << r.mu_zz_se;
+       << r.surface << r.u_surface << r.u_surface_se << r.mu_zz << r.mu_zz_se << r.a_over_b
+       << r.a_over_b_se << r.a_over_b_force << r.a_over_b_force_se;
     pt.end_row();
   }
   pf.commit();
