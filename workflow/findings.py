@@ -11,11 +11,11 @@ Reads, for every angle, the NV control (thetaT/flow) and the vibrated cases
 ratio per phase and over the cycle), profiles.csv, balance.csv (A/B), network.csv (spanning cluster, binary fraction) and
 the NV flowcurve.json. Writes SCENE_DIR/findings.md and findings.csv (atomically): per
 finding the measured numbers with their standard errors (block averages of the
-post-processor: bulk.csv's depth means and bulk-cycle.csv's cycle means from blocks of
-whole cycles, the correlation of bins and phases in them; a velocity's cycle mean
-widened by the window scatter; where outputs lack bulk-cycle.csv, and for A/B's sums
-over depth, the phases' or bins' errors as independent for a velocity, else as moving
-together: the mean of their SEs, an upper bound), the criterion that turns the
+post-processor: bulk.csv's depth means and A/B sums and bulk-cycle.csv's cycle means from
+the profiles' blocks, the correlation of bins and phases in them; a velocity's cycle mean
+widened by the window scatter; where outputs lack them (older or pruned stages), the
+phases' or bins' errors as independent for a velocity, else as moving together: the
+mean of their SEs, an upper bound), the criterion that turns the
 study's qualitative statement into a test, and the verdict: consistent, not consistent,
 or not measured (a case is missing). Every number in the report is computed here.
 --window-scatter: a scene's window-to-window scatter of the velocity

@@ -130,8 +130,9 @@ const double kSpread[8] = {1.0, 1.2, 0.9, 1.1, 1.3, 0.8, 1.0, 1.05};
 
 // Eight cycles of 8 phases of a bed of bins 0-5 (4 particles each) under a sparse bin 6,
 // bouncing as a whole (u_z = U sin(2 pi phase)), the particles of bin k spread in v_z by
-// +-s_c 0.1 k in cycle c: a kinetic stress, no contacts (an empty contact frame, so that
-// stresses are defined), the same a_z in every cycle, A scaling as s_c^2.
+// +-s_c 0.1 k in cycle c, in v_x by (0.5 + 0.1 k) times that about u_x = 0.1 k: a kinetic
+// stress, no contacts (an empty contact frame, so that stresses are defined), the same a_z
+// in every cycle, A scaling as s_c^2, the stress ratio -(0.5 + 0.1 k) in every cycle.
 BulkByPhase spread_bed(FieldTable &t) {
   ProfileAccumulator acc(settings(), PhaseClock(1e-4, 10.0, kPhases, 0, kShortPeriod));
   const ContactFrame none;
@@ -145,8 +146,9 @@ BulkByPhase spread_bed(FieldTable &t) {
       auto f = test::column(c * kShortPeriod + q * kShortPeriod / kPhases, z);
       for (std::size_t i = 0; i < f.size(); ++i) {
         const double k = std::floor(f.z[i]);
-        f.vz[i] = 1e-3 * std::sin(2 * std::numbers::pi * q / kPhases) +
-                  (i % 2 ? 1.0 : -1.0) * kSpread[c] * 0.1 * k;
+        const double spread = (i % 2 ? 1.0 : -1.0) * kSpread[c] * 0.1 * k;
+        f.vz[i] = 1e-3 * std::sin(2 * std::numbers::pi * q / kPhases) + spread;
+        f.vx[i] = 0.1 * k + (0.5 + 0.1 * k) * spread; // u_x = 0.1 k, tau / s_zz = -(0.5 + 0.1 k)
       }
       acc.add(f, &none, nullptr);
     }
@@ -183,5 +185,36 @@ TEST(Bulk, MomentumBalanceOverTheBulkTakesItsErrorFromTheCycles) {
     }
     EXPECT_NEAR(r.a_over_b_se, blocking_se(cycles).se, 1e-9) << q;
     EXPECT_GT(r.a_over_b_se, 1e-3) << q;
+    // the highest bulk bin is 5: u_surface from bin 4, the stress ratio over bins 1-5
+    EXPECT_NEAR(r.surface, 6.0, 1e-12);
+    EXPECT_NEAR(r.u_surface, 0.4, 1e-9) << q;
+    EXPECT_NEAR(r.mu_zz, -0.8, 1e-9) << q;
+    EXPECT_LT(r.mu_zz_se, 1e-9) << q;
   }
+  EXPECT_NEAR(b.cycle.u_surface, 0.4, 1e-9);
+}
+
+// Unvibrated, blocks of 2 frames of 9 (the last block cut): the cycle mean is the one
+// phase, its errors from the same whole blocks.
+TEST(Bulk, UnvibratedCycleMeanIsThePhase) {
+  ProfileSettings s = settings();
+  s.frames_per_block = 2;
+  ProfileAccumulator acc(s, PhaseClock::none(1e-4));
+  const int n[9] = {5, 3, 6, 4, 2, 4, 5, 3, 7};
+  for (int i = 0; i < 9; ++i) {
+    std::vector<double> z;
+    put(z, 0, 4);
+    put(z, 1, n[i]);
+    for (int k = 2; k <= 4; ++k) {
+      put(z, k, 4);
+    }
+    put(z, 5, 1);
+    acc.add(test::column(i * 100, z), nullptr, nullptr);
+  }
+  const FieldTable t = compute_fields(acc, 1.0);
+  const BulkByPhase b = bulk_by_phase(acc, t, shown_bins(t, s.bins, 1e9), 1.0);
+  EXPECT_GT(b.phases[0].bvf_se, 1e-3);
+  EXPECT_EQ(b.cycle.bvf_se, b.phases[0].bvf_se);
+  EXPECT_EQ(b.cycle.bvf, b.phases[0].bvf);
+  EXPECT_EQ(b.cycles, 4u);
 }

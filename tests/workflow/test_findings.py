@@ -24,7 +24,8 @@ def write_csv(path, rows):
 
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
-          spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None, bulk_ab=None):
+          spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None, bulk_ab=None,
+          bulk_mu=None):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
     balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
@@ -32,14 +33,16 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
     balance.csv without B_force); cycle_se: a bulk-cycle.csv (the cycle means, as chutepost
     profiles writes them from its blocks) with that SE for every value (None: none);
     bulk_ab: (A/B, SE) of every phase in bulk.csv, as chutepost profiles writes the bulk's
-    balance from its blocks (None: bulk.csv without it, as before)."""
+    balance from its blocks (None: bulk.csv without it, as before); bulk_mu(phase): the
+    bulk stress ratio in bulk.csv (None: none, the profiles' depth mean is taken)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
         {"phase_bin": k, "phase": p, "BNS": bns(p), "BNS_se": 0.01, "BVF": bvf(p), "BVF_se": 1e-4,
          "surface": H, "u_surface": u_surf(p), "u_surface_se": 0.005,
          **({} if bulk_ab is None else {"A_over_B": bulk_ab[0], "A_over_B_se": bulk_ab[1],
-                                        "A_over_B_force": 1.0, "A_over_B_force_se": 0.001})}
+                                        "A_over_B_force": 1.0, "A_over_B_force_se": 0.001}),
+         **({} if bulk_mu is None else {"mu_zz": bulk_mu(p), "mu_zz_se": 0.002})}
         for k, p in enumerate(phases)])
     if cycle_se is not None:
         means = {name: sum(fn(p) for p in phases) / nphase for name, fn in
@@ -146,6 +149,20 @@ class Findings(unittest.TestCase):
             row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
             self.assertEqual(row["verdict"], "not consistent", row)
             self.assertIn("0.85 +/- 0.01", row["measured"])
+
+    def test_the_bulk_stress_ratio_is_bulk_csvs_where_given(self):
+        # the profiles say 0.34 at every depth and phase; bulk.csv (chutepost profiles's
+        # bulk mean from its blocks) says 0.45 at T/4 (a change of 0.32) or not a number
+        def row(case_mu):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59,
+                      lambda p: 0.0, bulk_mu=lambda p: 0.34)
+                stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                      lambda p: 10.0, lambda p: 0.592, lambda p: 1.0, bulk_mu=case_mu)
+                return {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: stress ratio about the same"]
+        self.assertEqual(row(None)["verdict"], "consistent")
+        self.assertEqual(row(lambda p: 0.45 if p == 0.25 else 0.34)["verdict"], "not consistent")
+        self.assertEqual(row(lambda p: math.nan if p == 0.25 else 0.34)["verdict"], "not measured")
 
     def test_a_balance_broken_at_two_phases_is_not_consistent(self):
         # A/B = 1.3 at T/4 and 0.75 at 3T/4 (1 elsewhere): the mean over the cycle is 1.006, the

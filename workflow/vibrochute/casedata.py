@@ -167,8 +167,10 @@ class Run:
         self.bulk = read_rows(os.path.join(path, "bulk.csv"))
         # the cycle means, their errors from the profiles' blocks (chutepost profiles
         # since bulk-cycle.csv exists; older outputs lack it)
+        # (cycles = 0: written by chutepost balance --bulk from a profiles CSV alone, its
+        # errors not from blocks, not taken)
         cycle = read_rows(os.path.join(path, "bulk-cycle.csv"))
-        self.cycle = cycle[0] if cycle else None
+        self.cycle = cycle[0] if cycle and cycle[0].get("cycles", 0) > 0 else None
         self.profiles = read_rows(os.path.join(path, "profiles.csv"))
         self.balance = read_rows(os.path.join(path, "balance.csv"))
         self.network = read_rows(os.path.join(path, "network.csv"))

@@ -253,7 +253,7 @@ def headline_section(a, scatter):
     lines = ["## Headline numbers", "",
              "u_surface at T/2 (phase bin nphase/2 of bulk.csv, the phase of the study's Fig. 3) and "
              "its mean over the phase bins, each against the NV control's; the bulk volume fraction "
-             "(chutepost balance) as the mean over the phase bins with its lowest and highest phase. "
+             "(chutepost profiles, bulk.csv) as the mean over the phase bins with its lowest and highest phase. "
              + note(scatter), "",
              "| angle | f | u_surface(T/2) | NV u_surface | ratio at T/2 | ratio of cycle means | "
              "BVF cycle mean (lowest, highest phase) | NV BVF |", "|---|---|---|---|---|---|---|---|"]

@@ -1,6 +1,6 @@
 """What a finished stage folder says about itself: how it started, how long it ran and
 what it cost (LIGGGHTS' loop lines over all its logs), whether it was steady, and its
-bulk series (bulk.csv of chutepost balance). Read by the report and the preset table."""
+bulk series (bulk.csv and bulk-cycle.csv of chutepost profiles). Read by the report and the preset table."""
 import math
 import os
 

@@ -24,6 +24,14 @@ namespace fs = std::filesystem;
 namespace chutepost {
 namespace {
 
+// The bulk series' default names beside the profiles: bulk.csv and bulk-cycle.csv for
+// profiles.csv, STEM.bulk.csv and STEM.bulk-cycle.csv for another STEM.csv (a second
+// profile of a stage, another bin width, must not overwrite the stage's bulk series).
+std::string bulk_name(const std::string &profiles, const std::string &name) {
+  const std::string stem = fs::path(profiles).stem().string();
+  return stem == "profiles" ? name : stem + "." + name;
+}
+
 struct ProfileOptions {
   InputOptions in;
   FrameOptions frame{1}; // NV blocking units of one frame
@@ -69,8 +77,8 @@ int run_profiles(const ProfileOptions &o) {
   const FieldTable table = compute_fields(acc, rho_p);
   const std::string out = o.in.output_path(o.output, "profiles.csv");
   write_profiles_csv(out, table, acc.settings().bins, o.zmax);
-  const std::string bulk = beside(o.bulk, out, "bulk.csv");
-  const std::string bulk_cycle = beside(o.bulk_cycle, out, "bulk-cycle.csv");
+  const std::string bulk = beside(o.bulk, out, bulk_name(out, "bulk.csv"));
+  const std::string bulk_cycle = beside(o.bulk_cycle, out, bulk_name(out, "bulk-cycle.csv"));
   write_bulk_csv(bulk, bulk_cycle,
                  bulk_by_phase(acc, table, shown_bins(table, acc.settings().bins, o.zmax), rho_p),
                  table.nphase);
@@ -144,10 +152,11 @@ Action add_profiles_command(CLI::App &app) {
                   "profiles CSV (default: RUN/profiles.csv or ./profiles.csv)");
   cmd->add_option("--summary", o->summary, "summary JSON (default: the CSV's name with .json)");
   cmd->add_option("--bulk", o->bulk,
-                  "bulk series per phase bin: BNS, BVF, surface, u_surface, mu_zz (default: "
-                  "bulk.csv beside the profiles)");
-  cmd->add_option("--bulk-cycle", o->bulk_cycle,
-                  "their means over the cycle (default: bulk-cycle.csv beside the profiles)");
+                  "bulk series per phase bin: BNS, BVF, surface, u_surface, mu_zz, A/B (default: "
+                  "bulk.csv beside profiles.csv, STEM.bulk.csv beside STEM.csv)");
+  cmd->add_option(
+      "--bulk-cycle", o->bulk_cycle,
+      "their means over the cycle (default: bulk-cycle.csv, or STEM.bulk-cycle.csv, beside)");
   cmd->add_option("--zmax", o->zmax, "leave out bins starting at or above this depth, d");
   o->frame.add_to(*cmd);
   return [o] { return run_profiles(*o); };

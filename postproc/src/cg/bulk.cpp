@@ -55,19 +55,25 @@ BulkBins bulk_bins(const BulkColumns &at, const std::function<double(std::size_t
 }
 
 // The normal momentum balance over a phase's bulk (SPEC.md 5; the findings' "A/B close
-// to 1"): sum A / sum B over `bins`, A = -d sigma_zz / dz, B = rho_p phi (g_n + a_z),
+// to 1"): sum A and sum B over `bins`, A = -d sigma_zz / dz, B = rho_p phi (g_n + a_z),
 // a_z the phase derivative of u_z (0 without vibration) or, with `force`, the bins'
 // acceleration from the particles' forces. Summed over the bulk, not a mean of the bins'
 // ratios: B nears 0 in a bed in free flight, where the balance itself holds.
-double balance_ratio(const BulkColumns &at, const std::vector<std::size_t> &bins, double rho_p,
-                     double g_n, bool vibrated, bool force) {
-  double a = 0, b = 0;
+struct BalanceSums {
+  double a = kNaN, b = kNaN;
+};
+BalanceSums balance_sums(const BulkColumns &at, const std::vector<std::size_t> &bins, double rho_p,
+                         double g_n, bool vibrated, bool force) {
+  if (bins.empty()) {
+    return {};
+  }
+  BalanceSums s{0, 0};
   for (std::size_t k : bins) {
     const double az = force ? at(k, BulkColumn::AzForce) : vibrated ? at(k, BulkColumn::Az) : 0.0;
-    a -= at(k, BulkColumn::DszzDz);
-    b += rho_p * at(k, BulkColumn::Phi) * (g_n + az);
+    s.a -= at(k, BulkColumn::DszzDz);
+    s.b += rho_p * at(k, BulkColumn::Phi) * (g_n + az);
   }
-  return bins.empty() ? kNaN : a / b;
+  return s;
 }
 
 BulkRow row_of(int phase, double surface, const double *value, const double *se) {
@@ -117,9 +123,12 @@ FreeSurface free_surface(const BulkColumns &at, const std::function<double(std::
 
 namespace {
 
-// A/B over each phase's bulk (balance_ratio), with a_z from u_z and from the forces, and
+// A/B over each phase's bulk (balance_sums), with a_z from u_z and from the forces, and
 // its error from blocks of whole cycles: a block's a_z is the phase derivative of its own
-// u_z (the derivative needs every phase), its A and B from its own sums.
+// u_z (the derivative needs every phase), its A and B from its own sums. The error of the
+// ratio r = A / B is that of the linearised block values (A_b - r B_b) / B (the delta
+// method): a ratio per block would be ruled by the blocks whose B nears 0 (at f = 10 a
+// block's a_z carries the bed's slow drift over one cycle's consecutive frames).
 void balance_over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
                          const std::vector<BulkBins> &where, double rho_p,
                          const std::vector<const BlockSums *> &cycles, BulkByPhase &out) {
@@ -128,20 +137,23 @@ void balance_over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
   const double g_n = -acc.settings().gravity[2];
   const std::vector<double> w = phase_derivative_weights(t.nphase, acc.clock().period());
   const std::size_t uz = t.field("uz"), az = t.field("az"), nf = t.nfields;
-  const auto ratios = [&](const std::vector<std::vector<double>> &F, double *v) {
+  // per phase, the sums with a_z from u_z (2p) and from the forces (2p + 1)
+  const auto sums = [&](const std::vector<std::vector<double>> &F) {
+    std::vector<BalanceSums> s(2 * np);
     for (std::size_t p = 0; p < np; ++p) {
       const BulkColumns at = field_columns(t, F[p].data());
-      v[2 * p] = balance_ratio(at, where[p].with_balance, rho_p, g_n, vibrated, false);
-      v[2 * p + 1] = balance_ratio(at, where[p].with_force, rho_p, g_n, vibrated, true);
+      s[2 * p] = balance_sums(at, where[p].with_balance, rho_p, g_n, vibrated, false);
+      s[2 * p + 1] = balance_sums(at, where[p].with_force, rho_p, g_n, vibrated, true);
     }
+    return s;
   };
   std::vector<std::vector<double>> F(np);
   for (std::size_t p = 0; p < np; ++p) {
     F[p].assign(t.value.begin() + static_cast<std::ptrdiff_t>(p * t.nbins * nf),
                 t.value.begin() + static_cast<std::ptrdiff_t>((p + 1) * t.nbins * nf));
   }
-  std::vector<double> value(2 * np), series(np);
-  ratios(F, value.data());
+  const std::vector<BalanceSums> whole = sums(F);
+  std::vector<double> series(np);
   const auto err =
       blocking_analysis(cycles.size(), 2 * np, [&](std::size_t first, std::size_t len, double *v) {
         for (std::size_t p = 0; p < np; ++p) {
@@ -155,13 +167,17 @@ void balance_over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
             F[p][k * nf + az] = phase_derivative(w, series, static_cast<int>(p));
           }
         }
-        ratios(F, v);
+        const std::vector<BalanceSums> block = sums(F);
+        for (std::size_t i = 0; i < 2 * np; ++i) {
+          const double r = whole[i].a / whole[i].b;
+          v[i] = (block[i].a - r * block[i].b) / whole[i].b;
+        }
       });
   for (std::size_t p = 0; p < np; ++p) {
     BulkRow &r = out.phases[p];
-    r.a_over_b = value[2 * p];
+    r.a_over_b = whole[2 * p].a / whole[2 * p].b;
     r.a_over_b_se = err[2 * p].se;
-    r.a_over_b_force = value[2 * p + 1];
+    r.a_over_b_force = whole[2 * p + 1].a / whole[2 * p + 1].b;
     r.a_over_b_force_se = err[2 * p + 1].se;
   }
 }

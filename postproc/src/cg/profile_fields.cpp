@@ -256,6 +256,9 @@ std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::s
 }
 
 std::vector<const BlockSums *> whole_cycles(const ProfileAccumulator &acc) {
+  if (acc.clock().nphase() == 1) {
+    return whole_units(acc, 0); // unvibrated: the blocks of frames, as the phase's own
+  }
   std::vector<const BlockSums *> units;
   for (const auto &[key, b] : acc.blocks()) {
     if (std::all_of(b.frames.begin(), b.frames.end(), [](double n) { return n > 0; })) {

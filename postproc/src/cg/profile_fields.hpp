@@ -46,8 +46,10 @@ std::size_t shown_bins(const FieldTable &t, const DepthBins &bins, double zmax);
 // The blocking units of phase p: the accumulator's blocks holding as many frames of that
 // phase as the fullest one (a run's first or last cycle may be cut), in time order.
 std::vector<const BlockSums *> whole_units(const ProfileAccumulator &acc, std::size_t p);
-// The units with frames at every phase (a cut first or last cycle left out): the cycles
-// a quantity combining phases (a phase derivative, a cycle mean) is blocked over.
+// The units with frames at every phase (a cut first or last cycle left out; a phase
+// dumped twice in a cycle leaves it in, each phase's fields weighting its own frames):
+// the cycles a quantity combining phases (a phase derivative, a cycle mean) is blocked
+// over. Unvibrated runs: whole_units of the one phase.
 std::vector<const BlockSums *> whole_cycles(const ProfileAccumulator &acc);
 // Fields of phase p from the summed sums of `units`, as the blocking analysis computes
 // them per block (kinetic stress about t's all-block mean velocity); out[k * t.nfields + f].
