@@ -120,6 +120,11 @@ TEST(Bulk, ProfilesCsvAloneGivesTheSameValues) {
     EXPECT_EQ(b.surface, a.surface);
   }
   EXPECT_NEAR(csv.phases[0].bvf_se, 2.0 / 3.0 * t.err(0, 1, t.field("phi")), 1e-9);
+  // a plateau is said of the blocks' errors only
+  EXPECT_TRUE(std::isnan(csv.phases[0].plateau[1]));
+  for (double flag : blocks.phases[0].plateau) {
+    EXPECT_TRUE(flag == 0.0 || flag == 1.0);
+  }
 }
 
 namespace {
@@ -216,5 +221,6 @@ TEST(Bulk, UnvibratedCycleMeanIsThePhase) {
   EXPECT_GT(b.phases[0].bvf_se, 1e-3);
   EXPECT_EQ(b.cycle.bvf_se, b.phases[0].bvf_se);
   EXPECT_EQ(b.cycle.bvf, b.phases[0].bvf);
+  EXPECT_EQ(b.cycle.plateau[1], b.phases[0].plateau[1]);
   EXPECT_EQ(b.cycles, 4u);
 }

@@ -91,6 +91,12 @@ BulkRow row_of(int phase, double surface, const double *value, const double *se)
   return r;
 }
 
+void mark_plateaus(const std::vector<BlockingResult> &err, BulkRow &r) {
+  for (std::size_t i = 0; i < kValues; ++i) {
+    r.plateau[i] = err[i].plateau ? 1.0 : 0.0;
+  }
+}
+
 // The columns of a FieldTable's phase, or of fields laid out as pooled_fields'.
 BulkColumns field_columns(const FieldTable &t, const double *F) {
   const std::size_t idx[] = {t.field("phi"),   t.field("ux"),      t.field("mop_zz"),
@@ -175,6 +181,8 @@ void balance_over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
       });
   for (std::size_t p = 0; p < np; ++p) {
     BulkRow &r = out.phases[p];
+    r.plateau[4] = err[2 * p].plateau ? 1.0 : 0.0;
+    r.plateau[5] = err[2 * p + 1].plateau ? 1.0 : 0.0;
     r.a_over_b = whole[2 * p].a / whole[2 * p].b;
     r.a_over_b_se = err[2 * p].se;
     r.a_over_b_force = whole[2 * p + 1].a / whole[2 * p + 1].b;
@@ -213,6 +221,7 @@ BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, st
                    [](const BlockingResult &r) { return r.se; });
     out.phases.push_back(
         row_of(static_cast<int>(p), where[p].top.surface, value.data() + p * kValues, se.data()));
+    mark_plateaus(err, out.phases.back());
   }
   // the cycle means: the mean over the phases of each block of cycles
   const auto cycles = whole_cycles(acc);
@@ -237,6 +246,7 @@ BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, st
     surface += where[p].top.surface / static_cast<double>(np);
   }
   out.cycle = row_of(-1, surface, mean.data(), se.data());
+  mark_plateaus(err, out.cycle);
   out.cycles = cycles.size();
   balance_over_cycles(acc, t, where, rho_p, cycles, out);
   return out;

@@ -9,6 +9,7 @@
 // small an error) nor assumed to move together (the mean of the SEs, an upper bound).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -28,6 +29,10 @@ struct BulkRow {
   // sum A / sum B of the normal momentum balance over bins 2 .. last - 1 (SPEC.md 5), with
   // a_z from u_z and from the forces; from blocks only (not a number from a CSV alone)
   double a_over_b = NAN, a_over_b_se = NAN, a_over_b_force = NAN, a_over_b_force_se = NAN;
+  // per value (BNS, BVF, u_surface, mu_zz, A/B, A/B_force): 1 where its blocking analysis
+  // reached a plateau, 0 where the series is short for its memory (the SE then a lower
+  // bound), not a number where the errors are not from blocks
+  std::array<double, 6> plateau{NAN, NAN, NAN, NAN, NAN, NAN};
 };
 
 struct BulkByPhase {
