@@ -371,11 +371,17 @@ class Findings(unittest.TestCase):
                     stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
                           lambda p: 10.0, lambda p: 0.59, lambda p, u=u: u, cycle_se=cycle_se)
                 rows = run(scene, "19", "0.1 0.2")
-                return {r["finding"]: r for r in rows}["faster as f falls"]
-        self.assertEqual(verdict(None)["verdict"], "undecided (missed by less than 2 SE)")
-        row = verdict(0.0005)
+                with open(os.path.join(scene, "findings.md")) as f:
+                    note = f.read().split("Stages without bulk-cycle.csv")[-1].split("\n")[0]
+                return {r["finding"]: r for r in rows}["faster as f falls"], note
+        row, note = verdict(None)
+        self.assertEqual(row["verdict"], "undecided (missed by less than 2 SE)")
+        self.assertIn("theta19/f0.1-G0.5-n8/vibrate", note)  # the report says whose errors
+        row, note = verdict(0.0005)
         self.assertEqual(row["verdict"], "consistent")
         self.assertIn("0.0005", row["measured"])
+        self.assertIn("theta19/flow", note)  # the NV control has none here
+        self.assertNotIn("vibrate", note)
 
     def test_surface_velocity_rise_against_the_window_scatter(self):
         # The study's "increased by up to 15 %": the highest phase's rise within 0.05 of

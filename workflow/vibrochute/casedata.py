@@ -238,6 +238,7 @@ class Run:
 class Report:
     def __init__(self):
         self.rows = []
+        self.without_blocks = []  # stages read whose bulk series' errors are not the blocks'
 
     def add(self, angle, finding, measured, criterion, ok):
         """ok: True, False, None (not measured) or WITHIN_SE."""
