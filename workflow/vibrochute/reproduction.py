@@ -7,11 +7,12 @@ Every number is read from a file the pipeline wrote (findings.csv, bulk.csv, met
 steady.json, flow-check.json, the LIGGGHTS logs); nothing is typed in here."""
 import argparse
 import csv
+import glob
 import os
 import shutil
 import time
 
-from .casedata import Run, Value, cell, ratio
+from .casedata import Run, Value, cell, ratio, read_rows
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
@@ -309,6 +310,54 @@ def presets_section(a, scatter):
     return lines
 
 
+def bulk_balance(stage_dir):
+    """Per phase bin (phase, A/B, A/B_force) as Values from a stage's bulk.csv (chutepost
+    profiles: sums over the bulk, errors from the cycles); None without them."""
+    rows = read_rows(os.path.join(stage_dir, "bulk.csv"))
+    if not rows or "A_over_B" not in rows[0]:
+        return None
+    return [(r["phase"], Value(r["A_over_B"], r["A_over_B_se"]),
+             Value(r["A_over_B_force"], r["A_over_B_force_se"])) for r in rows]
+
+
+def resolution_section(a):
+    """The normal balance of a case run again with more phase bins (a diagnostic, e.g.
+    NPHASE=40) beside the campaign's: A/B with a_z the phase derivative of u_z against A/B
+    with a_z from the forces, at the campaign's phases and over all of its own. Whether
+    8 phases resolve the bed's acceleration (the study's Fig. 7) is told by the data."""
+    found = []
+    for theta in a.thetas.split():
+        for f in a.freqs.split():
+            base = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
+            for other in sorted(glob.glob(case_dir(a.scene_dir, theta, f, a.gamma, "*"))):
+                if other != base and bulk_balance(other) and bulk_balance(base):
+                    found.append((theta, f, base, other))
+    if not found:
+        return []
+    lines = ["## Phase resolution of the momentum balance", "",
+             "A case run again with more phase bins beside the campaign's: A/B (sums over the bulk, "
+             "bulk.csv) with a_z the phase derivative of u_z, and with a_z from the particles' forces, "
+             "at the campaign's phases (the finer run's bin at the same phase) and the range over all "
+             "of the finer run's bins.", "",
+             "| case | phase | A/B, " + f"{a.nphase} phases" + " | A/B, finer | A/B_force, finer |",
+             "|---|---|---|---|---|"]
+    for theta, f, base, other in found:
+        coarse, fine = bulk_balance(base), bulk_balance(other)
+        n = len(fine)
+        label = f"{theta} deg, f = {f} ({n} phases: `{os.path.relpath(other, a.scene_dir)}`)"
+        for phase, ab, _ in coarse:
+            k = round(phase * n)
+            if abs(k / n - phase) > 1e-9:
+                continue  # no bin of the finer run at this phase
+            lines.append(f"| {label} | {phase:g} | {ab} | {fine[k][1]} | {fine[k][2]} |")
+            label = ""
+        lo = min(fine, key=lambda r: r[1].v)
+        hi = max(fine, key=lambda r: r[1].v)
+        lines.append(f"| | all {n} | | {lo[1].v:.3g} (at {lo[0]:g}) to {hi[1].v:.3g} (at {hi[0]:g}) | "
+                     f"{min(r[2].v for r in fine):.4g} to {max(r[2].v for r in fine):.4g} |")
+    return lines + [""]
+
+
 def write(a):
     """Write the report and its figures; returns the report's path."""
     figdir = os.path.splitext(a.out)[0]
@@ -328,6 +377,7 @@ def write(a):
     lines += headline_section(a, scatter)
     lines += presets_section(a, scatter)
     lines += figure_section(a, findings, figdir, rel_figdir)
+    lines += resolution_section(a)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
     return a.out

@@ -1,0 +1,47 @@
+"""vibrochute/reproduction.py's phase-resolution section on fabricated bulk series: a case
+run again with 40 phase bins is shown beside the campaign's 8 at the same phases, with the
+range over its own; without such a run there is no section."""
+import argparse
+import csv
+import os
+import shutil
+import tempfile
+import unittest
+
+from vibrochute import reproduction
+from vibrochute.layout import case_dir
+
+
+def bulk(path, nphase, ab, ab_force=lambda p: 1.0):
+    os.makedirs(path, exist_ok=True)
+    with open(os.path.join(path, "bulk.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["phase_bin", "phase", "A_over_B", "A_over_B_se", "A_over_B_force", "A_over_B_force_se"])
+        for k in range(nphase):
+            w.writerow([k, k / nphase, ab(k / nphase), 0.05, ab_force(k / nphase), 0.001])
+
+
+class Resolution(unittest.TestCase):
+    def setUp(self):
+        self.a = argparse.Namespace(scene_dir=tempfile.mkdtemp(prefix="vc-resolution-"), thetas="19",
+                                    freqs="0.2", gamma="0.5", nphase="8")
+        self.addCleanup(shutil.rmtree, self.a.scene_dir, True)
+
+    def test_a_finer_run_is_shown_at_the_same_phases(self):
+        # 8 phases miss at 3T/4 (0.5); 40 phases balance there (0.98) and miss only at
+        # 0.725 (0.6), between the coarse run's bins
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 0.5 if p == 0.75 else 1.0)
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "40"), 40,
+             lambda p: {0.75: 0.98, 0.725: 0.6}.get(round(p, 3), 1.0))
+        text = "\n".join(reproduction.resolution_section(self.a))
+        self.assertIn("| 0.75 | 0.5 +/- 0.05 | 0.98 +/- 0.05 | 1 +/- 0.001 |", text)
+        self.assertIn("0.6 (at 0.725) to 1 (at 0)", text)
+        self.assertEqual(sum(line.startswith("| ") and "+/-" in line for line in text.splitlines()), 8)
+
+    def test_no_finer_run_no_section(self):
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0)
+        self.assertEqual(reproduction.resolution_section(self.a), [])
+
+
+if __name__ == "__main__":
+    unittest.main()
