@@ -37,6 +37,7 @@ class Resolution(unittest.TestCase):
         self.assertIn("| 0.75 | 0.5 +/- 0.05 | 0.98 +/- 0.05 | 1 +/- 0.001 |", text)
         self.assertIn("0.6 (at 0.725) to 1 (at 0)", text)
         self.assertEqual(sum(line.startswith("| ") and "+/-" in line for line in text.splitlines()), 8)
+        self.assertIn("8 phases: ? cycles; 40 phases: ? cycles", text)  # no bulk-cycle.csv here
 
     def test_no_finer_run_no_section(self):
         bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0)

@@ -320,6 +320,12 @@ def bulk_balance(stage_dir):
              Value(r["A_over_B_force"], r["A_over_B_force_se"])) for r in rows]
 
 
+def whole_cycles(stage_dir):
+    """The whole cycles a stage's bulk errors come from (bulk-cycle.csv), or '?'."""
+    rows = read_rows(os.path.join(stage_dir, "bulk-cycle.csv"))
+    return f"{rows[0]['cycles']:g}" if rows else "?"
+
+
 def resolution_section(a):
     """The normal balance of a case run again with more phase bins (a diagnostic, e.g.
     NPHASE=40) beside the campaign's: A/B with a_z the phase derivative of u_z against A/B
@@ -338,13 +344,15 @@ def resolution_section(a):
              "A case run again with more phase bins beside the campaign's: A/B (sums over the bulk, "
              "bulk.csv) with a_z the phase derivative of u_z, and with a_z from the particles' forces, "
              "at the campaign's phases (the finer run's bin at the same phase) and the range over all "
-             "of the finer run's bins.", "",
+             "of the finer run's bins; the errors come from the whole cycles each run dumped (fewer "
+             "than about 20 give an error uncertain by tens of percent).", "",
              "| case | phase | A/B, " + f"{a.nphase} phases" + " | A/B, finer | A/B_force, finer |",
              "|---|---|---|---|---|"]
     for theta, f, base, other in found:
         coarse, fine = bulk_balance(base), bulk_balance(other)
         n = len(fine)
-        label = f"{theta} deg, f = {f} ({n} phases: `{os.path.relpath(other, a.scene_dir)}`)"
+        label = (f"{theta} deg, f = {f} ({a.nphase} phases: {whole_cycles(base)} cycles; {n} phases: "
+                 f"{whole_cycles(other)} cycles, `{os.path.relpath(other, a.scene_dir)}`)")
         for phase, ab, _ in coarse:
             k = round(phase * n)
             if abs(k / n - phase) > 1e-9:
