@@ -197,6 +197,17 @@ TEST(Bulk, MomentumBalanceOverTheBulkTakesItsErrorFromTheCycles) {
     EXPECT_LT(r.mu_zz_se, 1e-9) << q;
   }
   EXPECT_NEAR(b.cycle.u_surface, 0.4, 1e-9);
+  // u_mean: the mass-weighted u_x of bins 1-6 (the base's bin 0, at rest, left out)
+  double mass = 0, momentum = 0;
+  for (std::size_t k = 1; k < t.nbins; ++k) {
+    const double rho = t.at(0, k, t.field("rho"));
+    if (rho > 0) {
+      mass += rho;
+      momentum += rho * t.at(0, k, t.field("ux"));
+    }
+  }
+  EXPECT_NEAR(b.phases[0].u_mean, momentum / mass, 1e-12);
+  EXPECT_GT(b.phases[0].u_mean, 0.26); // 0.28; with bin 0's 4 particles at rest 0.24
 }
 
 // Unvibrated, blocks of 2 frames of 9 (the last block cut): the cycle mean is the one

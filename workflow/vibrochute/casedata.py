@@ -152,7 +152,7 @@ def phase_distance(a, b):
 
 
 # bulk.csv columns that are velocities: their window means wander with the whole bed
-WINDOW_VELOCITIES = ("u_surface",)
+WINDOW_VELOCITIES = ("u_surface", "u_mean")
 # A bed is static below this surface velocity, (g d)^1/2 (the 19 degree NV finding)
 STATIC_SPEED = 0.05
 

@@ -36,11 +36,15 @@ def measures(a, preset, theta, freq, scatter=None):
     run = Run(d, scatter)
     rows = read_csv(os.path.join(d, "profiles.csv"))
     u_surface, bvf = run.cycle_mean("u_surface"), run.cycle_mean("BVF")
-    u_mean = mean_of([Value(*mean_ux(phase_rows(rows, k))) for k in range(len(run.bulk))])
+    if run.cycle is not None and "u_mean" in run.cycle:
+        u_mean = run.cycle_mean("u_mean")  # its error from the cycles, widened
+    else:  # older outputs: the phases' profile means, as independent, widened
+        u_mean = mean_of([Value(*mean_ux(phase_rows(rows, k))) for k in range(len(run.bulk))])
+        u_mean.se = widened(scatter, (u_mean.v, u_mean.se), d)[1]
     out = {"dir": d, "rows": rows, "phase_bins": len(run.bulk),
            "relative_scatter": scatter.relative_for(sample_window(d)) if scatter else 0.0,
            "u_surface": (u_surface.v, u_surface.se), "surface": run.bulk[0]["surface"], "meta": summary["meta"],
-           "u_mean": widened(scatter, (u_mean.v, u_mean.se), d), "bvf": (bvf.v, bvf.se),
+           "u_mean": (u_mean.v, u_mean.se), "bvf": (bvf.v, bvf.se),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"],
            "t0_integrated": summary["t0_integrated"],
            "steady": summary["steady"]}

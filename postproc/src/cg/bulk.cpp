@@ -11,7 +11,7 @@ namespace chutepost {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-enum Value : std::size_t { kBns, kBvf, kUSurface, kMuZZ, kValues };
+enum Value : std::size_t { kBns, kBvf, kUSurface, kMuZZ, kUMean, kValues };
 
 // The bulk values of one phase from its fields (at(k, column)), with the bins where
 // `b` found its bulk: a block lacking the stress ratio of one of them gives none.
@@ -29,12 +29,24 @@ void bulk_values(const BulkColumns &at, const BulkBins &b, double *out) {
     mu += at(k, BulkColumn::MuZZ);
   }
   out[kMuZZ] = b.with_mu.empty() ? kNaN : mu / static_cast<double>(b.with_mu.size());
+  // u_mean: sum rho u_x / sum rho over the bins above the base's (a bin empty in this
+  // block carries no mass), the mean velocity of the flow particles' mass
+  double mass = 0, momentum = 0;
+  for (std::size_t k = 1; k < b.shown; ++k) {
+    const double rho = at(k, BulkColumn::Rho);
+    if (rho > 0) {
+      mass += rho;
+      momentum += rho * at(k, BulkColumn::Ux);
+    }
+  }
+  out[kUMean] = mass > 0 ? momentum / mass : kNaN;
 }
 
 BulkBins bulk_bins(const BulkColumns &at, const std::function<double(std::size_t)> &z_hi,
                    std::size_t shown, bool vibrated) {
   BulkBins b;
   b.top = free_surface(at, z_hi, shown);
+  b.shown = shown;
   const auto finite = [&](std::size_t k, std::initializer_list<BulkColumn> cs) {
     return std::all_of(cs.begin(), cs.end(), [&](BulkColumn c) { return std::isfinite(at(k, c)); });
   };
@@ -84,10 +96,12 @@ BulkRow row_of(int phase, double surface, const double *value, const double *se)
   r.bvf = value[kBvf];
   r.u_surface = value[kUSurface];
   r.mu_zz = value[kMuZZ];
+  r.u_mean = value[kUMean];
   r.bns_se = se[kBns];
   r.bvf_se = se[kBvf];
   r.u_surface_se = se[kUSurface];
   r.mu_zz_se = se[kMuZZ];
+  r.u_mean_se = se[kUMean];
   return r;
 }
 
@@ -99,9 +113,9 @@ void mark_plateaus(const std::vector<BlockingResult> &err, BulkRow &r) {
 
 // The columns of a FieldTable's phase, or of fields laid out as pooled_fields'.
 BulkColumns field_columns(const FieldTable &t, const double *F) {
-  const std::size_t idx[] = {t.field("phi"),   t.field("ux"),      t.field("mop_zz"),
-                             t.field("sk_zz"), t.field("mu_zz"),   t.field("dszz_dz"),
-                             t.field("az"),    t.field("az_force")};
+  const std::size_t idx[] = {t.field("phi"),   t.field("ux"),       t.field("mop_zz"),
+                             t.field("sk_zz"), t.field("mu_zz"),    t.field("dszz_dz"),
+                             t.field("az"),    t.field("az_force"), t.field("rho")};
   return [=, n = t.nfields](std::size_t k, BulkColumn c) {
     return F[k * n + idx[static_cast<std::size_t>(c)]];
   };
@@ -181,8 +195,8 @@ void balance_over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
       });
   for (std::size_t p = 0; p < np; ++p) {
     BulkRow &r = out.phases[p];
-    r.plateau[4] = err[2 * p].plateau ? 1.0 : 0.0;
-    r.plateau[5] = err[2 * p + 1].plateau ? 1.0 : 0.0;
+    r.plateau[kValues] = err[2 * p].plateau ? 1.0 : 0.0;
+    r.plateau[kValues + 1] = err[2 * p + 1].plateau ? 1.0 : 0.0;
     r.a_over_b = whole[2 * p].a / whole[2 * p].b;
     r.a_over_b_se = err[2 * p].se;
     r.a_over_b_force = whole[2 * p + 1].a / whole[2 * p + 1].b;
@@ -253,8 +267,8 @@ BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, st
 }
 
 BulkByPhase bulk_from_table(const ProfileTable &t) {
-  static const char *const kNames[] = {"phi",   "ux",      "mop_zz", "sk_zz",
-                                       "mu_zz", "dszz_dz", "az",     "az_force"};
+  static const char *const kNames[] = {"phi",     "ux", "mop_zz",   "sk_zz", "mu_zz",
+                                       "dszz_dz", "az", "az_force", "rho"};
   const int np = t.nphase();
   BulkByPhase out;
   std::vector<double> value(kValues), se(kValues), mean(kValues, 0.0), mean_se(kValues, 0.0);
@@ -275,6 +289,14 @@ BulkByPhase bulk_from_table(const ProfileTable &t) {
     // mean of their SEs: an upper bound), for want of the blocks
     bulk_values(err, b, se.data());
     se[kBns] = std::hypot(err(0, BulkColumn::MopZZ), err(0, BulkColumn::SkZZ));
+    double mass = 0, spread = 0; // u_mean's: the bins' SEs of u_x, mass-weighted
+    for (std::size_t k = 1; k < t.nbins(); ++k) {
+      if (at(k, BulkColumn::Rho) > 0) {
+        mass += at(k, BulkColumn::Rho);
+        spread += at(k, BulkColumn::Rho) * err(k, BulkColumn::Ux);
+      }
+    }
+    se[kUMean] = mass > 0 ? spread / mass : kNaN;
     out.phases.push_back(row_of(p, b.top.surface, value.data(), se.data()));
     for (std::size_t i = 0; i < kValues; ++i) {
       mean[i] += value[i] / np;

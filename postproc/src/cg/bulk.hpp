@@ -26,13 +26,14 @@ struct BulkRow {
   double surface = 0;         // free surface: where phi falls below half the bulk value
   double u_surface = 0, u_surface_se = 0; // ux of bin last - 1
   double mu_zz = 0, mu_zz_se = 0;         // mean tau / sigma_zz of bins 1 .. last
+  double u_mean = 0, u_mean_se = 0;       // mass-weighted mean u_x of every bin above bin 0
   // sum A / sum B of the normal momentum balance over bins 2 .. last - 1 (SPEC.md 5), with
   // a_z from u_z and from the forces; from blocks only (not a number from a CSV alone)
   double a_over_b = NAN, a_over_b_se = NAN, a_over_b_force = NAN, a_over_b_force_se = NAN;
-  // per value (BNS, BVF, u_surface, mu_zz, A/B, A/B_force): 1 where its blocking analysis
+  // per value (BNS, BVF, u_surface, mu_zz, u_mean, A/B, A/B_force): 1 where its blocking analysis
   // reached a plateau, 0 where the series is short for its memory (the SE then a lower
   // bound), not a number where the errors are not from blocks
-  std::array<double, 6> plateau{NAN, NAN, NAN, NAN, NAN, NAN};
+  std::array<double, 7> plateau{NAN, NAN, NAN, NAN, NAN, NAN, NAN};
 };
 
 struct BulkByPhase {
@@ -42,7 +43,7 @@ struct BulkByPhase {
 };
 
 // The columns a bulk value reads, at(bin, column), of one phase.
-enum class BulkColumn { Phi, Ux, MopZZ, SkZZ, MuZZ, DszzDz, Az, AzForce };
+enum class BulkColumn { Phi, Ux, MopZZ, SkZZ, MuZZ, DszzDz, Az, AzForce, Rho };
 using BulkColumns = std::function<double(std::size_t, BulkColumn)>;
 
 // Highest bin below the free surface (phi at least half the bulk value, the bulk value
@@ -61,6 +62,7 @@ FreeSurface free_surface(const BulkColumns &at, const std::function<double(std::
 // or from the forces.
 struct BulkBins {
   FreeSurface top;
+  std::size_t shown = 0; // the bins the profile shows
   std::vector<std::size_t> with_mu, with_balance, with_force;
 };
 
