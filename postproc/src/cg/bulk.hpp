@@ -39,7 +39,7 @@ struct BulkRow {
 struct BulkByPhase {
   std::vector<BulkRow> phases; // one per phase bin
   BulkRow cycle;               // the means over the phase bins
-  std::size_t cycles = 0;      // units with frames at every phase (the cycle mean's blocks)
+  std::size_t cycles = 0; // the cycle mean's units: whole_cycles (unvibrated: blocks of frames)
 };
 
 // The columns a bulk value reads, at(bin, column), of one phase.

@@ -3,7 +3,8 @@
 // its SE, and at the end NAME_plateau: 1 where its blocking analysis levelled off, 0
 // where the series is short for its memory, nan without blocks), and CYCLE, the means
 // over the cycle of all but the balance, in one row (cycles: the whole cycles its errors
-// come from; 0 where they are not from blocks). Written atomically.
+// come from, an NV flow's whole blocks of frames; 0 where they are not from blocks).
+// Written atomically.
 #pragma once
 
 #include <string>
