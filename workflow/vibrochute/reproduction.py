@@ -335,9 +335,11 @@ def resolution_section(a):
     for theta in a.thetas.split():
         for f in a.freqs.split():
             base = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
+            coarse = bulk_balance(base)
             for other in sorted(glob.glob(case_dir(a.scene_dir, theta, f, a.gamma, "*"))):
-                if other != base and bulk_balance(other) and bulk_balance(base):
-                    found.append((theta, f, base, other))
+                fine = bulk_balance(other) if coarse and other != base else None
+                if fine:
+                    found.append((theta, f, base, other, coarse, fine))
     if not found:
         return []
     lines = ["## Phase resolution of the momentum balance", "",
@@ -348,8 +350,7 @@ def resolution_section(a):
              "than about 20 give an error uncertain by tens of percent).", "",
              "| case | phase | A/B, " + f"{a.nphase} phases" + " | A/B, finer | A/B_force, finer |",
              "|---|---|---|---|---|"]
-    for theta, f, base, other in found:
-        coarse, fine = bulk_balance(base), bulk_balance(other)
+    for theta, f, base, other, coarse, fine in found:
         n = len(fine)
         label = (f"{theta} deg, f = {f} ({a.nphase} phases: {whole_cycles(base)} cycles; {n} phases: "
                  f"{whole_cycles(other)} cycles, `{os.path.relpath(other, a.scene_dir)}`)")
