@@ -13,33 +13,40 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 enum Value : std::size_t { kBns, kBvf, kUSurface, kMuZZ, kUMean, kValues };
 
-// The bulk values of one phase from its fields (at(k, column)), with the bins where
-// `b` found its bulk: a block lacking the stress ratio of one of them gives none.
-void bulk_values(const BulkColumns &at, const BulkBins &b, double *out) {
-  out[kBns] = at(0, BulkColumn::MopZZ) + at(0, BulkColumn::SkZZ);
-  // BVF: bins 1 to the one under the highest bulk bin (which the surface's tail reaches)
+// The bulk values but BNS are means over bulk bins of a column of `of`: BVF phi's over
+// bins 1 to the one under the highest bulk bin (which the surface's tail reaches),
+// u_surface u_x's of that bin, mu_zz the stress ratio's over the bins that have one, u_mean
+// u_x's weighted by the mass (at's rho) of every bin above the base's (a bin empty in
+// this block carries no mass). `of` is at for the values, the bins' SEs for an upper
+// bound of their errors (the bins taken as moving together).
+void bulk_means(const BulkColumns &at, const BulkColumns &of, const BulkBins &b, double *out) {
   double phi = 0;
   for (std::size_t k = 1; k < b.top.last; ++k) {
-    phi += at(k, BulkColumn::Phi);
+    phi += of(k, BulkColumn::Phi);
   }
   out[kBvf] = b.top.last > 1 ? phi / static_cast<double>(b.top.last - 1) : kNaN;
-  out[kUSurface] = b.top.last > 0 ? at(b.top.last - 1, BulkColumn::Ux) : kNaN;
+  out[kUSurface] = b.top.last > 0 ? of(b.top.last - 1, BulkColumn::Ux) : kNaN;
   double mu = 0;
   for (std::size_t k : b.with_mu) {
-    mu += at(k, BulkColumn::MuZZ);
+    mu += of(k, BulkColumn::MuZZ);
   }
   out[kMuZZ] = b.with_mu.empty() ? kNaN : mu / static_cast<double>(b.with_mu.size());
-  // u_mean: sum rho u_x / sum rho over the bins above the base's (a bin empty in this
-  // block carries no mass), the mean velocity of the flow particles' mass
   double mass = 0, momentum = 0;
   for (std::size_t k = 1; k < b.shown; ++k) {
     const double rho = at(k, BulkColumn::Rho);
     if (rho > 0) {
       mass += rho;
-      momentum += rho * at(k, BulkColumn::Ux);
+      momentum += rho * of(k, BulkColumn::Ux);
     }
   }
   out[kUMean] = mass > 0 ? momentum / mass : kNaN;
+}
+
+// The bulk values of one phase from its fields (at(k, column)), with the bins where
+// `b` found its bulk: a block lacking the stress ratio of one of them gives none.
+void bulk_values(const BulkColumns &at, const BulkBins &b, double *out) {
+  out[kBns] = at(0, BulkColumn::MopZZ) + at(0, BulkColumn::SkZZ);
+  bulk_means(at, at, b, out);
 }
 
 BulkBins bulk_bins(const BulkColumns &at, const std::function<double(std::size_t)> &z_hi,
@@ -143,64 +150,105 @@ FreeSurface free_surface(const BulkColumns &at, const std::function<double(std::
 
 namespace {
 
-// A/B over each phase's bulk (balance_sums), with a_z from u_z and from the forces, and
-// its error from blocks of whole cycles: a block's a_z is the phase derivative of its own
-// u_z (the derivative needs every phase), its A and B from its own sums. The error of the
-// ratio r = A / B is that of the linearised block values (A_b - r B_b) / B (the delta
-// method): a ratio per block would be ruled by the blocks whose B nears 0 (at f = 10 a
-// block's a_z carries the bed's slow drift over one cycle's consecutive frames).
-void balance_over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
+// Each phase's fields from the pooled sums of a block of whole cycles, its a_z the phase
+// derivative of the block's own u_z (the derivative needs every phase).
+void pooled_cycle_fields(const ProfileAccumulator &acc, const FieldTable &t,
+                         std::span<const BlockSums *const> cycles, double rho_p,
+                         std::vector<std::vector<double>> &F) {
+  const auto np = static_cast<std::size_t>(t.nphase);
+  for (std::size_t p = 0; p < np; ++p) {
+    pooled_fields(acc, t, cycles, p, rho_p, F[p]);
+  }
+  const std::vector<double> w = phase_derivative_weights(t.nphase, acc.clock().period());
+  const std::size_t uz = t.field("uz"), az = t.field("az"), nf = t.nfields;
+  std::vector<double> series(np);
+  for (std::size_t k = 0; !w.empty() && k < t.nbins; ++k) {
+    for (std::size_t q = 0; q < np; ++q) {
+      series[q] = F[q][k * nf + uz];
+    }
+    for (std::size_t p = 0; p < np; ++p) {
+      F[p][k * nf + az] = phase_derivative(w, series, static_cast<int>(p));
+    }
+  }
+}
+
+// What is blocked over whole cycles, from each phase's fields F: the cycle means of the
+// bulk values (out[0 .. kValues)) and per phase the sums of its normal balance, with a_z
+// from u_z (sums[2p]) and from the forces (sums[2p + 1]).
+struct CycleValues {
+  std::vector<double> mean;
+  std::vector<BalanceSums> sums;
+};
+CycleValues cycle_values(const ProfileAccumulator &acc, const FieldTable &t,
                          const std::vector<BulkBins> &where, double rho_p,
-                         const std::vector<const BlockSums *> &cycles, BulkByPhase &out) {
+                         const std::vector<std::vector<double>> &F) {
   const auto np = static_cast<std::size_t>(t.nphase);
   const bool vibrated = acc.clock().vibrated();
   const double g_n = -acc.settings().gravity[2];
-  const std::vector<double> w = phase_derivative_weights(t.nphase, acc.clock().period());
-  const std::size_t uz = t.field("uz"), az = t.field("az"), nf = t.nfields;
-  // per phase, the sums with a_z from u_z (2p) and from the forces (2p + 1)
-  const auto sums = [&](const std::vector<std::vector<double>> &F) {
-    std::vector<BalanceSums> s(2 * np);
-    for (std::size_t p = 0; p < np; ++p) {
-      const BulkColumns at = field_columns(t, F[p].data());
-      s[2 * p] = balance_sums(at, where[p].with_balance, rho_p, g_n, vibrated, false);
-      s[2 * p + 1] = balance_sums(at, where[p].with_force, rho_p, g_n, vibrated, true);
+  CycleValues c{std::vector<double>(kValues, 0.0), std::vector<BalanceSums>(2 * np)};
+  std::vector<double> one(kValues);
+  for (std::size_t p = 0; p < np; ++p) {
+    const BulkColumns at = field_columns(t, F[p].data());
+    bulk_values(at, where[p], one.data());
+    for (std::size_t i = 0; i < kValues; ++i) {
+      c.mean[i] += one[i] / static_cast<double>(np);
     }
-    return s;
-  };
+    c.sums[2 * p] = balance_sums(at, where[p].with_balance, rho_p, g_n, vibrated, false);
+    c.sums[2 * p + 1] = balance_sums(at, where[p].with_force, rho_p, g_n, vibrated, true);
+  }
+  return c;
+}
+
+// The cycle means and A/B over each phase's bulk (balance_sums, a_z from u_z and from the
+// forces), in one blocking analysis over blocks of whole cycles, each block's phases
+// pooled once. The error of the ratio r = A / B is that of the linearised block values
+// (A_b - r B_b) / B (the delta method): a ratio per block would be ruled by the blocks
+// whose B nears 0 (at f = 10 a block's a_z carries the bed's slow drift over one cycle's
+// consecutive frames).
+void over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
+                 const std::vector<BulkBins> &where, const std::vector<double> &value, double rho_p,
+                 BulkByPhase &out) {
+  const auto np = static_cast<std::size_t>(t.nphase);
   std::vector<std::vector<double>> F(np);
   for (std::size_t p = 0; p < np; ++p) {
-    F[p].assign(t.value.begin() + static_cast<std::ptrdiff_t>(p * t.nbins * nf),
-                t.value.begin() + static_cast<std::ptrdiff_t>((p + 1) * t.nbins * nf));
+    const auto first = t.value.begin() + static_cast<std::ptrdiff_t>(p * t.nbins * t.nfields);
+    F[p].assign(first, first + static_cast<std::ptrdiff_t>(t.nbins * t.nfields));
   }
-  const std::vector<BalanceSums> whole = sums(F);
-  std::vector<double> series(np);
-  const auto err =
-      blocking_analysis(cycles.size(), 2 * np, [&](std::size_t first, std::size_t len, double *v) {
-        for (std::size_t p = 0; p < np; ++p) {
-          pooled_fields(acc, t, {cycles.data() + first, len}, p, rho_p, F[p]);
-        }
-        for (std::size_t k = 0; !w.empty() && k < t.nbins; ++k) {
-          for (std::size_t q = 0; q < np; ++q) {
-            series[q] = F[q][k * nf + uz];
-          }
-          for (std::size_t p = 0; p < np; ++p) {
-            F[p][k * nf + az] = phase_derivative(w, series, static_cast<int>(p));
-          }
-        }
-        const std::vector<BalanceSums> block = sums(F);
+  const CycleValues whole = cycle_values(acc, t, where, rho_p, F);
+  const auto cycles = whole_cycles(acc);
+  const auto err = blocking_analysis(
+      cycles.size(), kValues + 2 * np, [&](std::size_t first, std::size_t len, double *v) {
+        pooled_cycle_fields(acc, t, {cycles.data() + first, len}, rho_p, F);
+        const CycleValues block = cycle_values(acc, t, where, rho_p, F);
+        std::copy(block.mean.begin(), block.mean.end(), v);
         for (std::size_t i = 0; i < 2 * np; ++i) {
-          const double r = whole[i].a / whole[i].b;
-          v[i] = (block[i].a - r * block[i].b) / whole[i].b;
+          const double r = whole.sums[i].a / whole.sums[i].b;
+          v[kValues + i] = (block.sums[i].a - r * block.sums[i].b) / whole.sums[i].b;
         }
       });
+  // the cycle mean of the phases' values (of the all-block fields, as each phase's row)
+  std::vector<double> mean(kValues, 0.0), se(kValues);
+  double surface = 0;
   for (std::size_t p = 0; p < np; ++p) {
+    for (std::size_t i = 0; i < kValues; ++i) {
+      mean[i] += value[p * kValues + i] / static_cast<double>(np);
+    }
+    surface += where[p].top.surface / static_cast<double>(np);
+  }
+  std::transform(err.begin(), err.begin() + kValues, se.begin(),
+                 [](const BlockingResult &r) { return r.se; });
+  out.cycle = row_of(-1, surface, mean.data(), se.data());
+  mark_plateaus(err, out.cycle);
+  out.cycles = cycles.size();
+  for (std::size_t p = 0; p < np; ++p) {
+    const BlockingResult &a = err[kValues + 2 * p], &f = err[kValues + 2 * p + 1];
     BulkRow &r = out.phases[p];
-    r.plateau[kValues] = err[2 * p].plateau ? 1.0 : 0.0;
-    r.plateau[kValues + 1] = err[2 * p + 1].plateau ? 1.0 : 0.0;
-    r.a_over_b = whole[2 * p].a / whole[2 * p].b;
-    r.a_over_b_se = err[2 * p].se;
-    r.a_over_b_force = whole[2 * p + 1].a / whole[2 * p + 1].b;
-    r.a_over_b_force_se = err[2 * p + 1].se;
+    r.a_over_b = whole.sums[2 * p].a / whole.sums[2 * p].b;
+    r.a_over_b_se = a.se;
+    r.a_over_b_force = whole.sums[2 * p + 1].a / whole.sums[2 * p + 1].b;
+    r.a_over_b_force_se = f.se;
+    r.plateau[kValues] = a.plateau ? 1.0 : 0.0;
+    r.plateau[kValues + 1] = f.plateau ? 1.0 : 0.0;
   }
 }
 
@@ -212,59 +260,43 @@ BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, st
   const DepthBins &bins = acc.settings().bins;
   const auto z_hi = [&](std::size_t k) { return bins.hi(static_cast<long>(k)); };
   std::vector<BulkBins> where(np);
-  std::vector<double> value(np * kValues), fields;
+  std::vector<double> value(np * kValues), fields, se(kValues);
   for (std::size_t p = 0; p < np; ++p) {
     const BulkColumns at = field_columns(t, t.value.data() + p * t.nbins * t.nfields);
     where[p] = bulk_bins(at, z_hi, shown, acc.clock().vibrated());
     bulk_values(at, where[p], value.data() + p * kValues);
   }
-  // the bulk values of phase p from a block's pooled sums
-  const auto block_values = [&](std::span<const BlockSums *const> units, std::size_t p, double *v) {
-    pooled_fields(acc, t, units, p, rho_p, fields);
-    bulk_values(field_columns(t, fields.data()), where[p], v);
-  };
+  // each phase's values with their errors from its own blocks (whole_units)
   BulkByPhase out;
-  std::vector<double> se(kValues);
   for (std::size_t p = 0; p < np; ++p) {
     const auto units = whole_units(acc, p);
-    const auto err = blocking_analysis(units.size(), kValues,
-                                       [&](std::size_t first, std::size_t len, double *v) {
-                                         block_values({units.data() + first, len}, p, v);
-                                       });
+    const auto err = blocking_analysis(
+        units.size(), kValues, [&](std::size_t first, std::size_t len, double *v) {
+          pooled_fields(acc, t, {units.data() + first, len}, p, rho_p, fields);
+          bulk_values(field_columns(t, fields.data()), where[p], v);
+        });
     std::transform(err.begin(), err.end(), se.begin(),
                    [](const BlockingResult &r) { return r.se; });
     out.phases.push_back(
         row_of(static_cast<int>(p), where[p].top.surface, value.data() + p * kValues, se.data()));
     mark_plateaus(err, out.phases.back());
   }
-  // the cycle means: the mean over the phases of each block of cycles
-  const auto cycles = whole_cycles(acc);
-  std::vector<double> one(kValues);
-  const auto err =
-      blocking_analysis(cycles.size(), kValues, [&](std::size_t first, std::size_t len, double *v) {
-        std::fill(v, v + kValues, 0.0);
-        for (std::size_t p = 0; p < np; ++p) {
-          block_values({cycles.data() + first, len}, p, one.data());
-          for (std::size_t i = 0; i < kValues; ++i) {
-            v[i] += one[i] / static_cast<double>(np);
-          }
-        }
-      });
-  std::transform(err.begin(), err.end(), se.begin(), [](const BlockingResult &r) { return r.se; });
-  std::vector<double> mean(kValues, 0.0);
-  double surface = 0;
-  for (std::size_t p = 0; p < np; ++p) {
-    for (std::size_t i = 0; i < kValues; ++i) {
-      mean[i] += value[p * kValues + i] / static_cast<double>(np);
-    }
-    surface += where[p].top.surface / static_cast<double>(np);
-  }
-  out.cycle = row_of(-1, surface, mean.data(), se.data());
-  mark_plateaus(err, out.cycle);
-  out.cycles = cycles.size();
-  balance_over_cycles(acc, t, where, rho_p, cycles, out);
+  over_cycles(acc, t, where, value, rho_p, out);
   return out;
 }
+
+namespace {
+
+// The errors of bulk_values from the bins' SEs (err(k, column)) alone: the bins, and the
+// phases of a cycle mean, taken as moving together (the mean of their SEs, an upper
+// bound), for want of the blocks; BNS's two terms as independent.
+void upper_bound_errors(const BulkColumns &at, const BulkColumns &err, const BulkBins &b,
+                        double *se) {
+  se[kBns] = std::hypot(err(0, BulkColumn::MopZZ), err(0, BulkColumn::SkZZ));
+  bulk_means(at, err, b, se);
+}
+
+} // namespace
 
 BulkByPhase bulk_from_table(const ProfileTable &t) {
   static const char *const kNames[] = {"phi",     "ux", "mop_zz",   "sk_zz", "mu_zz",
@@ -285,18 +317,7 @@ BulkByPhase bulk_from_table(const ProfileTable &t) {
     const BulkBins b = bulk_bins(
         at, [&](std::size_t k) { return t.at("z_hi", p, k); }, t.nbins(), false);
     bulk_values(at, b, value.data());
-    // the errors of the bins, and of the phases below, taken as moving together (the
-    // mean of their SEs: an upper bound), for want of the blocks
-    bulk_values(err, b, se.data());
-    se[kBns] = std::hypot(err(0, BulkColumn::MopZZ), err(0, BulkColumn::SkZZ));
-    double mass = 0, spread = 0; // u_mean's: the bins' SEs of u_x, mass-weighted
-    for (std::size_t k = 1; k < t.nbins(); ++k) {
-      if (at(k, BulkColumn::Rho) > 0) {
-        mass += at(k, BulkColumn::Rho);
-        spread += at(k, BulkColumn::Rho) * err(k, BulkColumn::Ux);
-      }
-    }
-    se[kUMean] = mass > 0 ? spread / mass : kNaN;
+    upper_bound_errors(at, err, b, se.data());
     out.phases.push_back(row_of(p, b.top.surface, value.data(), se.data()));
     for (std::size_t i = 0; i < kValues; ++i) {
       mean[i] += value[i] / np;
