@@ -25,7 +25,7 @@ def write_csv(path, rows):
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
           spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None, bulk_ab=None,
-          bulk_mu=None):
+          bulk_mu=None, dz=1.0, ab_z=lambda z: 1.0):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
     balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
@@ -34,7 +34,9 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
     profiles writes them from its blocks) with that SE for every value (None: none);
     bulk_ab: (A/B, SE) of every phase in bulk.csv, as chutepost profiles writes the bulk's
     balance from its blocks (None: bulk.csv without it, as before); bulk_mu(phase): the
-    bulk stress ratio in bulk.csv (None: none, the profiles' depth mean is taken)."""
+    bulk stress ratio in bulk.csv (None: none, the profiles' depth mean is taken); dz: the
+    depth bins' thickness, d (the surface at H d whatever it is); ab_z(z): a factor on A at
+    depth z (d)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
@@ -52,12 +54,12 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
             **{n: v for name, m in means.items() for n, v in ((name, m), (name + "_se", cycle_se))})])
     prof, bal = [], []
     for k, p in enumerate(phases):
-        for j in range(H + 2):
-            z = j + 0.5
-            prof.append({"phase_bin": k, "phase": p, "z_lo": j, "z_mid": z, "z_hi": j + 1,
+        for j in range(round((H + 2) / dz)):
+            z = (j + 0.5) * dz
+            prof.append({"phase_bin": k, "phase": p, "z_lo": j * dz, "z_mid": z, "z_hi": (j + 1) * dz,
                          "ux": ux(min(z, H)), "ux_se": 0.01, "mu_zz": mu, "mu_zz_se": 0.005})
             b = balance_b(k, j)
-            a = ab_of(k) * b + (0.05 if b < 0.01 else 0.0)
+            a = ab_of(k) * ab_z(z) * b + (0.05 if b < 0.01 else 0.0)
             bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A": a, "A_se": ab_se * b, "B": b, "B_se": 0.0,
                         "A_over_B": a / b, "A_over_B_se": ab_se})
             if b_force is not None:
@@ -181,6 +183,17 @@ class Findings(unittest.TestCase):
             row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]
             self.assertEqual(row["verdict"], "not consistent", row)
             self.assertIn("with a_z from the particles' forces (B_force) 1 to 1", str(row))
+
+    def test_the_bulk_bins_of_half_d_bins_reach_the_surface(self):
+        # balance.csv alone (no bulk A/B in bulk.csv: older outputs), bins 0.5 d thick, the
+        # balance broken (A = 1.5 B) in the upper half of the bed: the bulk bins run to the
+        # surface at H d (bin 2H - 1), not to bin H (H d of 1 d bins), and see the break
+        def verdict(dz, ab_z):
+            with tempfile.TemporaryDirectory() as scene:
+                balance_case_19(scene, dz=dz, ab_z=ab_z)
+                return {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: A/B close to 1"]["verdict"]
+        self.assertEqual(verdict(0.5, lambda z: 1.0), "consistent")
+        self.assertEqual(verdict(0.5, lambda z: 1.5 if z > H / 2 else 1.0), "not consistent")
 
     def test_a_bed_in_free_flight_still_balances(self):
         # at phase 4 one bulk bin has B = 0.001 (g cos theta + a_z near 0) and A 0.05 above

@@ -216,12 +216,15 @@ class Run:
         return self.depth_mean(self.profiles, "mu_zz", phase_bin)
 
     def bulk_bins(self, phase_bin, derivative=False):
-        """Depth bins between the first above the base and the one under the surface; for
-        a quantity from a centred depth derivative, only bins whose neighbours are bulk
-        bins too (the derivative of bin 1 reaches into the base bin 0, that of the bin under
-        the surface into the surface bin)."""
-        top = int(self.bulk[phase_bin]["surface"])
-        return range(2, top - 1) if derivative else range(1, top)
+        """Depth bins from the first above the base to the highest bulk bin, the profile
+        bin whose top is bulk.csv's surface (whatever the bins' thickness and floor); for a
+        quantity from a centred depth derivative, only bins whose neighbours are bulk bins
+        too (the derivative of bin 1 reaches into the base bin 0, that of the highest bulk
+        bin into the surface bin above it). chutepost's bulk series take the same bins."""
+        surface = self.bulk[phase_bin]["surface"]
+        tops = [r["z_hi"] for r in self.profiles if int(r["phase_bin"]) == phase_bin]
+        last = min(range(len(tops)), key=lambda k: abs(tops[k] - surface)) if tops else 0
+        return range(2, last) if derivative else range(1, last + 1)
 
     def bulk_rows(self, table, phase_bin, names, derivative=False):
         """The rows of a per-(phase, depth) table in the bulk bins of a phase (bulk_bins)
