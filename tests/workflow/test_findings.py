@@ -25,7 +25,7 @@ def write_csv(path, rows):
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
           spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None, bulk_ab=None,
-          bulk_mu=None, dz=1.0, ab_z=lambda z: 1.0):
+          bulk_mu=None, dz=1.0, ab_z=lambda z: 1.0, plateau=None):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
     balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
@@ -36,7 +36,8 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
     balance from its blocks (None: bulk.csv without it, as before); bulk_mu(phase): the
     bulk stress ratio in bulk.csv (None: none, the profiles' depth mean is taken); dz: the
     depth bins' thickness, d (the surface at H d whatever it is); ab_z(z): a factor on A at
-    depth z (d)."""
+    depth z (d); plateau: bulk.csv's NAME_plateau of BNS, BVF, u_surface (0: their blocking
+    analysis found none, the SE a lower bound; None: no such columns, as older outputs)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
@@ -44,7 +45,8 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
          "surface": H, "u_surface": u_surf(p), "u_surface_se": 0.005,
          **({} if bulk_ab is None else {"A_over_B": bulk_ab[0], "A_over_B_se": bulk_ab[1],
                                         "A_over_B_force": 1.0, "A_over_B_force_se": 0.001}),
-         **({} if bulk_mu is None else {"mu_zz": bulk_mu(p), "mu_zz_se": 0.002})}
+         **({} if bulk_mu is None else {"mu_zz": bulk_mu(p), "mu_zz_se": 0.002}),
+         **({} if plateau is None else {n + "_plateau": plateau for n in ("BNS", "BVF", "u_surface")})}
         for k, p in enumerate(phases)])
     if cycle_se is not None:
         means = {name: sum(fn(p) for p in phases) / nphase for name, fn in
@@ -395,6 +397,35 @@ class Findings(unittest.TestCase):
         self.assertIn("0.0005", row["measured"])
         self.assertIn("theta19/flow", note)  # the NV control has none here
         self.assertNotIn("vibrate", note)
+
+    def test_an_se_without_a_blocking_plateau_is_shown_as_a_lower_bound(self):
+        # BNS, BVF, u_surface flagged 0 (no plateau): their SEs are written >=; flagged 1 or
+        # absent, plainly; a surface velocity widened by the window scatter (the variation
+        # no block within a window sees) is no longer a lower bound
+        def rows(plateau, *extra):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57,
+                      lambda p: 4.0, plateau=plateau)
+                stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                      lambda p: 10.0 + math.sin(2 * math.pi * p), lambda p: 0.57, lambda p: 4.6,
+                      plateau=plateau)
+                extra = [x if x != "SCATTER" else scatter_file(scene, 0.02, 200) for x in extra]
+                found = {r["finding"]: r["measured"] for r in run(scene, "24", "0.1", *extra)}
+                with open(os.path.join(scene, "findings.md")) as f:
+                    return found, f.read()
+        bvf, rise = "NV: bulk volume fraction about 0.57", "f = 0.1: surface velocity rises (by up to about 15 %)"
+        out_of_phase = "f = 0.1: stress response out of phase with the base"
+        found, md = rows(0)
+        self.assertIn("+/- >=", found[bvf])
+        self.assertIn("+/- >=", found[rise])
+        self.assertIn("+/- >=", found[out_of_phase])
+        self.assertIn("An SE written >=x is a lower bound", md)
+        for plateau in (1, None):
+            found, _ = rows(plateau)
+            self.assertNotIn(">=", found[bvf] + found[rise] + found[out_of_phase], plateau)
+        found, _ = rows(0, "--window-scatter", "SCATTER")
+        self.assertIn("+/- >=", found[bvf])
+        self.assertNotIn(">=", found[rise])
 
     def test_surface_velocity_rise_against_the_window_scatter(self):
         # The study's "increased by up to 15 %": the highest phase's rise within 0.05 of

@@ -37,26 +37,53 @@ def _number(v):
 
 
 class Value:
-    """A measured number with its standard error."""
+    """A measured number with its standard error; lower_bound: the SE is a lower bound
+    (its blocking analysis reached no plateau: the series is short for its memory),
+    written ">=" (1.13 +/- >=0.0045)."""
 
-    def __init__(self, v, se=0.0):
-        self.v, self.se = v, se
+    def __init__(self, v, se=0.0, lower_bound=False):
+        self.v, self.se, self.lower_bound = v, se, lower_bound
+
+    def __format__(self, spec):
+        """f"{x:.3f}": the value in that format (.4g by default), the SE in .2g."""
+        se = f"{self.se:.2g}" if math.isfinite(self.se) else "n/a (one block)"
+        bound = ">=" if self.lower_bound and math.isfinite(self.se) else ""
+        return f"{self.v:{spec or '.4g'}} +/- {bound}{se}"
 
     def __str__(self):
-        se = f"{self.se:.2g}" if math.isfinite(self.se) else "n/a (one block)"
-        return f"{self.v:.4g} +/- {se}"
+        return format(self)
+
+
+# What findings.md and reproduction.md say of an SE written ">="
+LOWER_BOUND_NOTE = ("An SE written >=x is a lower bound: its blocking analysis reached no "
+                    "plateau (blocks not yet longer than the series' memory), so the true "
+                    "error may be larger; a verdict resting on it is less firm than its SE says.")
+
+
+def fit_se(se, values):
+    """The SE of a number fitted to `values` (a fundamental's amplitude or peak), as text:
+    a lower bound where any value's is."""
+    return f"{'>=' if any(v.lower_bound for v in values) else ''}{se:.2g}"
+
+
+def lower_bound(row, name):
+    """Whether chutepost's blocking analysis of `name` in a bulk.csv/bulk-cycle.csv row
+    found no plateau (its NAME_plateau 0; older outputs without the column: not known)."""
+    return row.get(name + "_plateau") == 0
 
 
 def ratio(a, b):
     """a / b with first-order error propagation."""
     r = a.v / b.v
-    return Value(r, abs(r) * math.hypot(a.se / a.v if a.v else 0.0, b.se / b.v))
+    return Value(r, abs(r) * math.hypot(a.se / a.v if a.v else 0.0, b.se / b.v),
+                 a.lower_bound or b.lower_bound)
 
 
 def mean_of(values):
     """Mean of independent Values."""
     n = len(values)
-    return Value(sum(x.v for x in values) / n, math.sqrt(sum(x.se ** 2 for x in values)) / n)
+    return Value(sum(x.v for x in values) / n, math.sqrt(sum(x.se ** 2 for x in values)) / n,
+                 any(x.lower_bound for x in values))
 
 
 def mean_of_correlated(values):
@@ -66,7 +93,8 @@ def mean_of_correlated(values):
     bed's load; the centred gradients of a depth mean of A telescope to the stresses at its
     ends), and so are the phase bins of a cycle (their blocks are the same cycles)."""
     n = len(values)
-    return Value(sum(x.v for x in values) / n, sum(x.se for x in values) / n)
+    return Value(sum(x.v for x in values) / n, sum(x.se for x in values) / n,
+                 any(x.lower_bound for x in values))
 
 
 WITHIN_SE = "within 2 SE"
@@ -120,7 +148,8 @@ def peak_near(values, phases, target, tol):
     if not phase_resolved(values):
         return None, unresolved_text(values)
     R, R_se, peak, peak_se = fundamental(values, phases)
-    text = f"fundamental peak at phase {peak:.3g} +/- {peak_se:.2g} (amplitude {R:.3g} +/- {R_se:.2g})"
+    text = (f"fundamental peak at phase {peak:.3g} +/- {fit_se(peak_se, values)} (amplitude {R:.3g} +/- "
+            f"{fit_se(R_se, values)})")
     if not R > 3 * R_se:
         return False, text + "; amplitude not significant"
     off = phase_distance(peak, target)
@@ -184,7 +213,14 @@ class Run:
 
     def series(self, name):
         """Per-phase Values of a bulk.csv column."""
-        return [Value(r[name], r[name + "_se"]) for r in self.bulk]
+        return [Value(r[name], r[name + "_se"], lower_bound(r, name)) for r in self.bulk]
+
+    def widened(self, value):
+        """A window-mean velocity's Value with its SE widened by the window-to-window
+        scatter: the variation of a window's mean that no block within it sees, so the
+        widened SE is no longer a lower bound; unchanged without a scatter."""
+        v, se = widened(self.scatter, (value.v, value.se), self.path)
+        return Value(v, se, value.lower_bound and self.scatter is None)
 
     def phases(self):
         return [r["phase"] for r in self.bulk]
@@ -197,14 +233,12 @@ class Run:
         velocity's error is widened by the window-to-window scatter, which no block within
         one window sees."""
         if self.cycle is not None and name in self.cycle:
-            value = Value(self.cycle[name], self.cycle[name + "_se"])
+            value = Value(self.cycle[name], self.cycle[name + "_se"], lower_bound(self.cycle, name))
         elif name in WINDOW_VELOCITIES:
             value = mean_of(self.series(name))
         else:
             return mean_of_correlated(self.series(name))
-        if name in WINDOW_VELOCITIES:
-            value.se = widened(self.scatter, (value.v, value.se), self.path)[1]
-        return value
+        return self.widened(value) if name in WINDOW_VELOCITIES else value
 
     def bulk_stress_ratio(self, phase_bin):
         """tau / sigma_zz, the mean over the bulk bins of a phase: bulk.csv's, its error
@@ -212,7 +246,7 @@ class Run:
         the bins' errors taken as moving together."""
         if self.bulk and "mu_zz" in self.bulk[phase_bin]:
             r = self.bulk[phase_bin]
-            return Value(r["mu_zz"], r["mu_zz_se"]) if math.isfinite(r["mu_zz"]) else None
+            return Value(r["mu_zz"], r["mu_zz_se"], lower_bound(r, "mu_zz")) if math.isfinite(r["mu_zz"]) else None
         return self.depth_mean(self.profiles, "mu_zz", phase_bin)
 
     def bulk_bins(self, phase_bin, derivative=False):

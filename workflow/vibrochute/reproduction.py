@@ -12,13 +12,13 @@ import os
 import shutil
 import time
 
-from .casedata import Run, Value, cell, ratio, read_rows
+from .casedata import LOWER_BOUND_NOTE, Run, Value, cell, lower_bound, ratio, read_rows
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
 from .preset_compare import table
 from .stage_report import approach, bulk_at, costs, not_finished, nv_control, stage_summary
-from .window_scatter import choose, note, widened
+from .window_scatter import choose, note
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
 # figure file, the study's statement, the finding rows (prefixes) that test it).
@@ -255,7 +255,7 @@ def headline_section(a, scatter):
              "u_surface at T/2 (phase bin nphase/2 of bulk.csv, the phase of the study's Fig. 3) and "
              "its mean over the phase bins, each against the NV control's; the bulk volume fraction "
              "(chutepost profiles, bulk.csv) as the mean over the phase bins with its lowest and highest phase. "
-             + note(scatter), "",
+             + note(scatter) + " " + LOWER_BOUND_NOTE, "",
              "| angle | f | u_surface(T/2) | NV u_surface | ratio at T/2 | ratio of cycle means | "
              "BVF cycle mean (lowest, highest phase) | NV BVF |", "|---|---|---|---|---|---|---|---|"]
     half = int(a.nphase) // 2
@@ -276,15 +276,15 @@ def headline_section(a, scatter):
 
 def headline_cells(scatter, d, b, nv_dir, nv):
     """The headline row's cells of one case (d, its T/2 bulk row b) against its NV control."""
-    u = Value(*widened(scatter, (b["u_surface"], b["u_surface_se"]), d))
-    u_nv = Value(*widened(scatter, (nv["u_surface"], nv["u_surface_se"]), nv_dir))
+    run, run_nv = Run(d, scatter), Run(nv_dir, scatter)
+    u = run.widened(Value(b["u_surface"], b["u_surface_se"], lower_bound(b, "u_surface")))
+    u_nv = run_nv.widened(Value(nv["u_surface"], nv["u_surface_se"], lower_bound(nv, "u_surface")))
     nan = Value(float("nan"), float("nan"))
-    run = Run(d, scatter)
     gain = ratio(u, u_nv) if u_nv.v else nan
     mean_gain = ratio(run.cycle_mean("u_surface"), u_nv) if u_nv.v else nan
     bvf = run.series("BVF")
     lo, hi = min(bvf, key=lambda v: v.v), max(bvf, key=lambda v: v.v)
-    return [str(u), str(u_nv), f"{gain.v:.3f} +/- {gain.se:.2g}", f"{mean_gain.v:.3f} +/- {mean_gain.se:.2g}",
+    return [str(u), str(u_nv), f"{gain:.3f}", f"{mean_gain:.3f}",
             f"{run.cycle_mean('BVF').v:.4f} ({lo.v:.4f}, {hi.v:.4f})", f"{nv['BVF']:.4f} +/- {nv['BVF_se']:.1g}"]
 
 
@@ -316,8 +316,9 @@ def bulk_balance(stage_dir):
     rows = read_rows(os.path.join(stage_dir, "bulk.csv"))
     if not rows or "A_over_B" not in rows[0]:
         return None
-    return [(r["phase"], Value(r["A_over_B"], r["A_over_B_se"]),
-             Value(r["A_over_B_force"], r["A_over_B_force_se"])) for r in rows]
+    return [(r["phase"], Value(r["A_over_B"], r["A_over_B_se"], lower_bound(r, "A_over_B")),
+             Value(r["A_over_B_force"], r["A_over_B_force_se"], lower_bound(r, "A_over_B_force")))
+            for r in rows]
 
 
 def whole_cycles(stage_dir):
@@ -347,7 +348,7 @@ def resolution_section(a):
              "bulk.csv) with a_z the phase derivative of u_z, and with a_z from the particles' forces, "
              "at the campaign's phases (the finer run's bin at the same phase) and the range over all "
              "of the finer run's bins; the errors come from the whole cycles each run dumped (fewer "
-             "than about 20 give an error uncertain by tens of percent).", "",
+             "than about 20 give an error uncertain by tens of percent). " + LOWER_BOUND_NOTE, "",
              "| case | phase | A/B, " + f"{a.nphase} phases" + " | A/B, finer | A/B_force, finer |",
              "|---|---|---|---|---|"]
     for theta, f, base, other, coarse, fine in found:
