@@ -110,6 +110,20 @@ class Criterion(unittest.TestCase):
         verdicts, _ = criterion([(t / 10, 1e-8, 2e-3) for t in range(0, 20001)])
         self.assertFalse(verdicts["u_x"]["static"])
 
+    def test_when_a_bed_came_to_rest(self):
+        # u_x decays as 0.1 exp(-t / 10): below 1e-3 from t = 10 ln 100 = 46.05 t0 (KE
+        # = u^2 / 2 below 1e-5 from 10 ln(0.1 / 4.47e-3) = 31.1 t0: u_x decides); a kick at
+        # 150 t0 restarts the clock; contacts still rattling (KE 2e-5, u_x 0) until 200 t0
+        # hold it; a bed still moving at the end never came to rest
+        decay = [(0.1 * k, 0.5 * (0.1 * math.exp(-0.01 * k)) ** 2, 0.1 * math.exp(-0.01 * k))
+                 for k in range(3001)]
+        self.assertAlmostEqual(FC.at_rest_since(decay), 46.1, places=6)
+        kicked = [(t, ke, 0.01 if abs(t - 150.0) < 1e-9 else vx) for t, ke, vx in decay]
+        self.assertAlmostEqual(FC.at_rest_since(kicked), 150.1, places=6)
+        rattling = [(t, 2e-5 if t <= 200.0 else ke, vx) for t, ke, vx in decay]
+        self.assertAlmostEqual(FC.at_rest_since(rattling), 200.1, places=6)
+        self.assertIsNone(FC.at_rest_since(decay + [(300.1, 0.0, 0.002)]))
+
     def test_too_few_windows_are_refused(self):
         rows = history(lambda t: 1.0, noise=0.01)
         _, error = FC.thermo_criterion(rows, T_FROM, T_TO, 100.0, 2.0, 0.005, 0.01)

@@ -30,6 +30,19 @@ def trend_verdict(points, windows, width, t_max, tol, static):
             "tolerance": tol, "static": at_rest, "steady": steady}
 
 
+def at_rest_since(rows):
+    """When a bed came to rest: the time of the first (time, ke, vx) thermo row from which
+    on every row is below the static bounds (|u_x| < STATIC_U, KE < STATIC_KE); None when
+    the last row is not. A bed that stops, creeps again and stops counts from the last stop."""
+    since = None
+    for t, ke, vx in rows:
+        if abs(vx) < STATIC_U and ke < STATIC_KE:
+            since = t if since is None else since
+        else:
+            since = None
+    return since
+
+
 def window_means(rows, t_from, t_to, every):
     """{window end: (mean u_x, mean KE)} of (time, ke, vx) rows over windows of `every` t0
     from t_from (exclusive) to t_to, whole windows only."""

@@ -8,7 +8,8 @@ from .files import load_json
 from .params import BadParameter, number, phase_locking
 from .profiles import phase_rows, read_csv
 from .stagedir import held_steps, stage_finished
-from .thermo import loop_totals
+from .flow_criterion import STATIC_KE, STATIC_U, at_rest_since
+from .thermo import loop_totals, stage_thermo
 
 
 def stage_summary(stage_dir):
@@ -147,5 +148,10 @@ def nv_control(flow_stage):
         return text + "; not checked"
     ux = check.get("thermo", {}).get("u_x", {})
     lo, hi = check["window"]
-    return (text + f"; flow check over {lo:.4g}-{hi:.4g} t0: {flow_state(check)}"
-            + (f" (mean u_x {ux['mean']:.3g} (g d)^1/2, drift {100 * ux['relative_drift']:+.2f} %)" if ux else ""))
+    text += f"; flow check over {lo:.4g}-{hi:.4g} t0: {flow_state(check)}"
+    if flow_state(check) == "static":
+        since = at_rest_since(stage_thermo(flow_stage))
+        return text + ("" if since is None else
+                       f", at rest from {since:.4g} t0 (every thermo row from then on below u_x "
+                       f"{STATIC_U:g} (g d)^1/2 and KE {STATIC_KE:g} m g d)")
+    return text + (f" (mean u_x {ux['mean']:.3g} (g d)^1/2, drift {100 * ux['relative_drift']:+.2f} %)" if ux else "")
