@@ -2,12 +2,16 @@
 """The reproduction report from a campaign's runs (workflow/vibrochute/reproduction.py):
 
     reproduction.py SCENE_DIR [--thetas "19 24"] [--freqs "0.1 0.2 1 10"] [--gamma 0.5]
-                    [--nphase 8] [--window-scatter FILE.json|none] [--cores 2] --out docs/reproduction.md
+                    [--nphase 8] [--window-scatter FILE.json|none] [--cores 2]
+                    [--other-start SCENE_DIR [--other-start-label TEXT]] --out docs/reproduction.md
 
 --window-scatter: the scene's window-to-window scatter of the velocity that widens the
 velocities' SEs (default: docs/measured/window-scatter-SCENE.json when it exists; none:
 the blocks' SEs only; vibrochute/window_scatter.py). The findings it includes were
 written by workflow/findings.py with their own --window-scatter (make passes both the same).
+
+--other-start SCENE_DIR [--other-start-label TEXT]: the same stages run from another start
+(laid out as SCENE_DIR), their starts and cycle means beside the campaign's.
 
 --cores: the cores of the machine the campaigns ran on, against which the fast path's
 3 h target is judged (default 2, the target's machine).
@@ -40,14 +44,20 @@ def main(argv=None):
     p.add_argument("--cores", type=int, default=TARGET_CORES,
                    help="cores of the machine the campaigns ran on, for the wall-time target "
                         f"(default {TARGET_CORES}: the target's machine)")
+    p.add_argument("--other-start", metavar="SCENE_DIR",
+                   help="a scene directory with the same stages run from another start, shown beside "
+                        "the campaign's (e.g. cases vibrated from a bed that had not yet come to rest)")
+    p.add_argument("--other-start-label", default="another start",
+                   help="what the other start was, for the report")
     p.add_argument("--out", required=True)
     a = p.parse_args(argv)
     if a.cores < 1:
         print(f"reproduction: --cores {a.cores}: expected a whole number >= 1", file=sys.stderr)
         return 2
-    if not os.path.isdir(a.scene_dir):
-        print(f"reproduction: {a.scene_dir}: no such scene directory", file=sys.stderr)
-        return 2
+    for d in (a.scene_dir, a.other_start):
+        if d is not None and not os.path.isdir(d):
+            print(f"reproduction: {d}: no such scene directory", file=sys.stderr)
+            return 2
     a.command = "python3 workflow/reproduction.py " + shlex.join(argv if argv is not None else sys.argv[1:])
     try:
         out = reproduction.write(a)

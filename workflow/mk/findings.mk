@@ -42,7 +42,9 @@ replicas: $(addprefix replica-,$(SEEDS))
 # the paper scene; SCENE_DIR/reproduction.md otherwise), from the runs' own outputs
 # (workflow/reproduction.py); runs what is missing first, like campaign.
 REPRO_OUT ?= $(if $(filter paper,$(SCENE)),docs/reproduction.md,$(SCENE_DIR)/reproduction.md)
+# further options of workflow/reproduction.py, e.g. REPRO_ARGS="--other-start DIR"
+REPRO_ARGS ?=
 .PHONY: reproduction
 reproduction: findings $(CAMPAIGN_PLOTS)
 	$(PYTHON) workflow/reproduction.py $(SCENE_DIR) --scene $(SCENE) --mode $(MODE) --thetas "$(THETAS)" --freqs "$(FREQS)" \
-	  --gamma $(GAMMA) --nphase $(NPHASE) --window-scatter $(WINDOW_SCATTER) --out $(REPRO_OUT)
+	  --gamma $(GAMMA) --nphase $(NPHASE) --window-scatter $(WINDOW_SCATTER) $(REPRO_ARGS) --out $(REPRO_OUT)

@@ -8,6 +8,7 @@ steady.json, flow-check.json, the LIGGGHTS logs); nothing is typed in here."""
 import argparse
 import csv
 import glob
+import math
 import os
 import shutil
 import time
@@ -368,6 +369,48 @@ def resolution_section(a):
     return lines + [""]
 
 
+def other_start_section(a, scatter):
+    """The same stages run from another start (a scene directory laid out as the
+    campaign's, a.other_start: e.g. cases vibrated from a still-creeping NV bed before the
+    NV control was run on to rest) beside the campaign's: what each started from and ran,
+    and its cycle means, with the difference in combined SEs: the start's imprint on a
+    result (none expected of a steady state that forgets its start)."""
+    if not getattr(a, "other_start", None):
+        return []
+    label = a.other_start_label
+    lines = [f"## The same stages from another start: {label}", "",
+             f"The campaign's stages beside those of `{a.other_start}` ({label}), where both exist: "
+             "how each started and how long it ran, and the cycle means of bulk-cycle.csv (velocities' "
+             "SEs widened by the window scatter as above); in brackets the difference, the campaign's "
+             "minus the other's, in combined SEs. " + LOWER_BOUND_NOTE, "",
+             "| stage | start, t0 run: campaign / other | u_surface: campaign / other | "
+             "u_mean: campaign / other | BVF: campaign / other |", "|---|---|---|---|---|"]
+    for theta in a.thetas.split():
+        pairs = [(f"{theta} deg, NV control", flow_dir(a.scene_dir, theta), flow_dir(a.other_start, theta))]
+        pairs += [(f"{theta} deg, f = {f}", case_dir(a.scene_dir, theta, f, a.gamma, a.nphase),
+                   case_dir(a.other_start, theta, f, a.gamma, a.nphase)) for f in a.freqs.split()]
+        for name, ours, other in pairs:
+            runs = [stage_summary(d) for d in (ours, other)]
+            if None in runs:
+                continue
+            means = [Run(d, scatter) for d in (ours, other)]
+            cells = [" / ".join(f"{s['start']}, {s['ran_t0']:.4g}" for s in runs)]
+            for q in ("u_surface", "u_mean", "BVF"):
+                x, y = (m.cycle_mean(q) if m.cycle is not None or m.bulk else None for m in means)
+                cells.append(compared_cell(x, y))
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
+def compared_cell(x, y):
+    """'x / y (+z SE)' of two Values, z their difference over the combined SE."""
+    if x is None or y is None:
+        return "n/a"
+    se = math.hypot(x.se, y.se)
+    z = f" ({(x.v - y.v) / se:+.1f} SE)" if math.isfinite(se) and se > 0 else ""
+    return f"{x} / {y}{z}"
+
+
 def write(a):
     """Write the report and its figures; returns the report's path."""
     figdir = os.path.splitext(a.out)[0]
@@ -388,6 +431,7 @@ def write(a):
     lines += presets_section(a, scatter)
     lines += figure_section(a, findings, figdir, rel_figdir)
     lines += resolution_section(a)
+    lines += other_start_section(a, scatter)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
     return a.out

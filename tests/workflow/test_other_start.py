@@ -1,0 +1,70 @@
+"""vibrochute/reproduction.py's section on the same stages from another start, on
+fabricated stage folders: each stage of both scene directories beside the other, with the
+difference in combined SEs; a stage missing from either is left out, and without
+--other-start there is no section."""
+import argparse
+import csv
+import json
+import os
+import shutil
+import tempfile
+import unittest
+
+from vibrochute import reproduction
+from vibrochute.layout import case_dir, flow_dir
+
+
+def stage(path, kind, ran_t0, u_surface, bvf, vib_from="nv"):
+    """A finished stage folder: meta.json, its done stamp and a bulk-cycle.csv (u_mean
+    half the surface velocity; SEs 0.01 and 0.001)."""
+    os.makedirs(path, exist_ok=True)
+    meta = {"stage": kind, "status": "done", "final_step": round(ran_t0 / 1e-4), "dt": 1e-4,
+            "params": {"dt_max": 1e-4, "vib_from": vib_from}}
+    with open(os.path.join(path, "meta.json"), "w") as f:
+        json.dump(meta, f)
+    open(os.path.join(path, "done"), "w").close()
+    with open(os.path.join(path, "bulk-cycle.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["cycles", "u_surface", "u_surface_se", "u_mean", "u_mean_se", "BVF", "BVF_se"])
+        w.writerow([25, u_surface, 0.01, u_surface / 2, 0.01, bvf, 0.001])
+
+
+class OtherStart(unittest.TestCase):
+    def setUp(self):
+        root = tempfile.mkdtemp(prefix="vc-other-start-")
+        self.addCleanup(shutil.rmtree, root, True)
+        self.a = argparse.Namespace(scene_dir=os.path.join(root, "campaign"), thetas="19", freqs="0.1 10",
+                                    gamma="0.5", nphase="8", other_start=os.path.join(root, "creep"),
+                                    other_start_label="from the creeping bed")
+
+    def test_each_stage_beside_the_other(self):
+        # the campaign's NV bed at rest after 600 t0, the other's creeping at 300 t0;
+        # f = 0.1 flows at 0.62 from either start (+0.0 SE), f = 10 at 0.05 against 0.2
+        # (-10.6 SE: sqrt(2) x 0.01 combined); f = 10's bulk-cycle.csv missing from neither
+        stage(flow_dir(self.a.scene_dir, "19"), "flow", 600, 0.0, 0.5964)
+        stage(flow_dir(self.a.other_start, "19"), "flow", 300, 0.17, 0.5964)
+        for d, u in ((self.a.scene_dir, 0.05), (self.a.other_start, 0.2)):
+            stage(case_dir(d, "19", "0.1", "0.5", "8"), "vibrate", 300, 0.62, 0.594)
+            stage(case_dir(d, "19", "10", "0.5", "8"), "vibrate", 200, u, 0.596)
+        lines = reproduction.other_start_section(self.a, None)
+        text = "\n".join(lines)
+        self.assertIn("from the creeping bed", lines[0])
+        self.assertIn("| 19 deg, NV control | rest, 600 / rest, 300 | 0 +/- 0.01 / 0.17 +/- 0.01 (-12.0 SE) |",
+                      text)
+        self.assertIn("| 19 deg, f = 0.1 | NV, 300 / NV, 300 | 0.62 +/- 0.01 / 0.62 +/- 0.01 (+0.0 SE) |", text)
+        self.assertIn("| 19 deg, f = 10 | NV, 200 / NV, 200 | 0.05 +/- 0.01 / 0.2 +/- 0.01 (-10.6 SE) |", text)
+
+    def test_a_stage_of_one_side_only_is_left_out(self):
+        stage(flow_dir(self.a.scene_dir, "19"), "flow", 600, 0.0, 0.5964)
+        stage(flow_dir(self.a.other_start, "19"), "flow", 300, 0.17, 0.5964)
+        stage(case_dir(self.a.scene_dir, "19", "0.1", "0.5", "8"), "vibrate", 300, 0.62, 0.594)
+        rows = [x for x in reproduction.other_start_section(self.a, None) if x.startswith("| 19 deg")]
+        self.assertEqual([r.split(" | ")[0] for r in rows], ["| 19 deg, NV control"])
+
+    def test_no_other_start_no_section(self):
+        self.a.other_start = None
+        self.assertEqual(reproduction.other_start_section(self.a, None), [])
+
+
+if __name__ == "__main__":
+    unittest.main()
