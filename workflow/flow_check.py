@@ -5,8 +5,10 @@ docs/pipeline.md "Default flow duration", applied to the last nv_sample_time t0:
 1. thermo: the straight-line trend of the mean x velocity and of the kinetic energy per
    particle (every thermo row of the window; the slope's standard error from a blocking
    analysis of the residuals, since the flow remembers its state far longer than a
-   thermo interval) is within --t-max standard errors of zero, or changes the quantity
-   by less than --u-tol (u_x) or --ke-tol (KE) of its mean over the sample window (a bed
+   thermo interval) changes the quantity by less than --u-tol (u_x) or --ke-tol (KE) of
+   its mean over the sample window, or is within --t-max standard errors of zero in a
+   window that resolves that tolerance (the drift's SE at most the tolerance: a window
+   too noisy for that shows nothing steady, a slow creep's drift of 25 +/- 22 %) (a bed
    at rest, u_x below 1e-3 and KE below 1e-5 throughout, is steady as "static", and its
    dumps are tested without their KE, which decays as the last contact vibrations die out); the
    window must hold at least 4 windows of --every t0. A window shorter than the flow's
@@ -54,12 +56,13 @@ def report(stage_dir, result):
              f"Command: `{result['command']}`.",
              f"NV sample window {result['window'][0]:g}-{result['window'][1]:g} t0.", "",
              "| series | thermo rows | slope per t0 | SE inflation (blocking) | slope / SE "
-             "| drift over window / mean | tolerance | steady |",
+             "| drift over window / mean (SE) | tolerance | steady |",
              "|---|---|---|---|---|---|---|---|"]
     for name, v in result["thermo"].items():
         lines.append(f"| {name} | {v['samples']} | {v['slope']:.3g} | {v['se_inflation']:.2f} | "
                      f"{v['slope_over_se']:+.2f}{'' if v['se_plateau'] else ' (no plateau)'} | "
-                     f"{v['relative_drift']:+.2%} | {v['tolerance']:.2%} | "
+                     f"{v['relative_drift']:+.2%} ({v.get('relative_drift_se', float('nan')):.2%}) | "
+                     f"{v['tolerance']:.2%} | "
                      f"{'static' if v['static'] else 'yes' if v['steady'] else 'no'} |")
     d = result["dumps"]
     dumps = ("steady" if d["steady"] else "at rest (its KE's decay not tested)"

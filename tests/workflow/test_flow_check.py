@@ -86,7 +86,9 @@ class Criterion(unittest.TestCase):
         rho = math.exp(-0.1 / 2.0)
         rms = math.sqrt(sum(v["se_inflation"] ** 2 for v in verdicts) / len(verdicts))
         self.assertAlmostEqual(rms / math.sqrt((1 + rho) / (1 - rho)), 1.0, delta=0.15)
-        self.assertGreaterEqual(sum(v["steady"] for v in verdicts), 15)
+        # (tolerance 0: no window resolves it, so none is called steady; the trend test alone)
+        self.assertGreaterEqual(sum(abs(v["slope_over_se"]) <= 2.0 for v in verdicts), 15)
+        self.assertFalse(any(v["steady"] for v in verdicts))
         self.assertGreaterEqual(sum(v["se_plateau"] for v in verdicts), 14)
 
     def test_a_window_shorter_than_the_memory_is_flagged(self):
@@ -102,6 +104,24 @@ class Criterion(unittest.TestCase):
                                 u_tol=0.005)
         self.assertFalse(verdicts["u_x"]["steady"])
         self.assertGreater(verdicts["u_x"]["slope_over_se"], 2)
+
+    def test_a_noisy_creep_is_not_steady(self):
+        # the reference 19 degree bed at 100-300 t0: u_x about 0.08 drifting by 25 % over
+        # the window under a wander of its own size (memory 20 t0); the trend is within 2
+        # SE, but the drift's SE (about 20 %) is 40 times the tolerance: nothing shown
+        verdicts, _ = criterion(wandering(lambda t: 0.08 * (1 + 1.25e-3 * (t - 1900.0)), 0.05, 20.0, seed=3))
+        v = verdicts["u_x"]
+        self.assertLessEqual(abs(v["slope_over_se"]), 2.0, v)
+        self.assertGreater(v["relative_drift_se"], 0.005, v)
+        self.assertFalse(v["resolves_tolerance"])
+        self.assertFalse(v["steady"], v)
+        # a 24 degree flow (11.5) drifting by 0.66 % through a wander of memory 2 t0: beyond
+        # the tolerance, but within 1.7 SE of a window that resolves it (drift SE 0.40 %):
+        # steady within its error
+        verdicts, _ = criterion(wandering(lambda t: 11.5 * (1 + 3e-5 * (t - 1900.0)), 0.08, 2.0, seed=0))
+        v = verdicts["u_x"]
+        self.assertGreater(v["relative_drift"], 0.005, v)
+        self.assertTrue(v["resolves_tolerance"] and v["steady"], v)
 
     def test_a_bed_at_rest_is_static(self):
         # creep of 1e-5 sqrt(g d) per t0 from zero: an infinite relative drift, but at rest

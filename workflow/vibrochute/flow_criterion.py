@@ -2,8 +2,9 @@
 "Default flow duration"): the straight-line trend of the mean x velocity and of the
 kinetic energy per particle over a window, every thermo row of it, the slope's standard
 error from a blocking analysis of the residuals (the flow remembers its state far longer
-than a thermo interval); steady when the slope is within t_max standard errors of zero
-or changes the quantity by less than a tolerance of its mean, or the bed is at rest.
+than a thermo interval); steady when the slope changes the quantity by less than a
+tolerance of its mean, or is within t_max standard errors of zero in a window whose
+error resolves that tolerance, or the bed is at rest.
 flow_history.py applies the same test to window means of runs whose logs are gone."""
 from .stats import trend
 
@@ -21,12 +22,18 @@ def trend_verdict(points, windows, width, t_max, tol, static):
     the slope's SE from the blocked residuals)."""
     fit = trend(points, correlated=True)
     drift = fit.slope * width / fit.mean if fit.mean else float("inf")
+    drift_se = abs(fit.slope_se * width / fit.mean) if fit.mean else float("inf")
     significance = fit.significance
     at_rest = max(abs(v) for _, v in points) < static
-    steady = at_rest or abs(significance) <= t_max or abs(drift) < tol
+    # a trend within t_max SE counts only where the window resolves the tolerance (the
+    # drift's SE at most tol): a window too noisy for that, a slow creep's whose drift is
+    # 25 +/- 22 %, shows nothing steady, and passes only by its drift or at rest
+    resolves = drift_se <= tol
+    steady = at_rest or abs(drift) < tol or (abs(significance) <= t_max and resolves)
     return {"windows": windows, "samples": len(points), "slope": fit.slope,
             "slope_se": fit.slope_se, "se_inflation": fit.inflation, "se_plateau": fit.plateau,
             "slope_over_se": significance, "mean": fit.mean, "relative_drift": drift,
+            "relative_drift_se": drift_se, "resolves_tolerance": resolves,
             "tolerance": tol, "static": at_rest, "steady": steady}
 
 
