@@ -32,8 +32,8 @@ import os
 import sys
 
 from vibrochute.casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
-                                 both, cell, fit_se, lower_bound, fundamental, mean_of_correlated, near, peak_near, phase_distance, phase_resolved, ratio,
-                                 unresolved_text)
+                                 both, cell, fit_se, fundamental, mean_of_correlated, near, peak_near,
+                                 phase_distance, phase_resolved, ratio, unresolved_text, value_of)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
 from vibrochute.window_scatter import choose, note
@@ -43,8 +43,9 @@ def bagnold_fit(nv):
     """u_x = c (H^a - (H - z)^a) over the bulk bins of the NV profile: the best exponent a,
     surface height H (searched across the surface bin) and R^2."""
     rows = [r for r in nv.profiles if int(r["phase_bin"]) == 0]
-    top = min(int(nv.bulk[0]["surface"]), len(rows) - 1)
-    pts = [(rows[k]["z_mid"], rows[k]["ux"]) for k in range(1, top)]
+    bins = nv.bulk_bins(0)
+    top = min(bins[-1] + 1, len(rows) - 1)  # the surface bin, above the highest bulk bin
+    pts = [(rows[k]["z_mid"], rows[k]["ux"]) for k in bins]
     best = None
     for j in range(21):
         h = rows[top]["z_lo"] + j * (rows[top]["z_hi"] - rows[top]["z_lo"]) / 20
@@ -163,7 +164,7 @@ def balance_ratio(c, k, b="B"):
     column = {"B": "A_over_B", "B_force": "A_over_B_force"}[b]
     if c.bulk and column in c.bulk[k]:
         r = c.bulk[k]
-        return Value(r[column], r[column + "_se"], lower_bound(r, column)) if math.isfinite(r[column]) else None
+        return value_of(r, column) if math.isfinite(r[column]) else None
     if c.balance and b not in c.balance[0]:
         return None  # a balance.csv written before chutepost balance had B_force
     sel = c.bulk_rows(c.balance, k, ("A", b), derivative=True)
@@ -275,7 +276,7 @@ def case_24(rep, f, c, nv):
     if c.network is None:
         rep.missing(a, f"f = {f:g}: binary collisions dominate", os.path.join(c.path, "network.csv"))
     else:
-        binary = [Value(r["binary_fraction"], r["binary_fraction_se"]) for r in c.network]
+        binary = [value_of(r, "binary_fraction") for r in c.network]
         top = max(range(len(binary)), key=lambda k: binary[k].v)
         low = min(range(len(binary)), key=lambda k: binary[k].v)
         rep.add(a, f"f = {f:g}: binary collisions dominate",

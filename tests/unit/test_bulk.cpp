@@ -120,11 +120,22 @@ TEST(Bulk, ProfilesCsvAloneGivesTheSameValues) {
     EXPECT_EQ(b.surface, a.surface);
   }
   EXPECT_NEAR(csv.phases[0].bvf_se, 2.0 / 3.0 * t.err(0, 1, t.field("phi")), 1e-9);
-  // a plateau is said of the blocks' errors only
+  // a plateau is said of the blocks' errors only, and only of an SE they gave
   EXPECT_TRUE(std::isnan(csv.phases[0].plateau[1]));
-  for (double flag : blocks.phases[0].plateau) {
-    EXPECT_TRUE(flag == 0.0 || flag == 1.0);
+  const BulkRow &r = blocks.phases[0];
+  const double se[] = {r.bns_se,    r.bvf_se,      r.u_surface_se,     r.mu_zz_se,
+                       r.u_mean_se, r.a_over_b_se, r.a_over_b_force_se};
+  int flagged = 0;
+  for (std::size_t i = 0; i < r.plateau.size(); ++i) {
+    const double flag = r.plateau[i];
+    if (std::isfinite(se[i])) {
+      EXPECT_TRUE(flag == 0.0 || flag == 1.0) << i;
+      ++flagged;
+    } else {
+      EXPECT_TRUE(std::isnan(flag)) << i;
+    }
   }
+  EXPECT_GE(flagged, 2); // BNS and BVF have their SEs
 }
 
 namespace {

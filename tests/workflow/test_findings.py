@@ -36,8 +36,9 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
     balance from its blocks (None: bulk.csv without it, as before); bulk_mu(phase): the
     bulk stress ratio in bulk.csv (None: none, the profiles' depth mean is taken); dz: the
     depth bins' thickness, d (the surface at H d whatever it is); ab_z(z): a factor on A at
-    depth z (d); plateau: bulk.csv's NAME_plateau of BNS, BVF, u_surface (0: their blocking
-    analysis found none, the SE a lower bound; None: no such columns, as older outputs)."""
+    depth z (d); plateau: the NAME_plateau of every value of bulk.csv and bulk-cycle.csv
+    (0: their blocking analysis found none, the SE a lower bound; None: no such columns,
+    as older outputs)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
     phases = [k / nphase for k in range(nphase)]
     write_csv(os.path.join(path, "bulk.csv"), [
@@ -46,14 +47,16 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
          **({} if bulk_ab is None else {"A_over_B": bulk_ab[0], "A_over_B_se": bulk_ab[1],
                                         "A_over_B_force": 1.0, "A_over_B_force_se": 0.001}),
          **({} if bulk_mu is None else {"mu_zz": bulk_mu(p), "mu_zz_se": 0.002}),
-         **({} if plateau is None else {n + "_plateau": plateau for n in ("BNS", "BVF", "u_surface")})}
+         **({} if plateau is None else {n + "_plateau": plateau for n in
+                                        ("BNS", "BVF", "u_surface", "mu_zz", "A_over_B", "A_over_B_force")})}
         for k, p in enumerate(phases)])
     if cycle_se is not None:
         means = {name: sum(fn(p) for p in phases) / nphase for name, fn in
                  (("BNS", bns), ("BVF", bvf), ("u_surface", u_surf))}
         write_csv(os.path.join(path, "bulk-cycle.csv"), [dict(
             {"cycles": 64, "surface": H, "mu_zz": mu, "mu_zz_se": cycle_se},
-            **{n: v for name, m in means.items() for n, v in ((name, m), (name + "_se", cycle_se))})])
+            **{n: v for name, m in means.items() for n, v in ((name, m), (name + "_se", cycle_se))},
+            **({} if plateau is None else {n + "_plateau": plateau for n in list(means) + ["mu_zz"]}))])
     prof, bal = [], []
     for k, p in enumerate(phases):
         for j in range(round((H + 2) / dz)):
@@ -228,6 +231,30 @@ class Findings(unittest.TestCase):
                             .rstrip().endswith("| 1 of 2 |"))
             self.assertTrue(table["f = 0.1: A/B close to 1"].rstrip().endswith("| 2 of 2 |"))
             self.assertTrue(os.path.exists(os.path.join(broken, "findings.md")))
+
+    def test_bagnold_exponent_of_half_d_bins(self):
+        # the same Bagnold profile binned at 0.5 d: the fit takes every bulk bin up to the
+        # surface at H d (not the lower half: a wrong exponent and H)
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0,
+                  ux=lambda z: H ** 1.5 - (H - z) ** 1.5, dz=0.5)
+            row = {r["finding"]: r for r in run(scene, "24", "0.1")}["NV: Bagnold profile u_x ~ H^3/2 - (H - z)^3/2"]
+            self.assertIn("fitted exponent 1.5 (H = 12 d", row["measured"])
+            self.assertEqual(row["verdict"], "consistent")
+
+    def test_a_surface_that_is_no_bins_top_is_refused(self):
+        with tempfile.TemporaryDirectory() as scene:
+            balance_case_19(scene)
+            path = os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate", "bulk.csv")
+            with open(path) as f:
+                text = f.read().replace(f",{H},", f",{H - 0.3},")
+            with open(path, "w") as f:
+                f.write(text)
+            res = subprocess.run([sys.executable, FINDINGS, scene, "--thetas", "19", "--freqs", "0.1"],
+                                 capture_output=True, text=True)
+            self.assertNotEqual(res.returncode, 0)
+            self.assertIn("is the top (z_hi) of no bin of profiles.csv", res.stderr)
+            self.assertIn("bulk.csv's surface of phase bin 0", res.stderr)
 
     def test_bagnold_exponent_of_a_bagnold_profile(self):
         with tempfile.TemporaryDirectory() as scene:
@@ -426,6 +453,35 @@ class Findings(unittest.TestCase):
         found, _ = rows(0, "--window-scatter", "SCATTER")
         self.assertIn("+/- >=", found[bvf])
         self.assertNotIn(">=", found[rise])
+
+    def test_lower_bounds_of_the_cycle_means_stress_ratio_and_balance(self):
+        # bulk-cycle.csv's flags (the NV BVF is its cycle mean), bulk.csv's mu_zz and A/B
+        def found(plateau):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0,
+                      cycle_se=1e-4, bulk_mu=lambda p: 0.34, bulk_ab=(1.0, 0.01), plateau=plateau)
+                stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                      lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p)), lambda p: 0.592,
+                      lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), cycle_se=1e-3,
+                      bulk_mu=lambda p: 0.34, bulk_ab=(1.0, 0.01), plateau=plateau)
+                return {r["finding"]: r["measured"] for r in run(scene, "19", "0.1")}
+        names = ("f = 0.1: volume fraction stays at the static value", "f = 0.1: stress ratio about the same",
+                 "f = 0.1: A/B close to 1")
+        flagged, plain = found(0), found(1)
+        for name in names:
+            self.assertIn(">=", flagged[name], name)
+            self.assertNotIn(">=", plain[name], name)
+
+    def test_a_static_beds_velocity_stays_a_lower_bound_beside_the_scatter(self):
+        # the window scatter is relative (2 % of 0.001): it does not reach the blocks' SE
+        # of a static bed's velocity, which stays a lower bound
+        with tempfile.TemporaryDirectory() as scene:
+            study_like_19(scene)
+            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.001,
+                  plateau=0)
+            rows = run(scene, "19", "0.1", "--window-scatter", scatter_file(scene, 0.02, 200))
+            row = {r["finding"]: r["measured"] for r in rows}["NV: the bed is static"]
+            self.assertIn("+/- >=", row)
 
     def test_surface_velocity_rise_against_the_window_scatter(self):
         # The study's "increased by up to 15 %": the highest phase's rise within 0.05 of

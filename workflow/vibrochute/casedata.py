@@ -67,9 +67,15 @@ def fit_se(se, values):
 
 
 def lower_bound(row, name):
-    """Whether chutepost's blocking analysis of `name` in a bulk.csv/bulk-cycle.csv row
-    found no plateau (its NAME_plateau 0; older outputs without the column: not known)."""
+    """Whether chutepost's blocking analysis of `name` in a row of its outputs (bulk.csv,
+    bulk-cycle.csv, profiles.csv, network.csv) found no plateau (its NAME_plateau 0; older
+    outputs without the column: not known)."""
     return row.get(name + "_plateau") == 0
+
+
+def value_of(row, name):
+    """Column `name` of a chutepost output row as a Value: NAME, NAME_se, NAME_plateau."""
+    return Value(row[name], row[name + "_se"], lower_bound(row, name))
 
 
 def ratio(a, b):
@@ -213,14 +219,16 @@ class Run:
 
     def series(self, name):
         """Per-phase Values of a bulk.csv column."""
-        return [Value(r[name], r[name + "_se"], lower_bound(r, name)) for r in self.bulk]
+        return [value_of(r, name) for r in self.bulk]
 
     def widened(self, value):
         """A window-mean velocity's Value with its SE widened by the window-to-window
-        scatter: the variation of a window's mean that no block within it sees, so the
-        widened SE is no longer a lower bound; unchanged without a scatter."""
+        scatter, the variation of a window's mean that no block within it sees: a lower
+        bound no more once that scatter is at least the blocks' SE (a static bed's, near 0,
+        leaves it one); unchanged without a scatter."""
         v, se = widened(self.scatter, (value.v, value.se), self.path)
-        return Value(v, se, value.lower_bound and self.scatter is None)
+        scatter = math.sqrt(max(se * se - value.se * value.se, 0.0)) if math.isfinite(se) else 0.0
+        return Value(v, se, value.lower_bound and not scatter >= value.se)
 
     def phases(self):
         return [r["phase"] for r in self.bulk]
@@ -233,7 +241,7 @@ class Run:
         velocity's error is widened by the window-to-window scatter, which no block within
         one window sees."""
         if self.cycle is not None and name in self.cycle:
-            value = Value(self.cycle[name], self.cycle[name + "_se"], lower_bound(self.cycle, name))
+            value = value_of(self.cycle, name)
         elif name in WINDOW_VELOCITIES:
             value = mean_of(self.series(name))
         else:
@@ -246,7 +254,7 @@ class Run:
         the bins' errors taken as moving together."""
         if self.bulk and "mu_zz" in self.bulk[phase_bin]:
             r = self.bulk[phase_bin]
-            return Value(r["mu_zz"], r["mu_zz_se"], lower_bound(r, "mu_zz")) if math.isfinite(r["mu_zz"]) else None
+            return value_of(r, "mu_zz") if math.isfinite(r["mu_zz"]) else None
         return self.depth_mean(self.profiles, "mu_zz", phase_bin)
 
     def bulk_bins(self, phase_bin, derivative=False):
@@ -254,10 +262,15 @@ class Run:
         bin whose top is bulk.csv's surface (whatever the bins' thickness and floor); for a
         quantity from a centred depth derivative, only bins whose neighbours are bulk bins
         too (the derivative of bin 1 reaches into the base bin 0, that of the highest bulk
-        bin into the surface bin above it). chutepost's bulk series take the same bins."""
+        bin into the surface bin above it): chutepost's bins of mu_zz and of A/B."""
         surface = self.bulk[phase_bin]["surface"]
-        tops = [r["z_hi"] for r in self.profiles if int(r["phase_bin"]) == phase_bin]
-        last = min(range(len(tops)), key=lambda k: abs(tops[k] - surface)) if tops else 0
+        rows = [r for r in self.profiles if int(r["phase_bin"]) == phase_bin]
+        last = next((k for k, r in enumerate(rows)
+                     if abs(r["z_hi"] - surface) <= 1e-6 * (r["z_hi"] - r["z_lo"])), None)
+        if last is None:
+            raise ValueError(f"{self.path}: bulk.csv's surface of phase bin {phase_bin}, {surface:g}, is the "
+                             "top (z_hi) of no bin of profiles.csv: were they written by different runs "
+                             "or binnings? (run chutepost profiles again)")
         return range(2, last) if derivative else range(1, last + 1)
 
     def bulk_rows(self, table, phase_bin, names, derivative=False):
@@ -268,7 +281,7 @@ class Run:
                 if k < len(rows) and all(math.isfinite(rows[k][n]) for n in names)]
 
     def depth_mean(self, table, name, phase_bin, derivative=False):
-        sel = [Value(r[name], r[name + "_se"]) for r in self.bulk_rows(table, phase_bin, (name,), derivative)]
+        sel = [value_of(r, name) for r in self.bulk_rows(table, phase_bin, (name,), derivative)]
         return mean_of_correlated(sel) if sel else None
 
 

@@ -13,7 +13,7 @@ import os
 import shutil
 import time
 
-from .casedata import LOWER_BOUND_NOTE, Run, Value, cell, lower_bound, ratio, read_rows
+from .casedata import LOWER_BOUND_NOTE, Run, Value, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
@@ -278,15 +278,15 @@ def headline_section(a, scatter):
 def headline_cells(scatter, d, b, nv_dir, nv):
     """The headline row's cells of one case (d, its T/2 bulk row b) against its NV control."""
     run, run_nv = Run(d, scatter), Run(nv_dir, scatter)
-    u = run.widened(Value(b["u_surface"], b["u_surface_se"], lower_bound(b, "u_surface")))
-    u_nv = run_nv.widened(Value(nv["u_surface"], nv["u_surface_se"], lower_bound(nv, "u_surface")))
+    u = run.widened(value_of(b, "u_surface"))
+    u_nv = run_nv.widened(value_of(nv, "u_surface"))
     nan = Value(float("nan"), float("nan"))
     gain = ratio(u, u_nv) if u_nv.v else nan
     mean_gain = ratio(run.cycle_mean("u_surface"), u_nv) if u_nv.v else nan
     bvf = run.series("BVF")
     lo, hi = min(bvf, key=lambda v: v.v), max(bvf, key=lambda v: v.v)
     return [str(u), str(u_nv), f"{gain:.3f}", f"{mean_gain:.3f}",
-            f"{run.cycle_mean('BVF').v:.4f} ({lo.v:.4f}, {hi.v:.4f})", f"{nv['BVF']:.4f} +/- {nv['BVF_se']:.1g}"]
+            f"{run.cycle_mean('BVF').v:.4f} ({lo.v:.4f}, {hi.v:.4f})", f"{value_of(nv, 'BVF'):.4f}"]
 
 
 def presets_section(a, scatter):
@@ -317,9 +317,7 @@ def bulk_balance(stage_dir):
     rows = read_rows(os.path.join(stage_dir, "bulk.csv"))
     if not rows or "A_over_B" not in rows[0]:
         return None
-    return [(r["phase"], Value(r["A_over_B"], r["A_over_B_se"], lower_bound(r, "A_over_B")),
-             Value(r["A_over_B_force"], r["A_over_B_force_se"], lower_bound(r, "A_over_B_force")))
-            for r in rows]
+    return [(r["phase"], value_of(r, "A_over_B"), value_of(r, "A_over_B_force")) for r in rows]
 
 
 def whole_cycles(stage_dir):

@@ -112,9 +112,15 @@ BulkRow row_of(int phase, double surface, const double *value, const double *se)
   return r;
 }
 
+// 1 where the blocking analysis levelled off, 0 where not (the SE a lower bound), not a
+// number where it gave no SE at all.
+double plateau_flag(const BlockingResult &e) {
+  return !std::isfinite(e.se) ? kNaN : e.plateau ? 1.0 : 0.0;
+}
+
 void mark_plateaus(const std::vector<BlockingResult> &err, BulkRow &r) {
   for (std::size_t i = 0; i < kValues; ++i) {
-    r.plateau[i] = err[i].plateau ? 1.0 : 0.0;
+    r.plateau[i] = plateau_flag(err[i]);
   }
 }
 
@@ -206,8 +212,7 @@ CycleValues cycle_values(const ProfileAccumulator &acc, const FieldTable &t,
 // whose B nears 0 (at f = 10 a block's a_z carries the bed's slow drift over one cycle's
 // consecutive frames).
 void over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
-                 const std::vector<BulkBins> &where, const std::vector<double> &value, double rho_p,
-                 BulkByPhase &out) {
+                 const std::vector<BulkBins> &where, double rho_p, BulkByPhase &out) {
   const auto np = static_cast<std::size_t>(t.nphase);
   std::vector<std::vector<double>> F(np);
   for (std::size_t p = 0; p < np; ++p) {
@@ -226,18 +231,15 @@ void over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
           v[kValues + i] = (block.sums[i].a - r * block.sums[i].b) / whole.sums[i].b;
         }
       });
-  // the cycle mean of the phases' values (of the all-block fields, as each phase's row)
-  std::vector<double> mean(kValues, 0.0), se(kValues);
+  // the cycle means of the all-block fields (whole.mean), as each phase's row is
+  std::vector<double> se(kValues);
   double surface = 0;
   for (std::size_t p = 0; p < np; ++p) {
-    for (std::size_t i = 0; i < kValues; ++i) {
-      mean[i] += value[p * kValues + i] / static_cast<double>(np);
-    }
     surface += where[p].top.surface / static_cast<double>(np);
   }
   std::transform(err.begin(), err.begin() + kValues, se.begin(),
                  [](const BlockingResult &r) { return r.se; });
-  out.cycle = row_of(-1, surface, mean.data(), se.data());
+  out.cycle = row_of(-1, surface, whole.mean.data(), se.data());
   mark_plateaus(err, out.cycle);
   out.cycles = cycles.size();
   for (std::size_t p = 0; p < np; ++p) {
@@ -247,8 +249,8 @@ void over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
     r.a_over_b_se = a.se;
     r.a_over_b_force = whole.sums[2 * p + 1].a / whole.sums[2 * p + 1].b;
     r.a_over_b_force_se = f.se;
-    r.plateau[kValues] = a.plateau ? 1.0 : 0.0;
-    r.plateau[kValues + 1] = f.plateau ? 1.0 : 0.0;
+    r.plateau[kValues] = plateau_flag(a);
+    r.plateau[kValues + 1] = plateau_flag(f);
   }
 }
 
@@ -281,7 +283,7 @@ BulkByPhase bulk_by_phase(const ProfileAccumulator &acc, const FieldTable &t, st
         row_of(static_cast<int>(p), where[p].top.surface, value.data() + p * kValues, se.data()));
     mark_plateaus(err, out.phases.back());
   }
-  over_cycles(acc, t, where, value, rho_p, out);
+  over_cycles(acc, t, where, rho_p, out);
   return out;
 }
 

@@ -32,7 +32,7 @@ struct BulkRow {
   double a_over_b = NAN, a_over_b_se = NAN, a_over_b_force = NAN, a_over_b_force_se = NAN;
   // per value (BNS, BVF, u_surface, mu_zz, u_mean, A/B, A/B_force): 1 where its blocking analysis
   // reached a plateau, 0 where the series is short for its memory (the SE then a lower
-  // bound), not a number where the errors are not from blocks
+  // bound), not a number where the errors are not from blocks or it gave no SE
   std::array<double, 7> plateau{NAN, NAN, NAN, NAN, NAN, NAN, NAN};
 };
 
