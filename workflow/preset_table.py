@@ -6,7 +6,7 @@ u_surface over the NV control's, minus 1), the u_x and sigma_zz profile differen
 each against the reference preset's same case with the combined standard error, and the
 case's atom-steps and wall time. Runs nothing: it reads RUNS/<scene>-<mode>[-<preset>]/.
 
-    preset_table.py RUNS --scene paper --presets "fast balanced stiff" --cases "24:0 24:0.2 24:10"
+    preset_table.py RUNS --scene paper --presets "fast balanced stiff" --cases "19:0 24:0 24:0.2 ..."
                     [--gamma 0.5] [--nphase 8] [--window-scatter FILE.json|none]
                     [--out docs/measured/presets-paper.md]
 
@@ -32,7 +32,9 @@ def main(argv=None):
     p.add_argument("--scene", default="paper")
     p.add_argument("--mode", default="particles")
     p.add_argument("--presets", default=FASTEST_FIRST)
-    p.add_argument("--cases", default="24:0 24:0.2 24:10")
+    p.add_argument("--cases", default=" ".join(f"{t}:{f}" for t in (19, 24) for f in (0, 0.1, 0.2, 1, 10)),
+                   help="THETA:F pairs, F = 0 the NV control (default: the campaign's ten cases and its "
+                        "two NV controls)")
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")
     p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")
