@@ -54,12 +54,17 @@ class OtherStart(unittest.TestCase):
         self.assertIn("| 19 deg, f = 0.1 | NV, 300 / NV, 300 | 0.62 +/- 0.01 / 0.62 +/- 0.01 (+0.0 SE) |", text)
         self.assertIn("| 19 deg, f = 10 | NV, 200 / NV, 200 | 0.05 +/- 0.01 / 0.2 +/- 0.01 (-10.6 SE) |", text)
 
-    def test_a_stage_of_one_side_only_is_left_out(self):
+    def test_a_stage_of_one_side_only(self):
+        # the campaign's f = 0.1 without the other's: left out; the other's f = 10 before
+        # the campaign's has run: shown alone, the campaign's said not run
         stage(flow_dir(self.a.scene_dir, "19"), "flow", 600, 0.0, 0.5964)
         stage(flow_dir(self.a.other_start, "19"), "flow", 300, 0.17, 0.5964)
         stage(case_dir(self.a.scene_dir, "19", "0.1", "0.5", "8"), "vibrate", 300, 0.62, 0.594)
+        stage(case_dir(self.a.other_start, "19", "10", "0.5", "8"), "vibrate", 200, 0.2, 0.596)
         rows = [x for x in reproduction.other_start_section(self.a, None) if x.startswith("| 19 deg")]
-        self.assertEqual([r.split(" | ")[0] for r in rows], ["| 19 deg, NV control"])
+        self.assertEqual([r.split(" | ")[0] for r in rows], ["| 19 deg, NV control", "| 19 deg, f = 10"])
+        self.assertIn("| 19 deg, f = 10 | not run / NV, 200 |", rows[1])
+        self.assertIn("/ NV, 200 | / 0.2 +/- 0.01 | / 0.1 +/- 0.01 | / 0.596 +/- 0.001 |", rows[1])
 
     def test_no_other_start_no_section(self):
         self.a.other_start = None

@@ -377,7 +377,8 @@ def other_start_section(a, scatter):
         return []
     label = a.other_start_label
     lines = [f"## The same stages from another start: {label}", "",
-             f"The campaign's stages beside those of `{a.other_start}` ({label}), where both exist: "
+             f"The campaign's stages beside those of `{a.other_start}` ({label}) (the other's alone "
+             "where the campaign's has not finished): "
              "how each started and how long it ran, and the cycle means of bulk-cycle.csv (velocities' "
              "SEs widened by the window scatter as above); in brackets the difference, the campaign's "
              "minus the other's, in combined SEs. " + LOWER_BOUND_NOTE, "",
@@ -389,13 +390,18 @@ def other_start_section(a, scatter):
                    case_dir(a.other_start, theta, f, a.gamma, a.nphase)) for f in a.freqs.split()]
         for name, ours, other in pairs:
             runs = [stage_summary(d) for d in (ours, other)]
-            if None in runs:
+            if runs[1] is None:
+                continue
+            if runs[0] is None:  # the campaign's is still to come: the other's alone
+                other_run = Run(other, scatter)
+                lines.append(f"| {name} | {not_finished(ours)} / {runs[1]['start']}, {runs[1]['ran_t0']:.4g} | "
+                             + " | ".join(f"/ {other_run.cycle_mean(q)}" for q in ("u_surface", "u_mean", "BVF"))
+                             + " |")
                 continue
             means = [Run(d, scatter) for d in (ours, other)]
             cells = [" / ".join(f"{s['start']}, {s['ran_t0']:.4g}" for s in runs)]
             for q in ("u_surface", "u_mean", "BVF"):
-                x, y = (m.cycle_mean(q) if m.cycle is not None or m.bulk else None for m in means)
-                cells.append(compared_cell(x, y))
+                cells.append(compared_cell(*(m.cycle_mean(q) for m in means)))
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return lines + [""]
 
