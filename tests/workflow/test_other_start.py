@@ -1,7 +1,8 @@
 """vibrochute/reproduction.py's section on the same stages from another start, on
 fabricated stage folders: each stage of both scene directories beside the other, with the
-difference in combined SEs; a stage missing from either is left out, and without
---other-start there is no section."""
+difference in combined SEs; a stage of the campaign's alone is left out, one of the
+other's alone shown with the campaign's state, and without --other-start there is no
+section. And the figure section removes an earlier report's figure whose run is gone."""
 import argparse
 import csv
 import json
@@ -69,6 +70,28 @@ class OtherStart(unittest.TestCase):
     def test_no_other_start_no_section(self):
         self.a.other_start = None
         self.assertEqual(reproduction.other_start_section(self.a, None), [])
+
+
+class Figures(unittest.TestCase):
+    def test_a_figure_whose_run_is_gone_is_removed(self):
+        # an earlier report's 19 degree Fig. 4 (its case being run again) and the 24 degree
+        # Fig. 9 whose plot exists: the first is removed and said not run, the second copied
+        root = tempfile.mkdtemp(prefix="vc-figures-")
+        self.addCleanup(shutil.rmtree, root, True)
+        a = argparse.Namespace(scene_dir=os.path.join(root, "campaign"), gamma="0.5", nphase="8")
+        plots = os.path.join(case_dir(a.scene_dir, "24", "0.1", "0.5", "8"), "plots")
+        os.makedirs(plots)
+        with open(os.path.join(plots, "velocity_phi.png"), "wb") as f:
+            f.write(b"png 24")
+        figdir = os.path.join(root, "reproduction")
+        os.makedirs(figdir)
+        with open(os.path.join(figdir, "fig4-19-velocity_phi.png"), "wb") as f:
+            f.write(b"an old 19 degree figure")
+        text = "\n".join(reproduction.figure_section(a, [], figdir, "reproduction"))
+        self.assertEqual(sorted(os.listdir(figdir)), ["fig9-24-velocity_phi.png"])
+        self.assertIn("![figure 9](reproduction/fig9-24-velocity_phi.png)", text)
+        self.assertIn("### Figure 4 (19 deg, f = 0.1)\n\nStudy:", text)
+        self.assertRegex(text, r"### Figure 4 \(19 deg, f = 0.1\)\n\nStudy: [^\n]*\n\nOurs: not run yet")
 
 
 if __name__ == "__main__":

@@ -76,7 +76,11 @@ def matching(rows, angle, prefixes):
 
 
 def figure_section(a, findings, figdir, rel_figdir):
+    """Each of the study's figures beside ours (copied into figdir), with its findings; a
+    figure of an earlier report whose run is gone (a case being run again) is removed,
+    not left to be mistaken for the present one."""
     lines = ["## The study's figures against ours", ""]
+    written = set()
     for fig, angle, freq, name, statement, prefixes in FIGURES:
         src_dir = (os.path.join(a.scene_dir, f"theta{angle}") if freq is None
                    else case_dir(a.scene_dir, angle, freq, a.gamma, a.nphase))
@@ -89,6 +93,7 @@ def figure_section(a, findings, figdir, rel_figdir):
         if os.path.exists(src):
             target = f"fig{fig.split()[0]}-{angle}-{os.path.basename(name)}"
             shutil.copyfile(src, os.path.join(figdir, target))
+            written.add(target)
             lines.append(f"![figure {fig}]({rel_figdir}/{target})")
         else:
             lines.append(f"Ours: not run yet (no `{os.path.relpath(src, a.scene_dir)}`).")
@@ -99,6 +104,9 @@ def figure_section(a, findings, figdir, rel_figdir):
             lines += [f"| {cell(r['finding'])} | {cell(r['measured'])} | {cell(r['criterion'])} | "
                       f"{r['verdict']} |" for r in rows]
             lines.append("")
+    for stale in glob.glob(os.path.join(figdir, "fig*.png")):
+        if os.path.basename(stale) not in written:
+            os.remove(stale)
     return lines
 
 
