@@ -6,9 +6,10 @@ docs/pipeline.md "Default flow duration", applied to the last nv_sample_time t0:
    particle (every thermo row of the window; the slope's standard error from a blocking
    analysis of the residuals, since the flow remembers its state far longer than a
    thermo interval) changes the quantity by less than --u-tol (u_x) or --ke-tol (KE) of
-   its mean over the sample window, or is within --t-max standard errors of zero in a
-   window that resolves that tolerance (the drift's SE at most the tolerance: a window
-   too noisy for that shows nothing steady, a slow creep's drift of 25 +/- 22 %) (a bed
+   its mean over the sample window, in a window that resolves that tolerance (the
+   change's SE at most the tolerance: a window too noisy for that shows nothing steady, a
+   slow creep's drift of 25 +/- 22 %; a drift beyond the tolerance is not steady however
+   insignificant; --t-max: the slope / SE the report calls significant) (a bed
    at rest, u_x below 1e-3 and KE below 1e-5 throughout, is steady as "static", and its
    dumps are tested without their KE, which decays as the last contact vibrations die out); the
    window must hold at least 4 windows of --every t0. A window shorter than the flow's

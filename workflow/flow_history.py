@@ -112,8 +112,8 @@ def pass_section(table, other, label, step, width, every, scatter_from=None):
     """Markdown lines: the thermo criterion at window ends every `step` t0, for this run
     and the compared one, and the first window each passes."""
     lines = ["", f"## When the flow check's thermo criterion passes (windows of {width:g} t0)", "",
-             f"The criterion of workflow/flow_check.py (trend within {T_MAX:g} SE, SE from blocking, or a "
-             f"drift below {U_TOL:.1%} in u_x and {KE_TOL:.1%} in KE over the window) applied to the {every:g} t0 "
+             f"The criterion of workflow/flow_check.py (a drift below {U_TOL:.1%} in u_x and {KE_TOL:.1%} in KE "
+             f"over the window, its SE (from blocking) below the same) applied to the {every:g} t0 "
              "window means of both runs; cells: slope / SE, drift over the window / mean.", "",
              "| window / t0 | u_x | KE | verdict |" + (f" {label}: u_x | {label}: KE | {label}: verdict |" if other else ""),
              "|---|---|---|---|" + ("---|---|---|" if other else "")]

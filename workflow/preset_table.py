@@ -33,8 +33,8 @@ def main(argv=None):
     p.add_argument("--mode", default="particles")
     p.add_argument("--presets", default=FASTEST_FIRST)
     p.add_argument("--cases", default=" ".join(f"{t}:{f}" for t in (19, 24) for f in (0, 0.1, 0.2, 1, 10)),
-                   help="THETA:F pairs, F = 0 the NV control (default: the campaign's ten cases and its "
-                        "two NV controls)")
+                   help="THETA:F pairs, F = 0 the NV control (default: the campaign's eight cases and "
+                        "its two NV controls)")
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")
     p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")

@@ -106,21 +106,29 @@ class Criterion(unittest.TestCase):
         self.assertGreater(verdicts["u_x"]["slope_over_se"], 2)
 
     def test_a_noisy_creep_is_not_steady(self):
-        # the reference 19 degree bed at 100-300 t0: u_x about 0.08 drifting by 25 % over
-        # the window under a wander of its own size (memory 20 t0); the trend is within 2
-        # SE, but the drift's SE (about 20 %) is 40 times the tolerance: nothing shown
+        # a creep like the reference 19 degree bed's at 100-300 t0: u_x about 0.08 drifting
+        # by 25 % over the window under a wander of 60 % of its size (memory 20 t0); this
+        # seed's fitted drift is 13 +/- 51 %: within 2 SE and of no significance, but the
+        # window resolves nothing near the tolerance: not steady
         verdicts, _ = criterion(wandering(lambda t: 0.08 * (1 + 1.25e-3 * (t - 1900.0)), 0.05, 20.0, seed=3))
         v = verdicts["u_x"]
         self.assertLessEqual(abs(v["slope_over_se"]), 2.0, v)
-        self.assertGreater(v["relative_drift_se"], 0.005, v)
+        self.assertGreater(v["relative_drift_se"], 0.4, v)
         self.assertFalse(v["resolves_tolerance"])
         self.assertFalse(v["steady"], v)
-        # a 24 degree flow (11.5) drifting by 0.66 % through a wander of memory 2 t0: beyond
-        # the tolerance, but within 1.7 SE of a window that resolves it (drift SE 0.40 %):
-        # steady within its error
+
+    def test_a_drift_beyond_the_tolerance_is_not_steady_however_insignificant(self):
+        # a 24 degree flow (11.5) drifting by 0.66 % through a wander of memory 2 t0: within
+        # 1.7 SE (drift SE 0.40 %) but beyond the 0.5 % tolerance: not steady (the check
+        # before 2026-12-18 passed it on its insignificance); the same wander without the
+        # drift, resolved and within the tolerance: steady
         verdicts, _ = criterion(wandering(lambda t: 11.5 * (1 + 3e-5 * (t - 1900.0)), 0.08, 2.0, seed=0))
         v = verdicts["u_x"]
         self.assertGreater(v["relative_drift"], 0.005, v)
+        self.assertLessEqual(abs(v["slope_over_se"]), 2.0, v)
+        self.assertFalse(v["steady"], v)
+        verdicts, _ = criterion(wandering(lambda t: 11.5, 0.05, 2.0, seed=5))
+        v = verdicts["u_x"]
         self.assertTrue(v["resolves_tolerance"] and v["steady"], v)
 
     def test_a_bed_at_rest_is_static(self):

@@ -56,14 +56,20 @@ class OtherStart(unittest.TestCase):
         self.assertIn("| 19 deg, f = 10 | NV, 200 / NV, 200 | 0.05 +/- 0.01 / 0.2 +/- 0.01 (-10.6 SE) |", text)
 
     def test_a_stage_of_one_side_only(self):
-        # the campaign's f = 0.1 without the other's: left out; the other's f = 10 before
-        # the campaign's has run: shown alone, the campaign's said not run
+        # the other's f = 10 before the campaign's has run: shown alone, the campaign's said
+        # not run
         stage(flow_dir(self.a.scene_dir, "19"), "flow", 600, 0.0, 0.5964)
         stage(flow_dir(self.a.other_start, "19"), "flow", 300, 0.17, 0.5964)
         stage(case_dir(self.a.scene_dir, "19", "0.1", "0.5", "8"), "vibrate", 300, 0.62, 0.594)
         stage(case_dir(self.a.other_start, "19", "10", "0.5", "8"), "vibrate", 200, 0.2, 0.596)
+        # and the other's f = 0.1 finished without post-processing: said so, no crash
+        stage(case_dir(self.a.other_start, "19", "0.1", "0.5", "8"), "vibrate", 300, 0.6, 0.594)
+        os.remove(os.path.join(case_dir(self.a.other_start, "19", "0.1", "0.5", "8"), "bulk-cycle.csv"))
         rows = [x for x in reproduction.other_start_section(self.a, None) if x.startswith("| 19 deg")]
-        self.assertEqual([r.split(" | ")[0] for r in rows], ["| 19 deg, NV control", "| 19 deg, f = 10"])
+        self.assertEqual([r.split(" | ")[0] for r in rows],
+                         ["| 19 deg, NV control", "| 19 deg, f = 0.1", "| 19 deg, f = 10"])
+        self.assertIn("not post-processed (the other's)", rows[1])
+        rows = [rows[0], rows[2]]
         self.assertIn("| 19 deg, f = 10 | not run / NV, 200 |", rows[1])
         self.assertIn("/ NV, 200 | / 0.2 +/- 0.01 | / 0.1 +/- 0.01 | / 0.596 +/- 0.001 |", rows[1])
 
@@ -88,6 +94,8 @@ class Figures(unittest.TestCase):
         with open(os.path.join(figdir, "fig4-19-velocity_phi.png"), "wb") as f:
             f.write(b"an old 19 degree figure")
         text = "\n".join(reproduction.figure_section(a, [], figdir, "reproduction"))
+        self.assertEqual(len(os.listdir(figdir)), 2)  # removed only once the report is written
+        reproduction.remove_stale_figures(figdir, a.figures_written)
         self.assertEqual(sorted(os.listdir(figdir)), ["fig9-24-velocity_phi.png"])
         self.assertIn("![figure 9](reproduction/fig9-24-velocity_phi.png)", text)
         self.assertIn("### Figure 4 (19 deg, f = 0.1)\n\nStudy:", text)

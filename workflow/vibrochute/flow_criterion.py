@@ -3,8 +3,8 @@
 kinetic energy per particle over a window, every thermo row of it, the slope's standard
 error from a blocking analysis of the residuals (the flow remembers its state far longer
 than a thermo interval); steady when the slope changes the quantity by less than a
-tolerance of its mean, or is within t_max standard errors of zero in a window whose
-error resolves that tolerance, or the bed is at rest.
+tolerance of its mean in a window whose error resolves that tolerance (the change's SE at
+most the tolerance), or the bed is at rest.
 flow_history.py applies the same test to window means of runs whose logs are gone."""
 from .stats import trend
 
@@ -25,11 +25,16 @@ def trend_verdict(points, windows, width, t_max, tol, static):
     drift_se = abs(fit.slope_se * width / fit.mean) if fit.mean else float("inf")
     significance = fit.significance
     at_rest = max(abs(v) for _, v in points) < static
-    # a trend within t_max SE counts only where the window resolves the tolerance (the
-    # drift's SE at most tol): a window too noisy for that, a slow creep's whose drift is
-    # 25 +/- 22 %, shows nothing steady, and passes only by its drift or at rest
+    # the drift within the tolerance, in a window whose error resolves it (the drift's SE
+    # at most the tolerance): a window too noisy for that, a slow creep's whose drift is
+    # 25 +/- 22 %, shows nothing steady whatever its point estimate, and a drift beyond the
+    # tolerance is not steady however insignificant. (Twice the SE would be a firmer
+    # resolution, but a 200 t0 window of the 24 degree flow, which wanders by 0.3 % per
+    # window, cannot give it at 0.5 %. An SE without a blocking plateau, flagged, is a
+    # lower bound: the resolution then rests on it.) t_max: the slope's significance,
+    # reported as evidence.
     resolves = drift_se <= tol
-    steady = at_rest or abs(drift) < tol or (abs(significance) <= t_max and resolves)
+    steady = at_rest or (abs(drift) < tol and resolves)
     return {"windows": windows, "samples": len(points), "slope": fit.slope,
             "slope_se": fit.slope_se, "se_inflation": fit.inflation, "se_plateau": fit.plateau,
             "slope_over_se": significance, "mean": fit.mean, "relative_drift": drift,

@@ -76,9 +76,8 @@ def matching(rows, angle, prefixes):
 
 
 def figure_section(a, findings, figdir, rel_figdir):
-    """Each of the study's figures beside ours (copied into figdir), with its findings; a
-    figure of an earlier report whose run is gone (a case being run again) is removed,
-    not left to be mistaken for the present one."""
+    """Each of the study's figures beside ours (copied into figdir), with its findings;
+    the figures written are kept in a.figures_written (remove_stale_figures)."""
     lines = ["## The study's figures against ours", ""]
     written = set()
     for fig, angle, freq, name, statement, prefixes in FIGURES:
@@ -104,10 +103,16 @@ def figure_section(a, findings, figdir, rel_figdir):
             lines += [f"| {cell(r['finding'])} | {cell(r['measured'])} | {cell(r['criterion'])} | "
                       f"{r['verdict']} |" for r in rows]
             lines.append("")
+    a.figures_written = written
+    return lines
+
+
+def remove_stale_figures(figdir, written):
+    """The figures of an earlier report whose run is gone (a case being run again): removed
+    once the new report is written, not left to be mistaken for the present one."""
     for stale in glob.glob(os.path.join(figdir, "fig*.png")):
         if os.path.basename(stale) not in written:
             os.remove(stale)
-    return lines
 
 
 def findings_section(findings):
@@ -400,17 +405,22 @@ def other_start_section(a, scatter):
             runs = [stage_summary(d) for d in (ours, other)]
             if runs[1] is None:
                 continue
-            if runs[0] is None:  # the campaign's is still to come: the other's alone
-                other_run = Run(other, scatter)
+            means = [Run(d, scatter) for d in (ours, other)]
+            posted = [m.cycle is not None or m.bulk is not None for m in means]
+            if not posted[1]:
+                lines.append(f"| {name} | {not_finished(other)} (the other's) | | | |")
+                continue
+            if runs[0] is None or not posted[0]:  # the campaign's still to come
                 lines.append(f"| {name} | {not_finished(ours)} / {runs[1]['start']}, {runs[1]['ran_t0']:.4g} | "
-                             + " | ".join(f"/ {other_run.cycle_mean(q)}" for q in ("u_surface", "u_mean", "BVF"))
+                             + " | ".join(f"/ {means[1].cycle_mean(q)}" for q in ("u_surface", "u_mean", "BVF"))
                              + " |")
                 continue
-            means = [Run(d, scatter) for d in (ours, other)]
             cells = [" / ".join(f"{s['start']}, {s['ran_t0']:.4g}" for s in runs)]
             for q in ("u_surface", "u_mean", "BVF"):
                 cells.append(compared_cell(*(m.cycle_mean(q) for m in means)))
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    if not any(line.startswith("| ") and "deg" in line for line in lines):
+        lines.append(f"(no finished stage of `{a.other_start}` at these angles and frequencies)")
     return lines + [""]
 
 
@@ -419,7 +429,8 @@ def compared_cell(x, y):
     if x is None or y is None:
         return "n/a"
     se = math.hypot(x.se, y.se)
-    z = f" ({(x.v - y.v) / se:+.1f} SE)" if math.isfinite(se) and se > 0 else ""
+    bound = ", an SE >=: the size an upper bound" if x.lower_bound or y.lower_bound else ""
+    z = f" ({(x.v - y.v) / se:+.1f} SE{bound})" if math.isfinite(se) and se > 0 else ""
     return f"{x} / {y}{z}"
 
 
@@ -446,4 +457,5 @@ def write(a):
     lines += other_start_section(a, scatter)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
+    remove_stale_figures(figdir, a.figures_written)
     return a.out

@@ -119,7 +119,8 @@ def bulk_at(stage_dir, phase_bin):
 def flow_state(check, short=False):
     """A flow check's verdict in words: static, NOT steady, steady flow, or steady only
     within its error: a drift beyond the tolerance whose slope the (correlation-widened)
-    standard error does not resolve, as a slow creep's (short: for a table cell)."""
+    standard error does not resolve, which only the criterion before 2026-12-18 passed
+    (a slow creep's; a flow-check.json of that criterion), (short: for a table cell)."""
     thermo = check.get("thermo", {})
     if thermo and all(v.get("static") for v in thermo.values()):
         return "static"
@@ -150,8 +151,13 @@ def nv_control(flow_stage):
     lo, hi = check["window"]
     text += f"; flow check over {lo:.4g}-{hi:.4g} t0: {flow_state(check)}"
     if flow_state(check) == "static":
-        since = at_rest_since(stage_thermo(flow_stage))
-        return text + ("" if since is None else
-                       f", at rest from {since:.4g} t0 (every thermo row from then on below u_x "
-                       f"{STATIC_U:g} (g d)^1/2 and KE {STATIC_KE:g} m g d)")
+        rows = stage_thermo(flow_stage)
+        since = at_rest_since(rows)
+        if since is None:
+            return text
+        # a bed at rest from its first logged row: its logs may not reach back to the start
+        when = (f"at rest throughout its logged thermo rows (from {since:.4g} t0)" if since == rows[0][0]
+                else f"at rest from {since:.4g} t0")
+        return text + (f", {when} (every thermo row from then on below u_x {STATIC_U:g} (g d)^1/2 "
+                       f"and KE {STATIC_KE:g} m g d)")
     return text + (f" (mean u_x {ux['mean']:.3g} (g d)^1/2, drift {100 * ux['relative_drift']:+.2f} %)" if ux else "")
