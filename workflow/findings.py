@@ -32,7 +32,7 @@ import os
 import sys
 
 from vibrochute.casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
-                                 both, cell, fit_se, fundamental, mean_of_correlated, near, peak_near,
+                                 both, cell, fitted, fundamental, mean_of_correlated, near, peak_near,
                                  phase_distance, phase_resolved, ratio, unresolved_text, value_of)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
@@ -246,8 +246,8 @@ def steady_nv(rep, a, nv):
     measured = (f"drift over {fc['window'][1] - fc['window'][0]:g} t0: u_x {th['u_x']['relative_drift']:+.2%} "
                 f"({th['u_x']['slope_over_se']:+.1f} SE), KE {th['ke']['relative_drift']:+.2%} "
                 f"({th['ke']['slope_over_se']:+.1f} SE); NV dumps {'steady' if fc['dumps']['steady'] else 'not steady'}")
-    criterion = (f"each drift within {fc['t_max']:g} SE or below {th['u_x']['tolerance']:.1%} (u_x), "
-                 f"{th['ke']['tolerance']:.1%} (KE); chutepost steady on the dumps")
+    criterion = (f"each drift below {th['u_x']['tolerance']:.1%} (u_x), {th['ke']['tolerance']:.1%} (KE) "
+                 "with its SE below the same, or at rest; chutepost steady on the dumps")
     rep.add(a, name, measured, criterion, bool(fc["steady"]))
 
 
@@ -351,8 +351,8 @@ def out_of_phase(rep, a, f, c, nv):
             rep.add(a, name, unresolved(c, "BNS"), "", None)
         return
     R, R_se, peak, peak_se = fundamental(bns, c.phases())
-    text = (f"BNS fundamental: amplitude {R:.3g} +/- {fit_se(R_se, bns)} m g / d^2 (NV BNS "
-            f"{nv.cycle_mean('BNS')}), peak at phase {peak:.3g} +/- {fit_se(peak_se, bns)} (a bed moving "
+    text = (f"BNS fundamental: amplitude {fitted(R, R_se, bns):.3g} m g / d^2 (NV BNS "
+            f"{nv.cycle_mean('BNS')}), peak at phase {fitted(peak, peak_se, bns):.3g} (a bed moving "
             "with the base: 0.75)")
     if not R > 3 * R_se:
         verdict = False
@@ -370,7 +370,7 @@ def out_of_phase(rep, a, f, c, nv):
         return
     passing = [k for k, (R_k, se_k) in upper.items() if R_k > 3 * se_k and R_k > 0.1 * R]
     k = passing[0] if passing else max(upper, key=lambda j: upper[j][0])
-    rep.add(a, names[1], f"BNS harmonic {k}: amplitude {upper[k][0]:.3g} +/- {fit_se(upper[k][1], bns)}, against the "
+    rep.add(a, names[1], f"BNS harmonic {k}: amplitude {fitted(*upper[k], bns):.3g}, against the "
             f"fundamental's {R:.3g}", "a harmonic above the first > 3 SE and > 0.1 x the fundamental", bool(passing))
 
 

@@ -9,7 +9,7 @@ docs/pipeline.md "Default flow duration", applied to the last nv_sample_time t0:
    its mean over the sample window, in a window that resolves that tolerance (the
    change's SE at most the tolerance: a window too noisy for that shows nothing steady, a
    slow creep's drift of 25 +/- 22 %; a drift beyond the tolerance is not steady however
-   insignificant; --t-max: the slope / SE the report calls significant) (a bed
+   insignificant; the slope / SE is reported beside it) (a bed
    at rest, u_x below 1e-3 and KE below 1e-5 throughout, is steady as "static", and its
    dumps are tested without their KE, which decays as the last contact vibrations die out); the
    window must hold at least 4 windows of --every t0. A window shorter than the flow's
@@ -32,7 +32,7 @@ import subprocess
 import sys
 
 from vibrochute.files import load_json, write_atomic
-from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, dumps_verdict, thermo_criterion
+from vibrochute.flow_criterion import KE_TOL, U_TOL, dumps_verdict, thermo_criterion
 from vibrochute.layout import ROOT
 from vibrochute.thermo import stage_thermo
 
@@ -78,7 +78,6 @@ def main(argv=None):
     p.add_argument("stage_dir")
     p.add_argument("--chutepost", default=os.path.join(ROOT, "build", "postproc", "chutepost"))
     p.add_argument("--every", type=float, help="thermo window, t0 (default nv_sample_time / 20)")
-    p.add_argument("--t-max", type=float, default=T_MAX, help="trend threshold, standard errors")
     p.add_argument("--u-tol", type=float, default=U_TOL, help="tolerated drift of u_x / mean")
     p.add_argument("--ke-tol", type=float, default=KE_TOL, help="tolerated drift of KE / mean")
     p.add_argument("--frames-per-block", type=int, default=0,
@@ -96,7 +95,7 @@ def main(argv=None):
     t_to = meta["final_step"] * float(meta["dt"])
     t_from = t_to - float(params["nv_sample_time"])
     every = a.every or float(params["nv_sample_time"]) / 20
-    verdicts, error = thermo_criterion(stage_thermo(a.stage_dir), t_from, t_to, every, a.t_max, a.u_tol, a.ke_tol)
+    verdicts, error = thermo_criterion(stage_thermo(a.stage_dir), t_from, t_to, every, a.u_tol, a.ke_tol)
     if error is None:
         frames = len(glob.glob(os.path.join(a.stage_dir, "dumps", "atoms.*")))
         per_block = a.frames_per_block or max(1, frames // 20)
@@ -106,7 +105,7 @@ def main(argv=None):
         return 2
     steady = all(v["steady"] for v in verdicts.values()) and dumps_verdict(verdicts, dumps)
     result = {"stage_dir": os.path.abspath(a.stage_dir), "window": [t_from, t_to], "every": every,
-              "t_max": a.t_max, "thermo": verdicts, "dumps": dumps, "steady": steady,
+              "thermo": verdicts, "dumps": dumps, "steady": steady,
               "command": "python3 workflow/flow_check.py " + " ".join(argv or sys.argv[1:])}
     write_atomic(os.path.join(a.stage_dir, "flow-check.json"), json.dumps(result, indent=2) + "\n")
     text = report(a.stage_dir, result)

@@ -34,7 +34,7 @@ import subprocess
 import sys
 
 from vibrochute.files import atomic_path, load_json, write_atomic
-from vibrochute.flow_criterion import KE_TOL, T_MAX, U_TOL, thermo_criterion
+from vibrochute.flow_criterion import KE_TOL, U_TOL, thermo_criterion
 from vibrochute.layout import ROOT
 from vibrochute.stats import fit_approach, trend
 from vibrochute.thermo import stage_thermo
@@ -100,7 +100,7 @@ def criterion_cells(rows, t_end, width, every):
     markdown cells (u_x and KE slope / SE and drift, verdict) and whether it passed, or None."""
     if not rows or rows[-1][0] < t_end - 1e-9:
         return None
-    verdicts, error = thermo_criterion(rows, t_end - width, t_end, every, T_MAX, U_TOL, KE_TOL)
+    verdicts, error = thermo_criterion(rows, t_end - width, t_end, every, U_TOL, KE_TOL)
     if error:
         return None
     ok = all(v["steady"] for v in verdicts.values())

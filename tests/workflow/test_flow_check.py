@@ -37,7 +37,7 @@ def wandering(u_of_t, sigma, memory, seed=7):
 
 
 def criterion(rows, **kw):
-    args = dict(t_max=2.0, u_tol=0.005, ke_tol=0.01)
+    args = dict(u_tol=0.005, ke_tol=0.01)
     args.update(kw)
     return FC.thermo_criterion(rows, T_FROM, T_TO, EVERY, **args)
 
@@ -119,8 +119,8 @@ class Criterion(unittest.TestCase):
 
     def test_a_drift_beyond_the_tolerance_is_not_steady_however_insignificant(self):
         # a 24 degree flow (11.5) drifting by 0.66 % through a wander of memory 2 t0: within
-        # 1.7 SE (drift SE 0.40 %) but beyond the 0.5 % tolerance: not steady (the check
-        # before 2026-12-18 passed it on its insignificance); the same wander without the
+        # 1.7 SE (drift SE 0.40 %) but beyond the 0.5 % tolerance: not steady, however
+        # insignificant; the same wander without the
         # drift, resolved and within the tolerance: steady
         verdicts, _ = criterion(wandering(lambda t: 11.5 * (1 + 3e-5 * (t - 1900.0)), 0.08, 2.0, seed=0))
         v = verdicts["u_x"]
@@ -154,7 +154,7 @@ class Criterion(unittest.TestCase):
 
     def test_too_few_windows_are_refused(self):
         rows = history(lambda t: 1.0, noise=0.01)
-        _, error = FC.thermo_criterion(rows, T_FROM, T_TO, 100.0, 2.0, 0.005, 0.01)
+        _, error = FC.thermo_criterion(rows, T_FROM, T_TO, 100.0, 0.005, 0.01)
         self.assertIn("need at least 4", error)
 
 

@@ -60,10 +60,10 @@ LOWER_BOUND_NOTE = ("An SE written >=x is a lower bound: its blocking analysis r
                     "error may be larger; a verdict resting on it is less firm than its SE says.")
 
 
-def fit_se(se, values):
-    """The SE of a number fitted to `values` (a fundamental's amplitude or peak), as text:
+def fitted(v, se, values):
+    """A number fitted to `values` (a fundamental's amplitude or peak) as a Value: its SE
     a lower bound where any value's is."""
-    return f"{'>=' if any(v.lower_bound for v in values) else ''}{se:.2g}"
+    return Value(v, se, any(x.lower_bound for x in values))
 
 
 def lower_bound(row, name):
@@ -154,8 +154,8 @@ def peak_near(values, phases, target, tol):
     if not phase_resolved(values):
         return None, unresolved_text(values)
     R, R_se, peak, peak_se = fundamental(values, phases)
-    text = (f"fundamental peak at phase {peak:.3g} +/- {fit_se(peak_se, values)} (amplitude {R:.3g} +/- "
-            f"{fit_se(R_se, values)})")
+    text = (f"fundamental peak at phase {fitted(peak, peak_se, values):.3g} (amplitude "
+            f"{fitted(R, R_se, values):.3g})")
     if not R > 3 * R_se:
         return False, text + "; amplitude not significant"
     off = phase_distance(peak, target)

@@ -8,16 +8,16 @@ most the tolerance), or the bed is at rest.
 flow_history.py applies the same test to window means of runs whose logs are gone."""
 from .stats import trend
 
-# The criterion's defaults (workflow/flow_check.py --t-max, --u-tol, --ke-tol): the
-# slope within 2 SE of zero, or a drift below 0.5 % of u_x and 1 % of KE over the window.
-T_MAX, U_TOL, KE_TOL = 2.0, 0.005, 0.01
+# The criterion's defaults (workflow/flow_check.py --u-tol, --ke-tol): a drift below
+# 0.5 % of u_x and 1 % of KE over the window.
+U_TOL, KE_TOL = 0.005, 0.01
 
 # A bed at rest (19 degrees) has no flow to drift: below these it is steady as "static"
 # (the bounds of tests/smoke/test_flow_states.py: u_x in sqrt(g d), KE in m g d).
 STATIC_U, STATIC_KE = 1e-3, 1e-5
 
 
-def trend_verdict(points, windows, width, t_max, tol, static):
+def trend_verdict(points, windows, width, tol, static):
     """Trend test of the (t, value) thermo rows of a stretch of `width` t0 (correlated:
     the slope's SE from the blocked residuals)."""
     fit = trend(points, correlated=True)
@@ -31,8 +31,7 @@ def trend_verdict(points, windows, width, t_max, tol, static):
     # tolerance is not steady however insignificant. (Twice the SE would be a firmer
     # resolution, but a 200 t0 window of the 24 degree flow, which wanders by 0.3 % per
     # window, cannot give it at 0.5 %. An SE without a blocking plateau, flagged, is a
-    # lower bound: the resolution then rests on it.) t_max: the slope's significance,
-    # reported as evidence.
+    # lower bound: the resolution then rests on it.) slope / SE is reported as evidence.
     resolves = drift_se <= tol
     steady = at_rest or (abs(drift) < tol and resolves)
     return {"windows": windows, "samples": len(points), "slope": fit.slope,
@@ -69,7 +68,7 @@ def window_means(rows, t_from, t_to, every):
     return {t_from + (k + 1) * every: (s[0] / s[2], s[1] / s[2]) for k, s in enumerate(sums) if s[2]}
 
 
-def thermo_criterion(rows, t_from, t_to, every, t_max, u_tol, ke_tol):
+def thermo_criterion(rows, t_from, t_to, every, u_tol, ke_tol):
     """Criterion 1 over (t_from, t_to]: {series: verdict}, or an error text."""
     sel = window_means(rows, t_from, t_to, every)
     if len(sel) < 4:
@@ -79,8 +78,8 @@ def thermo_criterion(rows, t_from, t_to, every, t_max, u_tol, ke_tol):
     inside = [(t, ke, vx) for t, ke, vx in rows if t_from + 1e-9 < t <= t_to + 1e-9]
     ux = [(t, vx) for t, _, vx in inside]
     ke = [(t, k) for t, k, _ in inside]
-    return {"u_x": trend_verdict(ux, len(sel), width, t_max, u_tol, STATIC_U),
-            "ke": trend_verdict(ke, len(sel), width, t_max, ke_tol, STATIC_KE)}, None
+    return {"u_x": trend_verdict(ux, len(sel), width, u_tol, STATIC_U),
+            "ke": trend_verdict(ke, len(sel), width, ke_tol, STATIC_KE)}, None
 
 
 def dumps_verdict(thermo, dumps):

@@ -119,8 +119,8 @@ def bulk_at(stage_dir, phase_bin):
 def flow_state(check, short=False):
     """A flow check's verdict in words: static, NOT steady, steady flow, or steady only
     within its error: a drift beyond the tolerance whose slope the (correlation-widened)
-    standard error does not resolve, which only the criterion before 2026-12-18 passed
-    (a slow creep's; a flow-check.json of that criterion), (short: for a table cell)."""
+    standard error does not resolve, a slow creep's, which only an earlier criterion's
+    flow-check.json can say (short: for a table cell)."""
     thermo = check.get("thermo", {})
     if thermo and all(v.get("static") for v in thermo.values()):
         return "static"
@@ -149,8 +149,9 @@ def nv_control(flow_stage):
         return text + "; not checked"
     ux = check.get("thermo", {}).get("u_x", {})
     lo, hi = check["window"]
-    text += f"; flow check over {lo:.4g}-{hi:.4g} t0: {flow_state(check)}"
-    if flow_state(check) == "static":
+    state = flow_state(check)
+    text += f"; flow check over {lo:.4g}-{hi:.4g} t0: {state}"
+    if state == "static":
         rows = stage_thermo(flow_stage)
         since = at_rest_since(rows)
         if since is None:
