@@ -82,3 +82,65 @@ TEST(Steady, RelativeToleranceAcceptsANegligibleButSignificantDrift) {
   const auto w = noisy(60, 3, 1e-6, [](double k) { return 0.5792 * (1 + 0.01 * k / 60.0); });
   EXPECT_FALSE(detect_steady({{"bvf", w}}, tolerant).steady);
 }
+
+TEST(Steady, EquivalenceTestRefusesATrendTheScatterHides) {
+  // 15 blocks whose mean rises by 14 % with a block scatter of 9 % (the change's SE about
+  // 8 %): the 19 degree paper case vibrated at f = 0.1 from a creeping bed looked like
+  // this. The significance test passes most such series; the equivalence test none,
+  // whichever window it tries (shorter windows are noisier still).
+  SteadyCriteria equivalence;
+  equivalence.rel_tol = 0.05;
+  int significance_calls = 0, equivalence_calls = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto v = noisy(15, seed, 0.09, [](double k) { return 1.0 + 0.14 * k / 15.0; });
+    significance_calls += detect_steady({{"u", v}}, SteadyCriteria{}).steady;
+    equivalence_calls += detect_steady({{"u", v}}, equivalence).steady;
+  }
+  EXPECT_GE(significance_calls, 10);
+  EXPECT_EQ(equivalence_calls, 0);
+}
+
+TEST(Steady, EquivalenceTestFindsTheEndOfAResolvedTransient) {
+  // a 24 degree flow's approach: 20 % below its plateau, time constant 5 blocks, block
+  // scatter 0.1 % of the plateau, 45 blocks: steady once the remaining approach is well
+  // inside 0.5 % of the mean
+  SteadyCriteria c;
+  c.rel_tol = 0.005;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto v = noisy(45, seed, 0.001, [](double k) { return 1.0 - 0.2 * std::exp(-k / 5.0); });
+    const SteadyResult r = detect_steady({{"u", v}}, c);
+    ASSERT_TRUE(r.steady) << seed;
+    EXPECT_TRUE(r.tests[0].resolved) << seed;
+    EXPECT_LE(r.tests[0].relative_drift, 0.005) << seed;
+    // 0.2 exp(-k / 5) falls below 0.5 % of the plateau at k = 18
+    EXPECT_GE(r.from, 8u) << seed;
+    EXPECT_LE(r.from, 22u) << seed;
+  }
+}
+
+TEST(Steady, ABedAtRestIsSteadyByTheAbsoluteTolerance) {
+  // u_x of a static bed: mean zero, scatter 2e-4 sqrt(g d): no mean to be relative to
+  const auto v = noisy(20, 7, 2e-4, [](double) { return 0.0; });
+  SteadyCriteria c;
+  c.rel_tol = 0.005;
+  EXPECT_FALSE(detect_steady({{"u", v}}, c).steady);
+  Series at_rest{"u", v};
+  at_rest.abs_tol = kStaticVelocity;
+  const SteadyResult r = detect_steady({at_rest}, c);
+  EXPECT_TRUE(r.steady);
+  EXPECT_EQ(r.from, 0u);
+  // ... but a bed that creeps at 1e-2 and slows down by a fifth is not at rest
+  const auto creep = noisy(20, 7, 2e-4, [](double k) { return 0.01 * (1 - 0.2 * k / 20); });
+  EXPECT_FALSE(detect_steady({{"u", creep, 1.0, kStaticVelocity}}, c).steady);
+}
+
+TEST(Steady, AnEnergyHasTwiceTheVelocitiesTolerance) {
+  // KE rising by 0.8 % over the window (u by 0.4 %), resolved: within 2 x 0.5 % (the
+  // whole series is the one window)
+  const auto ke = noisy(20, 5, 1e-4, [](double k) { return 1.0 + 0.008 * k / 20.0; });
+  SteadyCriteria c;
+  c.rel_tol = 0.005;
+  c.min_fraction = 1.0;
+  EXPECT_FALSE(detect_steady({{"ke", ke}}, c).steady);
+  EXPECT_TRUE(detect_steady({{"ke", ke, 2.0}}, c).steady);
+}

@@ -145,6 +145,12 @@ int run_steady(const SteadyOptions &o) {
   for (int q = 0; q < 4; ++q) {
     series[static_cast<std::size_t>(q)].name = names[q];
   }
+  // the equivalence test's tolerances: an energy changes twice as much as the velocities
+  // it is quadratic in; a bed at rest (the NV flow check's static bounds, u_x in
+  // sqrt(g d), KE in m g d) has no drift to be relative to
+  series[0].abs_tol = series[1].abs_tol = kStaticVelocity;
+  series[3].abs_tol = kStaticEnergy;
+  series[3].tol_factor = 2.0;
   // incomplete cycles (the run's last frame opens a new one) would bias the series
   double most = 0;
   for (const auto &[key, s] : blocks) {
@@ -201,8 +207,12 @@ int run_steady(const SteadyOptions &o) {
       {"min_window", criteria.min_window},
       {"min_fraction", o.criteria.min_fraction},
       {"rel_tol", o.criteria.rel_tol},
-      {"test", "least-squares slope over the window within t_max standard errors (or, with "
-               "rel_tol > 0, a change over the window below rel_tol of the mean), every series"}};
+      {"test", o.criteria.rel_tol > 0
+                   ? "equivalence: the least-squares change over the window and its standard "
+                     "error both within the tolerance (rel_tol of the mean, twice that for ke, "
+                     "at least 1e-3 for velocities and 1e-5 for ke), every series"
+                   : "significance: the least-squares slope over the window within t_max "
+                     "standard errors, every series"}};
   for (std::size_t q = 0; q < series.size(); ++q) {
     const auto &t = res.tests[q];
     j["tests"][series[q].name] = {{"slope", t.slope},
@@ -211,7 +221,9 @@ int run_steady(const SteadyOptions &o) {
                                   {"scatter", t.scatter},
                                   {"drift_over_scatter", t.drift},
                                   {"relative_drift", t.relative_drift},
-
+                                  {"relative_drift_se", t.relative_drift_se},
+                                  {"tolerance", t.tolerance},
+                                  {"resolved", t.resolved},
                                   {"steady", t.steady}};
   }
   AtomicFile jf(fs::path(out).replace_extension(".json").string());
@@ -242,8 +254,9 @@ Action add_steady_command(CLI::App &app) {
                   "least fraction of the series in the window")
       ->capture_default_str();
   cmd->add_option("--rel-tol", o->criteria.rel_tol,
-                  "also steady when the change over the window is below this fraction of the "
-                  "mean (0: significance test alone)")
+                  "equivalence test: steady when the change over the window and its standard "
+                  "error are both below this fraction of the mean (0: significance test, "
+                  "--t-max)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--frames-per-block", o->frames_per_block, "frames per block without vibration")

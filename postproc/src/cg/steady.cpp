@@ -6,7 +6,8 @@
 
 namespace chutepost {
 
-TrendTest trend_test(const std::vector<double> &v, std::size_t s, const SteadyCriteria &c) {
+TrendTest trend_test(const Series &series, std::size_t s, const SteadyCriteria &c) {
+  const std::vector<double> &v = series.values;
   TrendTest t;
   const std::size_t n = v.size() > s ? v.size() - s : 0;
   if (n < 3) {
@@ -36,10 +37,19 @@ TrendTest trend_test(const std::vector<double> &v, std::size_t s, const SteadyCr
   t.t = t.slope_se > 0 ? std::fabs(t.slope) / t.slope_se : (t.slope == 0 ? 0.0 : INFINITY);
   t.drift = t.scatter > 0 ? std::fabs(t.slope) * static_cast<double>(n) / t.scatter
                           : (t.slope == 0 ? 0.0 : INFINITY);
-  t.relative_drift = my != 0 ? std::fabs(t.slope) * static_cast<double>(n) / std::fabs(my)
-                             : (t.slope == 0 ? 0.0 : INFINITY);
-  const bool negligible = c.rel_tol > 0 && t.relative_drift <= c.rel_tol;
-  t.steady = n >= c.min_window && (t.t < c.t_max || negligible);
+  const double change = std::fabs(t.slope) * static_cast<double>(n);
+  const double change_se = t.slope_se * static_cast<double>(n);
+  const double mean = std::fabs(my);
+  t.relative_drift = mean > 0 ? change / mean : (change == 0 ? 0.0 : INFINITY);
+  t.relative_drift_se = mean > 0 ? change_se / mean : (change_se == 0 ? 0.0 : INFINITY);
+  if (c.rel_tol > 0) {
+    const double tol = std::max(c.rel_tol * series.tol_factor * mean, series.abs_tol);
+    t.tolerance = mean > 0 ? tol / mean : INFINITY;
+    t.resolved = change_se <= tol;
+    t.steady = n >= c.min_window && change <= tol && t.resolved;
+  } else {
+    t.steady = n >= c.min_window && t.t < c.t_max;
+  }
   return t;
 }
 
@@ -55,7 +65,7 @@ SteadyResult detect_steady(const std::vector<Series> &series, const SteadyCriter
     std::vector<TrendTest> tests;
     bool all = true;
     for (const auto &s : series) {
-      tests.push_back(trend_test(s.values, start, c));
+      tests.push_back(trend_test(s, start, c));
       all = all && tests.back().steady;
     }
     if (all) {
@@ -68,7 +78,7 @@ SteadyResult detect_steady(const std::vector<Series> &series, const SteadyCriter
   // not steady: the evidence over the most recent window
   r.from = n >= need ? n - need : 0;
   for (const auto &s : series) {
-    r.tests.push_back(trend_test(s.values, r.from, c));
+    r.tests.push_back(trend_test(s, r.from, c));
   }
   return r;
 }

@@ -1,14 +1,20 @@
 // Steady-state detection (the study's criterion: the profile at the same phase no
 // longer changes from cycle to cycle). Per-cycle series (per time block without
-// vibration) of bulk quantities are tested for a trend: a window [s, n) is steady when
-// the least-squares slope of every series over it is within `t_max` standard errors of
-// zero (the error from the residual cycle-to-cycle scatter), and the window holds at
-// least `min_window` cycles and at least `min_fraction` of the series, so that a slow
-// drift cannot hide in a short final window. The start is the earliest such s.
-// With `rel_tol` > 0 a series also counts as steady when its fitted change over the
-// window is below rel_tol of its mean: a slow drift that is significant only because the
-// scatter is tiny (a static bed compacting by 1e-4 in phi) then does not keep a run
-// going for ever; with rel_tol = 0 (the default) the test is the significance test alone.
+// vibration) of bulk quantities get a least-squares trend over a window [s, n), which
+// holds at least `min_window` cycles and at least `min_fraction` of the series, so that
+// a slow drift cannot hide in a short final window. The start is the earliest window in
+// which every series passes.
+// With `rel_tol` > 0 (the paper scene) a series passes when its fitted change over the
+// window is within its tolerance AND the change's standard error is at most that
+// tolerance (an equivalence test, as the NV flow check's thermo criterion,
+// workflow/vibrochute/flow_criterion.py): a window too noisy to resolve the tolerance
+// shows nothing steady, however insignificant its trend (a 14 +/- 8 % change is not
+// steady), and a drift beyond it is not steady however significant. The tolerance is
+// rel_tol x |mean| x the series' tol_factor (2 for an energy, quadratic in the
+// velocities), or its abs_tol where that is larger (a bed at rest has no mean to be
+// relative to). With rel_tol = 0 the test is the significance test alone (|slope| within
+// t_max standard errors), which passes any trend the scatter hides: for the small demo
+// and test scenes only.
 #pragma once
 
 #include <string>
@@ -21,13 +27,18 @@ namespace chutepost {
 struct Series {
   std::string name;
   std::vector<double> values; // one per cycle (or block)
+  double tol_factor = 1.0;    // of rel_tol
+  double abs_tol = 0.0;       // least tolerance, in the series' units
 };
 
 struct TrendTest {
   // drift: |slope| x window length / scatter, the change over the window in units of
   // the cycle-to-cycle scatter (evidence, not a criterion)
   double slope = 0, slope_se = 0, t = 0, scatter = 0, drift = 0;
-  double relative_drift = 0; // |slope| x window length / |mean|
+  double relative_drift = 0;    // |slope| x window length / |mean|
+  double relative_drift_se = 0; // its standard error
+  double tolerance = 0;         // relative to |mean| (0: significance test)
+  bool resolved = false;        // relative_drift_se <= tolerance
   bool steady = false;
 };
 
@@ -35,11 +46,15 @@ struct SteadyCriteria {
   double t_max = 2.5; // |slope| / SE below this
   std::size_t min_window = 10;
   double min_fraction = 0.5;
-  double rel_tol = 0; // accept a change over the window below rel_tol x |mean| (0: off)
+  double rel_tol = 0; // equivalence test's tolerance, of |mean| (0: significance test)
 };
 
-// Least-squares trend of values[s..n) against their index.
-TrendTest trend_test(const std::vector<double> &values, std::size_t s, const SteadyCriteria &c);
+// A bed at rest, as the NV flow check has it (workflow/vibrochute/flow_criterion.py
+// STATIC_U, STATIC_KE): u_x in sqrt(g d), KE per particle in m g d.
+inline constexpr double kStaticVelocity = 1e-3, kStaticEnergy = 1e-5;
+
+// Least-squares trend of series.values[s..n) against their index.
+TrendTest trend_test(const Series &series, std::size_t s, const SteadyCriteria &c);
 
 struct SteadyResult {
   bool steady = false;
