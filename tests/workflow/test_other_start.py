@@ -93,9 +93,10 @@ class Figures(unittest.TestCase):
         os.makedirs(figdir)
         with open(os.path.join(figdir, "fig4-19-velocity_phi.png"), "wb") as f:
             f.write(b"an old 19 degree figure")
-        text = "\n".join(reproduction.figure_section(a, [], figdir, "reproduction"))
+        lines, written = reproduction.figure_section(a, [], figdir, "reproduction")
+        text = "\n".join(lines)
         self.assertEqual(len(os.listdir(figdir)), 2)  # removed only once the report is written
-        reproduction.remove_stale_figures(figdir, a.figures_written)
+        reproduction.remove_stale_figures(figdir, written)
         self.assertEqual(sorted(os.listdir(figdir)), ["fig9-24-velocity_phi.png"])
         self.assertIn("![figure 9](reproduction/fig9-24-velocity_phi.png)", text)
         self.assertIn("### Figure 4 (19 deg, f = 0.1)\n\nStudy:", text)

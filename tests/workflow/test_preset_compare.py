@@ -26,9 +26,9 @@ def write_csv(path, rows):
         w.writerows(rows)
 
 
-def stage(d, nphase, speed, bvf=0.567):
+def stage(d, nphase, speed, bvf=0.567, bvf_plateau=None):
     """A finished, post-processed stage whose velocities at phase bin k are speed(k) and
-    whose BVF is bvf at every phase."""
+    whose BVF is bvf at every phase (its BVF_plateau column bvf_plateau, none when None)."""
     os.makedirs(d)
     vibrated = nphase > 1
     meta = {"stage": "vibrate" if vibrated else "flow", "status": "done", "final_step": 2000000, "dt": 1e-4,
@@ -46,9 +46,10 @@ def stage(d, nphase, speed, bvf=0.567):
     with open(os.path.join(d, "profiles.json"), "w") as fh:
         json.dump({"first_step": 0, "last_step": 2000000}, fh)
     phases = [k / nphase for k in range(nphase)]
+    plateau = {} if bvf_plateau is None else {"BVF_plateau": bvf_plateau}
     write_csv(os.path.join(d, "bulk.csv"), [
         {"phase_bin": k, "phase": p, "BNS": 40.0, "BNS_se": 0.5, "BVF": bvf, "BVF_se": 1e-4, "surface": BINS,
-         "u_surface": 4.0 * speed(k), "u_surface_se": 0.01} for k, p in enumerate(phases)])
+         "u_surface": 4.0 * speed(k), "u_surface_se": 0.01, **plateau} for k, p in enumerate(phases)])
     write_csv(os.path.join(d, "profiles.csv"), [
         {"phase_bin": k, "phase": p, "z_lo": j, "z_mid": j + 0.5, "z_hi": j + 1, "phi": 0.57, "rho": 0.6,
          "ux": (j + 1) * 0.25 * speed(k), "ux_se": 0.002, "s_zz": 20.0 - j, "s_zz_se": 0.1}
@@ -97,6 +98,19 @@ class PresetCompare(unittest.TestCase):
         self.assertTrue(r[4].startswith("+1.80 %"), r)
         self.assertEqual(r[6], "-0.0020 +/- 0.0001 / -0.0120 +/- 0.0001", r)
         self.assertEqual(r[13].split(" (")[0], "differs: BVF change", r)
+
+
+    def test_a_lower_bound_se_is_marked(self):
+        # the reference's vibrated BVF: no blocking plateau (its SE a lower bound), so the
+        # BVF difference's count of SEs is an upper bound and the BVF change's SE is >=
+        d = os.path.join(self.runs, "paper-particles", "theta24", f"f10-G0.5-n{NPHASE}", "vibrate")
+        shutil.rmtree(d)
+        stage(d, NPHASE, lambda k: 1.0, 0.555, bvf_plateau=0)
+        r = self.row("24 deg, f = 10")
+        self.assertRegex(r[4], r"^\+[0-9.]+ % \(<=\+[0-9.]+ SE\)$")
+        self.assertRegex(r[6], r"^[-+0-9.]+ \+/- [0-9.]+ / [-+0-9.]+ \+/- >=[0-9.]+$")
+        self.assertNotIn("<=", r[2])  # u_surface's SE is the blocks' own
+        self.assertNotIn(">=", self.row("24 deg, NV")[2])
 
 
 if __name__ == "__main__":

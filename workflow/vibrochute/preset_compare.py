@@ -13,7 +13,7 @@ from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import not_finished, stage_summary
 from . import preset_rule
-from .casedata import STATIC_SPEED, Run, Value, mean_of
+from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, Value, mean_of, value_of
 from .window_scatter import choose, note, sample_window, widened
 
 
@@ -47,7 +47,10 @@ def measures(a, preset, theta, freq, scatter=None):
            "u_mean": (u_mean.v, u_mean.se), "bvf": (bvf.v, bvf.se),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"],
            "t0_integrated": summary["t0_integrated"],
-           "steady": summary["steady"]}
+           "steady": summary["steady"],
+           # the numbers whose SE is a lower bound (no blocking plateau: casedata.Value)
+           "lower_bound": {k for k, x in (("u_surface", u_surface), ("u_mean", u_mean), ("bvf", bvf))
+                           if x.lower_bound}}
     if float(freq) > 0:
         nv = stage_of(a, preset, theta, 0)
         nv_run, nv_summary = Run(nv, scatter), stage_summary(nv)
@@ -56,11 +59,16 @@ def measures(a, preset, theta, freq, scatter=None):
             # the dilation: a static bed has one too
             b_nv = nv_run.cycle_mean("BVF")
             out["bvf_effect"] = (bvf.v - b_nv.v, math.hypot(bvf.se, b_nv.se))
+            if bvf.lower_bound or b_nv.lower_bound:
+                out["lower_bound"].add("bvf_effect")
         # a velocity effect only over a flowing NV control (a static one has none)
         if nv0 is not None and nv_summary is not None and abs(nv0["u_surface"]) >= STATIC_SPEED:
             v, sv = u_surface.v, u_surface.se
-            u, su = widened(scatter, (nv0["u_surface"], nv0["u_surface_se"]), nv)
+            nv_surface = nv_run.widened(value_of(nv0, "u_surface"))
+            u, su = nv_surface.v, nv_surface.se
             out["effect"] = (v / u - 1, math.hypot(sv / u, v * su / u ** 2))
+            if u_surface.lower_bound or nv_surface.lower_bound:
+                out["lower_bound"].add("effect")
     return out
 
 
@@ -75,9 +83,22 @@ def phase_aligned(m, ref):
     return mine, theirs
 
 
-def fmt(rel_z):
+def bound_of(m, ref, key):
+    """'>=' where either case's SE of `key` is a lower bound (LOWER_BOUND_NOTE)."""
+    return ">=" if key in m["lower_bound"] or key in ref["lower_bound"] else ""
+
+
+def fmt(rel_z, bound=""):
+    """'+1.23 % (+0.4 SE)'; with a lower-bound SE the SE count is an upper bound: '(<=+0.4 SE)'."""
     rel, z = rel_z
-    return f"{100 * rel:+.2f} % ({z:+.1f} SE)" if math.isfinite(z) else f"{100 * rel:+.2f} % (n/a SE)"
+    upper = "<=" if bound else ""
+    return f"{100 * rel:+.2f} % ({upper}{z:+.1f} SE)" if math.isfinite(z) else f"{100 * rel:+.2f} % (n/a SE)"
+
+
+def effect_cell(m, key, scale, digits):
+    """'e +/- se' of an effect, '+/- >=se' where its SE is a lower bound."""
+    e, se = m[key]
+    return f"{scale * e:+.{digits}f} +/- {'>=' if key in m['lower_bound'] else ''}{scale * se:.{digits}f}"
 
 
 # A preset agrees with the reference when each headline number (u_surface, u_mean, BVF,
@@ -156,7 +177,8 @@ def table(a):
              "(two static beds agree in their velocities). Costs: the "
              "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "
              "made at different times, on a shared machine and at other rank counts, are only "
-             "indicative; atom-steps are exact).", "",
+             "indicative; atom-steps are exact). " + LOWER_BOUND_NOTE + " A difference whose SE is "
+             "one is written (<=z SE): its count of SEs is an upper bound.", "",
              "| preset | case | u_surface | u_mean | BVF | u_surface effect (preset / reference) | "
              "BVF change (preset / reference) | "
              "u_x rms (rms of diff / SE) | sigma_zz rms (rms of diff / SE) | t_sound / T (preset / reference) | "
@@ -175,12 +197,10 @@ def table(a):
                 continue
             effect = ""
             if "effect" in m and "effect" in ref:
-                effect = (f"{100 * m['effect'][0]:+.2f} +/- {100 * m['effect'][1]:.2f} % / "
-                          f"{100 * ref['effect'][0]:+.2f} +/- {100 * ref['effect'][1]:.2f} %")
+                effect = f"{effect_cell(m, 'effect', 100, 2)} % / {effect_cell(ref, 'effect', 100, 2)} %"
             dilation = ""
             if "bvf_effect" in m and "bvf_effect" in ref:
-                dilation = (f"{m['bvf_effect'][0]:+.4f} +/- {m['bvf_effect'][1]:.4f} / "
-                            f"{ref['bvf_effect'][0]:+.4f} +/- {ref['bvf_effect'][1]:.4f}")
+                dilation = f"{effect_cell(m, 'bvf_effect', 1, 4)} / {effect_cell(ref, 'bvf_effect', 1, 4)}"
             pairs = phase_aligned(m, ref)
             ux = profile_difference(*pairs, "ux", (m["relative_scatter"], ref["relative_scatter"]))
             szz = profile_difference(*pairs, "s_zz")
@@ -188,9 +208,9 @@ def table(a):
                      f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(ref), freq):.3g}"
                      if float(freq) > 0 else "")
             lines.append(
-                f"| {preset} | {label} | {fmt(scalar_difference(m['u_surface'], ref['u_surface']))} | "
-                f"{fmt(scalar_difference(m['u_mean'], ref['u_mean']))} | "
-                f"{fmt(scalar_difference(m['bvf'], ref['bvf']))} | {effect} | {dilation} | "
+                f"| {preset} | {label} | "
+                + " | ".join(fmt(scalar_difference(m[k], ref[k]), bound_of(m, ref, k)) for k in ("u_surface", "u_mean", "bvf"))
+                + f" | {effect} | {dilation} | "
                 f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f}) | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps')}) | "

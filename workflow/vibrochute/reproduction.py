@@ -18,7 +18,8 @@ from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
 from .preset_compare import table
-from .stage_report import approach, bulk_at, costs, not_finished, nv_control, stage_summary
+from .params import per_angle, resolve_params
+from .stage_report import approach, bulk_at, costs, not_finished, nv_control, stage_summary, window_check
 from .window_scatter import choose, note
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
@@ -76,8 +77,8 @@ def matching(rows, angle, prefixes):
 
 
 def figure_section(a, findings, figdir, rel_figdir):
-    """Each of the study's figures beside ours (copied into figdir), with its findings;
-    the figures written are kept in a.figures_written (remove_stale_figures)."""
+    """Each of the study's figures beside ours (copied into figdir), with its findings:
+    (lines, the names of the figures written, for remove_stale_figures)."""
     lines = ["## The study's figures against ours", ""]
     written = set()
     for fig, angle, freq, name, statement, prefixes in FIGURES:
@@ -103,8 +104,7 @@ def figure_section(a, findings, figdir, rel_figdir):
             lines += [f"| {cell(r['finding'])} | {cell(r['measured'])} | {cell(r['criterion'])} | "
                       f"{r['verdict']} |" for r in rows]
             lines.append("")
-    a.figures_written = written
-    return lines
+    return lines, written
 
 
 def remove_stale_figures(figdir, written):
@@ -129,6 +129,25 @@ def findings_section(findings):
     return lines
 
 
+def steady_tolerance(scene, theta):
+    """The scene's tolerance of chutepost steady's equivalence test at this angle
+    (steady_rel_tol, per angle where the scene says so; 0: none)."""
+    params = resolve_params(scene)
+    per_angle(params, theta)
+    return float(params.get("steady_rel_tol", 0))
+
+
+def current_test_cell(got, rel_tol):
+    """Whether the window a case was judged on passes the steady test in force (a case
+    run before the test became an equivalence test was judged by the earlier one)."""
+    failing = window_check(got["verdict"], rel_tol)
+    if failing is None:
+        return "no equivalence test (tolerance 0)"
+    if not failing:
+        return f"passes (tolerance {rel_tol:.2g})"
+    return "fails: " + "; ".join(f"{n} {d:+.2%} +/- {se:.2%} (tolerance {tol:.2%})" for n, d, se, tol in failing)
+
+
 def approach_section(a):
     """How each vibrated case of the reference campaign approached its steady state:
     the mean and surface velocity of chutepost steady's blocks against its NV control's."""
@@ -137,13 +156,18 @@ def approach_section(a):
              "steady's series, steady.csv) about every 100 t0, beside the NV control's (the thermo mean "
              "of its checked window, flow-check.json), and the surface velocity of the same blocks (chutepost "
              "steady's: mean u_x of the flow particles within 2 d of the free surface, not the top bin of "
-             "the headline table); the signed drift of u_mean over the last window tested, and the "
-             "verdict.", "",
-             "| case | NV u_mean | u_mean at t (t0) | u_surface at t | drift over the tested window | verdict |",
-             "|---|---|---|---|---|---|"]
+             "the headline table); the signed drift of u_mean over the last window tested, +/- its SE, "
+             "the verdict, and whether that window passes the steady test in force (chutepost steady's "
+             "equivalence test: every series' change over the window and its SE within the scene's "
+             "tolerance, twice that for the kinetic energy; a case judged by the earlier test, a slope "
+             "within 2.5 SE or a change below the tolerance, is checked on its steady.json's numbers).", "",
+             "| case | NV u_mean | u_mean at t (t0) | u_surface at t | drift over the tested window | verdict "
+             "| the window by the test in force |",
+             "|---|---|---|---|---|---|---|"]
     for theta in a.thetas.split():
         check = load_json(os.path.join(flow_dir(a.scene_dir, theta), "flow-check.json")) or {}
         u_nv = check.get("thermo", {}).get("u_x", {}).get("mean")
+        rel_tol = steady_tolerance(a.scene, theta)
         for f in a.freqs.split():
             d = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
             got = approach(d)
@@ -151,13 +175,16 @@ def approach_section(a):
             if got is None:
                 ran = stage_summary(d) is not None
                 lines.append(f"| {theta} deg, f = {f} | {nv} | "
-                             + ("no steady test (a fixed number of cycles)" if ran else not_finished(d)) + " | | | |")
+                             + ("no steady test (a fixed number of cycles)" if ran else not_finished(d)) + " | | | | |")
                 continue
             series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u, _ in got["series"])
             surface = ", ".join(f"{us:.4g}" for _, _, us in got["series"])
             drift = f"{got['drift']:+.2%}" if got["drift"] is not None else ""
+            if drift and got["drift_se"] is not None:
+                drift += f" +/- {got['drift_se']:.2%}"
             verdict = f"steady from {got['window_from']:.4g} t0" if got["steady"] else "not steady yet"
-            lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {surface} | {drift} | {verdict} |")
+            lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {surface} | {drift} | {verdict} "
+                         f"| {current_test_cell(got, rel_tol)} |")
     return lines + [""]
 
 
@@ -426,8 +453,6 @@ def other_start_section(a, scatter):
 
 def compared_cell(x, y):
     """'x / y (+z SE)' of two Values, z their difference over the combined SE."""
-    if x is None or y is None:
-        return "n/a"
     se = math.hypot(x.se, y.se)
     bound = ", an SE >=: the size an upper bound" if x.lower_bound or y.lower_bound else ""
     z = f" ({(x.v - y.v) / se:+.1f} SE{bound})" if math.isfinite(se) and se > 0 else ""
@@ -452,10 +477,11 @@ def write(a):
     lines += statements_section(a, findings)
     lines += headline_section(a, scatter)
     lines += presets_section(a, scatter)
-    lines += figure_section(a, findings, figdir, rel_figdir)
+    figure_lines, figures_written = figure_section(a, findings, figdir, rel_figdir)
+    lines += figure_lines
     lines += resolution_section(a)
     lines += other_start_section(a, scatter)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
-    remove_stale_figures(figdir, a.figures_written)
+    remove_stale_figures(figdir, figures_written)
     return a.out

@@ -83,12 +83,40 @@ def not_finished(stage_dir):
     return f"sampling at {held}" if verdict and not flow else f"unfinished at {held}"
 
 
+# chutepost steady's equivalence test (postproc/src/cg/steady.hpp): a kinetic energy's
+# tolerance is twice the velocities'
+TOL_FACTOR = {"ke": 2.0}
+
+
+def window_check(verdict, rel_tol):
+    """The series of a steady.json whose window fails chutepost steady's equivalence test
+    at `rel_tol` (its change over the window or that change's SE beyond the tolerance):
+    [(name, signed relative change, its SE, tolerance)], [] when every series passes,
+    None when rel_tol is 0 (no equivalence test). A steady.json written by the earlier
+    test (no relative_drift_se) is judged on its own numbers: the change's SE is
+    relative_drift / t (both from the same slope), the tolerance rel_tol x the factor."""
+    if not rel_tol:
+        return None
+    failing = []
+    for name, t in sorted(verdict.get("tests", {}).items()):
+        drift = math.copysign(t["relative_drift"], t.get("slope", 0.0))
+        if "relative_drift_se" in t and verdict.get("criteria", {}).get("rel_tol") == rel_tol:
+            ok, se, tol = t["steady"], t["relative_drift_se"], t["tolerance"]
+        else:
+            se = t["relative_drift"] / t["t"] if t.get("t") else 0.0
+            tol = rel_tol * TOL_FACTOR.get(name, 1.0)
+            ok = abs(drift) <= tol and se <= tol
+        if not ok:
+            failing.append((name, drift, se, tol))
+    return failing
+
+
 def approach(stage_dir, every=100.0):
     """How a vibrated stage approached its steady state, from chutepost steady's block
     series (steady.csv: mean and surface velocity per block) and verdict (steady.json):
     [(block time, u_mean, u_surface)] about every `every` t0 and the last block, the
     window's relative drift of u_mean (signed: a falling mean drifts by a negative
-    amount) and the verdict; None without them."""
+    amount) and its SE, the verdict and the steady.json; None without them."""
     path, verdict = os.path.join(stage_dir, "steady.csv"), load_json(os.path.join(stage_dir, "steady.json"))
     if not os.path.exists(path) or not verdict:
         return None
@@ -101,11 +129,12 @@ def approach(stage_dir, every=100.0):
     if rows and picked[-1][0] != rows[-1]["time"]:
         picked.append((rows[-1]["time"], rows[-1]["u_mean"], rows[-1]["u_surface"]))
     test = verdict.get("tests", {}).get("u_mean", {})
-    drift = test.get("relative_drift")
-    if drift is not None and test.get("slope") is not None:
-        drift = math.copysign(abs(drift), test["slope"])  # chutepost gives its size; the slope its sign
-    return {"series": picked, "drift": drift, "steady": bool(verdict.get("steady")),
-            "window_from": verdict.get("from_first_time")}
+    drift = drift_se = None
+    if test.get("relative_drift") is not None and test.get("slope") is not None:
+        drift = math.copysign(abs(test["relative_drift"]), test["slope"])  # chutepost gives its size; the slope its sign
+        drift_se = test.get("relative_drift_se", abs(drift) / test["t"] if test.get("t") else None)
+    return {"series": picked, "drift": drift, "drift_se": drift_se, "steady": bool(verdict.get("steady")),
+            "window_from": verdict.get("from_first_time"), "verdict": verdict}
 
 
 def bulk_at(stage_dir, phase_bin):

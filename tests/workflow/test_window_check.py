@@ -1,0 +1,53 @@
+"""vibrochute.stage_report.window_check: whether the window a case was judged on passes
+chutepost steady's equivalence test at the scene's tolerance, both for a steady.json
+the equivalence test wrote (its own per-series verdicts) and for one the earlier test
+wrote (slope within 2.5 SE or change below the tolerance), judged on its numbers: the
+change's SE is relative_drift / t, a kinetic energy's tolerance twice the velocities'."""
+import unittest
+
+from vibrochute.stage_report import window_check
+
+
+def old_test(drift, t, slope_sign=1.0):
+    return {"relative_drift": drift, "t": t, "slope": slope_sign * 1e-3, "steady": True}
+
+
+class WindowCheck(unittest.TestCase):
+    def test_a_trend_the_scatter_hid_fails(self):
+        # the 19 degree case vibrated from the creeping bed at f = 0.1: u_surface +14 % at
+        # 1.7 SE passed the earlier test; the change is beyond a 10 % tolerance
+        verdict = {"criteria": {"rel_tol": 0.005}, "tests": {"u_surface": old_test(0.1385, 1.725)}}
+        failing = window_check(verdict, 0.1)
+        self.assertEqual([f[0] for f in failing], ["u_surface"])
+        self.assertAlmostEqual(failing[0][2], 0.1385 / 1.725)
+        # a change within the tolerance whose SE is not is no pass either
+        verdict["tests"]["u_surface"] = old_test(0.05, 0.4)
+        self.assertEqual(len(window_check(verdict, 0.1)), 1)
+
+    def test_energy_has_twice_the_tolerance_and_the_sign_is_the_slopes(self):
+        verdict = {"criteria": {"rel_tol": 0.005},
+                   "tests": {"ke": old_test(0.008, 3.0), "u_mean": old_test(0.006, 3.0, -1.0),
+                             "bvf": old_test(0.001, 1.0)}}
+        failing = window_check(verdict, 0.005)
+        self.assertEqual(len(failing), 1)
+        name, drift, se, tol = failing[0]
+        self.assertEqual(name, "u_mean")
+        self.assertAlmostEqual(drift, -0.006)
+        self.assertAlmostEqual(tol, 0.005)
+
+    def test_the_equivalence_tests_own_verdicts_stand_at_its_tolerance(self):
+        # written by the equivalence test at the same tolerance: its verdict, which knows
+        # the at-rest bounds the relative numbers alone do not (a bed at rest: u ~ 1e-5)
+        at_rest = {"relative_drift": 0.7, "relative_drift_se": 0.2, "tolerance": 30.0, "t": 3.4,
+                   "slope": 1e-7, "steady": True}
+        verdict = {"criteria": {"rel_tol": 0.1}, "tests": {"u_mean": at_rest}}
+        self.assertEqual(window_check(verdict, 0.1), [])
+        # at another tolerance it is judged on the relative numbers
+        self.assertEqual(len(window_check(verdict, 0.005)), 1)
+
+    def test_no_tolerance_no_equivalence_test(self):
+        self.assertIsNone(window_check({"tests": {"u_mean": old_test(0.5, 1.0)}}, 0))
+
+
+if __name__ == "__main__":
+    unittest.main()
