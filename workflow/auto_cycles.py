@@ -52,9 +52,9 @@ def steady_command(a, t):
     (BULK_SERIES: a case packed to cross machines without its early dumps is still judged
     on its whole history, workflow/pack_state.py): blocks of block_time, a window of at least min_time
     t0 and no smaller fraction of the run (the run starts with the transient, so a share
-    of it is no criterion: --min-fraction 0), the scene's drift tolerance (as the NV flow
-    check's dump criterion: a drift over the window below rel_tol of the mean is steady
-    too); an option --steady-args gives replaces the default (chutepost takes each once)."""
+    of it is no criterion: --min-fraction 0), the scene's tolerance of the equivalence test
+    (steady_rel_tol: every series at rest, or its change over the window and that change's
+    SE within the tolerance; docs/pipeline.md "CYCLES=auto"); an option --steady-args gives replaces the default (chutepost takes each once)."""
     extra = shlex.split(a.steady_args)
     defaults = {"--block-time": repr(t["block_time"]), "--min-time": repr(t["min_time"]),
                 "--min-fraction": "0", "--rel-tol": repr(t["rel_tol"])}

@@ -118,20 +118,84 @@ TEST(Steady, EquivalenceTestFindsTheEndOfAResolvedTransient) {
   }
 }
 
-TEST(Steady, ABedAtRestIsSteadyByTheAbsoluteTolerance) {
+TEST(Steady, ABedAtRestIsSteady) {
   // u_x of a static bed: mean zero, scatter 2e-4 sqrt(g d): no mean to be relative to
   const auto v = noisy(20, 7, 2e-4, [](double) { return 0.0; });
   SteadyCriteria c;
   c.rel_tol = 0.005;
   EXPECT_FALSE(detect_steady({{"u", v}}, c).steady);
-  Series at_rest{"u", v};
-  at_rest.abs_tol = kStaticVelocity;
-  const SteadyResult r = detect_steady({at_rest}, c);
+  Series resting{"u", v};
+  resting.at_rest = kStaticVelocity;
+  const SteadyResult r = detect_steady({resting}, c);
   EXPECT_TRUE(r.steady);
+  EXPECT_TRUE(r.tests[0].at_rest);
   EXPECT_EQ(r.from, 0u);
-  // ... but a bed that creeps at 1e-2 and slows down by a fifth is not at rest
-  const auto creep = noisy(20, 7, 2e-4, [](double k) { return 0.01 * (1 - 0.2 * k / 20); });
-  EXPECT_FALSE(detect_steady({{"u", creep, 1.0, kStaticVelocity}}, c).steady);
+  // ... but a bed that creeps at 1e-2 and slows down by a fifth is not at rest, nor one
+  // whose creep doubles from 1e-3 to 2e-3: a change far below 1e-3 in size, but not a
+  // bed whose every value is below the bound
+  Series creep{"u", noisy(20, 7, 2e-4, [](double k) { return 0.01 * (1 - 0.2 * k / 20); })};
+  creep.at_rest = kStaticVelocity;
+  EXPECT_FALSE(detect_steady({creep}, c).steady);
+  Series doubling{"u", noisy(20, 7, 1e-5, [](double k) { return 1e-3 * (1 + k / 20); })};
+  doubling.at_rest = kStaticVelocity;
+  EXPECT_FALSE(detect_steady({doubling}, c).steady);
+}
+
+TEST(Steady, CorrelatedBlocksWidenTheChangesError) {
+  // AR(1) block noise, rho = 0.8: a flat series whose blocks remember each other. The
+  // plain least-squares SE understates the change's error; the widened one is larger,
+  // and a window it does not resolve is not steady although the plain SE would resolve it
+  SteadyCriteria c;
+  c.rel_tol = 0.02;
+  c.min_fraction = 1.0;
+  int widened = 0, plain_resolved = 0, called = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g(0.0, 0.01);
+    std::vector<double> v;
+    double e = 0;
+    for (int k = 0; k < 30; ++k) {
+      e = 0.8 * e + g(rng);
+      v.push_back(1.0 + e);
+    }
+    const TrendTest t = trend_test({"u", v}, 0, c);
+    widened += t.se_inflation > 1.5;
+    plain_resolved += t.relative_drift_se / t.se_inflation <= c.rel_tol;
+    called += t.steady;
+    double mean = 0;
+    for (double x : v) {
+      mean += x / 30.0;
+    }
+    // the widened SE is the plain one times the inflation
+    EXPECT_NEAR(t.relative_drift_se / t.se_inflation, t.slope_se * 30 / mean, 1e-12);
+  }
+  EXPECT_GE(widened, 14);
+  EXPECT_LT(called, plain_resolved);
+}
+
+TEST(Steady, AFlatSeriesTooNoisyForTheToleranceIsNotSteady) {
+  // no trend at all, but a block scatter of 5 % over 10 blocks: the change's SE (about
+  // 5 % x sqrt(12 / 10) = 5.5 %) does not resolve 2 %
+  SteadyCriteria c;
+  c.rel_tol = 0.02;
+  int called = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    called += detect_steady({{"u", noisy(10, seed, 0.05, [](double) { return 1.0; })}}, c).steady;
+  }
+  EXPECT_EQ(called, 0);
+}
+
+TEST(Steady, TheVolumeFractionsToleranceIsCapped) {
+  // phi falls by 2 % (0.012) over the window, resolved: within a 10 % tolerance, not
+  // within the 0.5 % cap
+  const auto phi = noisy(20, 9, 1e-4, [](double k) { return 0.59 * (1 - 0.02 * k / 20); });
+  SteadyCriteria c;
+  c.rel_tol = 0.1;
+  c.min_fraction = 1.0;
+  EXPECT_TRUE(detect_steady({{"bvf", phi}}, c).steady);
+  Series capped{"bvf", phi};
+  capped.max_rel_tol = 0.005;
+  EXPECT_FALSE(detect_steady({capped}, c).steady);
 }
 
 TEST(Steady, AnEnergyHasTwiceTheVelocitiesTolerance) {

@@ -107,9 +107,9 @@ class PresetCompare(unittest.TestCase):
         shutil.rmtree(d)
         stage(d, NPHASE, lambda k: 1.0, 0.555, bvf_plateau=0)
         r = self.row("24 deg, f = 10")
-        self.assertRegex(r[4], r"^\+[0-9.]+ % \(<=\+[0-9.]+ SE\)$")
+        self.assertRegex(r[4], r"^\+[0-9.]+ % \(at most [0-9.]+ SE\)$")
         self.assertRegex(r[6], r"^[-+0-9.]+ \+/- [0-9.]+ / [-+0-9.]+ \+/- >=[0-9.]+$")
-        self.assertNotIn("<=", r[2])  # u_surface's SE is the blocks' own
+        self.assertNotIn("at most", r[2])  # u_surface's SE is the blocks' own
         self.assertNotIn(">=", self.row("24 deg, NV")[2])
 
 

@@ -45,6 +45,19 @@ class WindowCheck(unittest.TestCase):
         # at another tolerance it is judged on the relative numbers
         self.assertEqual(len(window_check(verdict, 0.005)), 1)
 
+    def test_the_volume_fractions_tolerance_is_capped_and_an_unknown_se_fails(self):
+        verdict = {"criteria": {"rel_tol": 0.005}, "tests": {"bvf": old_test(0.02, 10.0)}}
+        self.assertEqual(window_check(verdict, 0.1)[0][3], 0.005)  # 2 % beyond the 0.5 % cap
+        verdict["tests"]["bvf"] = old_test(0.001, 0.0)
+        self.assertEqual(window_check(verdict, 0.1), [("bvf", 0.001, None, 0.005)])
+        verdict["tests"]["bvf"] = {"relative_drift": None, "slope": 0.0, "t": 0.0, "steady": False}
+        self.assertEqual(len(window_check(verdict, 0.1)), 1)
+
+    def test_the_paper_scenes_tolerance_is_per_angle(self):
+        from vibrochute.reproduction import steady_tolerance
+        self.assertEqual(steady_tolerance("paper", "19"), 0.1)
+        self.assertEqual(steady_tolerance("paper", "24"), 0.005)
+
     def test_no_tolerance_no_equivalence_test(self):
         self.assertIsNone(window_check({"tests": {"u_mean": old_test(0.5, 1.0)}}, 0))
 

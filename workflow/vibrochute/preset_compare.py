@@ -89,10 +89,12 @@ def bound_of(m, ref, key):
 
 
 def fmt(rel_z, bound=""):
-    """'+1.23 % (+0.4 SE)'; with a lower-bound SE the SE count is an upper bound: '(<=+0.4 SE)'."""
+    """'+1.23 % (+0.4 SE)'; with a lower-bound SE the SE count is an upper bound:
+    '+1.23 % (at most 0.4 SE)' (no '|' in a table cell)."""
     rel, z = rel_z
-    upper = "<=" if bound else ""
-    return f"{100 * rel:+.2f} % ({upper}{z:+.1f} SE)" if math.isfinite(z) else f"{100 * rel:+.2f} % (n/a SE)"
+    if not math.isfinite(z):
+        return f"{100 * rel:+.2f} % (n/a SE)"
+    return f"{100 * rel:+.2f} % (at most {abs(z):.1f} SE)" if bound else f"{100 * rel:+.2f} % ({z:+.1f} SE)"
 
 
 def effect_cell(m, key, scale, digits):
@@ -178,7 +180,7 @@ def table(a):
              "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "
              "made at different times, on a shared machine and at other rank counts, are only "
              "indicative; atom-steps are exact). " + LOWER_BOUND_NOTE + " A difference whose SE is "
-             "one is written (<=z SE): its count of SEs is an upper bound.", "",
+             "one is written (at most z SE): its count of SEs is an upper bound.", "",
              "| preset | case | u_surface | u_mean | BVF | u_surface effect (preset / reference) | "
              "BVF change (preset / reference) | "
              "u_x rms (rms of diff / SE) | sigma_zz rms (rms of diff / SE) | t_sound / T (preset / reference) | "

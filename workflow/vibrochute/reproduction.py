@@ -18,7 +18,7 @@ from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
 from .preset_compare import table
-from .params import per_angle, resolve_params
+from .params import resolve_params
 from .stage_report import approach, bulk_at, costs, not_finished, nv_control, stage_summary, window_check
 from .window_scatter import choose, note
 
@@ -132,9 +132,7 @@ def findings_section(findings):
 def steady_tolerance(scene, theta):
     """The scene's tolerance of chutepost steady's equivalence test at this angle
     (steady_rel_tol, per angle where the scene says so; 0: none)."""
-    params = resolve_params(scene)
-    per_angle(params, theta)
-    return float(params.get("steady_rel_tol", 0))
+    return float(resolve_params(scene, overrides={"theta": theta}).get("steady_rel_tol", 0))
 
 
 def current_test_cell(got, rel_tol):
@@ -145,7 +143,8 @@ def current_test_cell(got, rel_tol):
         return "no equivalence test (tolerance 0)"
     if not failing:
         return f"passes (tolerance {rel_tol:.2g})"
-    return "fails: " + "; ".join(f"{n} {d:+.2%} +/- {se:.2%} (tolerance {tol:.2%})" for n, d, se, tol in failing)
+    return "fails: " + "; ".join(f"{n} {d:+.2%} +/- {se:.2%} (tolerance {tol:.2%})" if se is not None
+                                 else f"{n} (its SE not known)" for n, d, se, tol in failing)
 
 
 def approach_section(a):

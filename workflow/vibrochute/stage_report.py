@@ -83,29 +83,39 @@ def not_finished(stage_dir):
     return f"sampling at {held}" if verdict and not flow else f"unfinished at {held}"
 
 
-# chutepost steady's equivalence test (postproc/src/cg/steady.hpp): a kinetic energy's
-# tolerance is twice the velocities'
+# chutepost steady's equivalence test (postproc/src/cg/steady.hpp, cmd_steady.cpp): a
+# kinetic energy's tolerance is twice the velocities', the volume fraction's at most 0.5 %
 TOL_FACTOR = {"ke": 2.0}
+MAX_REL_TOL = {"bvf": 0.005}
 
 
 def window_check(verdict, rel_tol):
     """The series of a steady.json whose window fails chutepost steady's equivalence test
-    at `rel_tol` (its change over the window or that change's SE beyond the tolerance):
-    [(name, signed relative change, its SE, tolerance)], [] when every series passes,
-    None when rel_tol is 0 (no equivalence test). A steady.json written by the earlier
-    test (no relative_drift_se) is judged on its own numbers: the change's SE is
-    relative_drift / t (both from the same slope), the tolerance rel_tol x the factor."""
+    at `rel_tol`: [(name, signed relative change, its SE or None when not known,
+    tolerance)], [] when every series passes, None when rel_tol is 0 (no equivalence
+    test). A steady.json the equivalence test wrote at this tolerance keeps its own
+    verdicts (which know whether a bed was at rest). One written by the earlier test (no
+    relative_drift_se) or at another tolerance is judged on its own numbers: the change's
+    SE relative_drift / t (both from the same slope; not widened for the blocks'
+    autocorrelation, which the earlier test did not measure, so a lower bound), the
+    tolerance rel_tol x the series' factor; a bed at rest cannot be told from them (its
+    relative numbers fail), nor a series whose t is 0 or missing (SE not known: fails)."""
     if not rel_tol:
         return None
     failing = []
     for name, t in sorted(verdict.get("tests", {}).items()):
-        drift = math.copysign(t["relative_drift"], t.get("slope", 0.0))
-        if "relative_drift_se" in t and verdict.get("criteria", {}).get("rel_tol") == rel_tol:
-            ok, se, tol = t["steady"], t["relative_drift_se"], t["tolerance"]
-        else:
-            se = t["relative_drift"] / t["t"] if t.get("t") else 0.0
-            tol = rel_tol * TOL_FACTOR.get(name, 1.0)
+        if t.get("relative_drift") is None:  # chutepost writes an infinite drift (mean 0) as null
+            failing.append((name, math.nan, None, rel_tol))
+            continue
+        drift = math.copysign(t["relative_drift"], t.get("slope") or 0.0)
+        tol = min(rel_tol * TOL_FACTOR.get(name, 1.0), MAX_REL_TOL.get(name, math.inf))
+        if t.get("relative_drift_se") is not None and verdict.get("criteria", {}).get("rel_tol") == rel_tol:
+            ok, se, tol = t["steady"], t["relative_drift_se"], t.get("tolerance") or tol
+        elif t.get("t"):
+            se = t["relative_drift"] / t["t"]
             ok = abs(drift) <= tol and se <= tol
+        else:
+            ok, se = False, None
         if not ok:
             failing.append((name, drift, se, tol))
     return failing

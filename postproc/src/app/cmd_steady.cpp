@@ -146,11 +146,14 @@ int run_steady(const SteadyOptions &o) {
     series[static_cast<std::size_t>(q)].name = names[q];
   }
   // the equivalence test's tolerances: an energy changes twice as much as the velocities
-  // it is quadratic in; a bed at rest (the NV flow check's static bounds, u_x in
-  // sqrt(g d), KE in m g d) has no drift to be relative to
-  series[0].abs_tol = series[1].abs_tol = kStaticVelocity;
-  series[3].abs_tol = kStaticEnergy;
+  // it is quadratic in; the volume fraction at most 0.5 % of its mean (0.003 in phi, half
+  // the 24 degree bed's dilation under vibration: a 19 degree tolerance of 10 % would be
+  // no test of it); velocities and energy of a bed at rest (the NV flow check's static
+  // bounds, u_x in sqrt(g d), KE in m g d) have no drift to be relative to
+  series[0].at_rest = series[1].at_rest = kStaticVelocity;
+  series[3].at_rest = kStaticEnergy;
   series[3].tol_factor = 2.0;
+  series[2].max_rel_tol = 0.005;
   // incomplete cycles (the run's last frame opens a new one) would bias the series
   double most = 0;
   for (const auto &[key, s] : blocks) {
@@ -208,23 +211,28 @@ int run_steady(const SteadyOptions &o) {
       {"min_fraction", o.criteria.min_fraction},
       {"rel_tol", o.criteria.rel_tol},
       {"test", o.criteria.rel_tol > 0
-                   ? "equivalence: the least-squares change over the window and its standard "
-                     "error both within the tolerance (rel_tol of the mean, twice that for ke, "
-                     "at least 1e-3 for velocities and 1e-5 for ke), every series"
+                   ? "equivalence: every series at rest (velocities below 1e-3, ke below 1e-5) "
+                     "or its least-squares change over the window and that change's standard "
+                     "error (widened for the blocks' lag-1 autocorrelation) both within the "
+                     "tolerance (rel_tol of the mean, twice that for ke, at most 0.005 for bvf)"
                    : "significance: the least-squares slope over the window within t_max "
                      "standard errors, every series"}};
+  const bool equivalence = o.criteria.rel_tol > 0;
   for (std::size_t q = 0; q < series.size(); ++q) {
     const auto &t = res.tests[q];
-    j["tests"][series[q].name] = {{"slope", t.slope},
-                                  {"slope_se", t.slope_se},
-                                  {"t", t.t},
-                                  {"scatter", t.scatter},
-                                  {"drift_over_scatter", t.drift},
-                                  {"relative_drift", t.relative_drift},
-                                  {"relative_drift_se", t.relative_drift_se},
-                                  {"tolerance", t.tolerance},
-                                  {"resolved", t.resolved},
-                                  {"steady", t.steady}};
+    j["tests"][series[q].name] = {
+        {"slope", t.slope},
+        {"slope_se", t.slope_se},
+        {"t", t.t},
+        {"scatter", t.scatter},
+        {"drift_over_scatter", t.drift},
+        {"relative_drift", t.relative_drift},
+        {"relative_drift_se", t.relative_drift_se},
+        {"se_inflation", t.se_inflation},
+        {"tolerance", equivalence ? nlohmann::json(t.tolerance) : nullptr},
+        {"resolved", equivalence ? nlohmann::json(t.resolved) : nullptr},
+        {"at_rest", equivalence ? nlohmann::json(t.at_rest) : nullptr},
+        {"steady", t.steady}};
   }
   AtomicFile jf(fs::path(out).replace_extension(".json").string());
   jf.stream() << j.dump(2) << '\n';
@@ -254,8 +262,9 @@ Action add_steady_command(CLI::App &app) {
                   "least fraction of the series in the window")
       ->capture_default_str();
   cmd->add_option("--rel-tol", o->criteria.rel_tol,
-                  "equivalence test: steady when the change over the window and its standard "
-                  "error are both below this fraction of the mean (0: significance test, "
+                  "equivalence test: steady when each series is at rest, or its change over the "
+                  "window and that change's standard error are both below this fraction of its "
+                  "mean (twice that for ke, at most 0.005 for bvf; 0: significance test, "
                   "--t-max)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

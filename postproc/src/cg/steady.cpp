@@ -6,6 +6,27 @@
 
 namespace chutepost {
 
+namespace {
+// How much the slope's SE understates its error when neighbouring blocks remember each
+// other: sqrt((1 + rho) / (1 - rho)) for the lag-1 autocorrelation rho of the residuals
+// (the AR(1) variance inflation of a mean; rho clipped at 0.9, none when rho <= 0). A
+// flow that wanders over about its relaxation time (200 t0 at 24 degrees) outlasts a
+// 20 t0 block. From ten or so residuals rho is biased low, so this is a lower bound.
+double residual_inflation(const std::vector<double> &v, std::size_t s, double my, double slope,
+                          double mx) {
+  const std::size_t n = v.size() - s;
+  double c0 = 0, c1 = 0, previous = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = v[s + k] - (my + slope * (static_cast<double>(k) - mx));
+    c0 += r * r;
+    c1 += k > 0 ? r * previous : 0.0;
+    previous = r;
+  }
+  const double rho = c0 > 0 ? std::min(c1 / c0, 0.9) : 0.0;
+  return rho > 0 ? std::sqrt((1 + rho) / (1 - rho)) : 1.0;
+}
+} // namespace
+
 TrendTest trend_test(const Series &series, std::size_t s, const SteadyCriteria &c) {
   const std::vector<double> &v = series.values;
   TrendTest t;
@@ -38,15 +59,23 @@ TrendTest trend_test(const Series &series, std::size_t s, const SteadyCriteria &
   t.drift = t.scatter > 0 ? std::fabs(t.slope) * static_cast<double>(n) / t.scatter
                           : (t.slope == 0 ? 0.0 : INFINITY);
   const double change = std::fabs(t.slope) * static_cast<double>(n);
-  const double change_se = t.slope_se * static_cast<double>(n);
+  t.se_inflation = residual_inflation(v, s, my, t.slope, mx);
+  const double change_se = t.slope_se * t.se_inflation * static_cast<double>(n);
   const double mean = std::fabs(my);
   t.relative_drift = mean > 0 ? change / mean : (change == 0 ? 0.0 : INFINITY);
   t.relative_drift_se = mean > 0 ? change_se / mean : (change_se == 0 ? 0.0 : INFINITY);
   if (c.rel_tol > 0) {
-    const double tol = std::max(c.rel_tol * series.tol_factor * mean, series.abs_tol);
-    t.tolerance = mean > 0 ? tol / mean : INFINITY;
-    t.resolved = change_se <= tol;
-    t.steady = n >= c.min_window && change <= tol && t.resolved;
+    double largest = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      largest = std::max(largest, std::fabs(v[s + k]));
+    }
+    t.at_rest = series.at_rest > 0 && largest < series.at_rest;
+    t.tolerance = c.rel_tol * series.tol_factor;
+    if (series.max_rel_tol > 0) {
+      t.tolerance = std::min(t.tolerance, series.max_rel_tol);
+    }
+    t.resolved = t.relative_drift_se <= t.tolerance;
+    t.steady = n >= c.min_window && (t.at_rest || (t.relative_drift <= t.tolerance && t.resolved));
   } else {
     t.steady = n >= c.min_window && t.t < c.t_max;
   }

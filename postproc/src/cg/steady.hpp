@@ -4,17 +4,21 @@
 // holds at least `min_window` cycles and at least `min_fraction` of the series, so that
 // a slow drift cannot hide in a short final window. The start is the earliest window in
 // which every series passes.
-// With `rel_tol` > 0 (the paper scene) a series passes when its fitted change over the
-// window is within its tolerance AND the change's standard error is at most that
-// tolerance (an equivalence test, as the NV flow check's thermo criterion,
-// workflow/vibrochute/flow_criterion.py): a window too noisy to resolve the tolerance
+// With `rel_tol` > 0 (the paper scene) a series passes when it is at rest (every value
+// in the window below its `at_rest` bound, as the NV flow check's static bed) or when
+// its fitted change over the window is within its tolerance AND the change's standard
+// error is at most that tolerance, as the NV flow check's thermo criterion
+// (workflow/vibrochute/flow_criterion.py): a window too noisy to resolve the tolerance
 // shows nothing steady, however insignificant its trend (a 14 +/- 8 % change is not
-// steady), and a drift beyond it is not steady however significant. The tolerance is
-// rel_tol x |mean| x the series' tol_factor (2 for an energy, quadratic in the
-// velocities), or its abs_tol where that is larger (a bed at rest has no mean to be
-// relative to). With rel_tol = 0 the test is the significance test alone (|slope| within
-// t_max standard errors), which passes any trend the scatter hides: for the small demo
-// and test scenes only.
+// steady), and a drift beyond it is not steady however insignificant. The change's SE is
+// widened for the residuals' lag-1 autocorrelation (blocks shorter than the flow's
+// memory are not independent). The tolerance, relative to |mean|, is rel_tol x the
+// series' tol_factor (2 for an energy, quadratic in the velocities), at most its
+// max_rel_tol. It is a 1 SE resolution: a change of 10 +/- 10 % passes a 10 % tolerance,
+// and the earliest of many windows is kept, so a slow drift of about the tolerance can
+// pass; the report gives every case's drift and its SE. With rel_tol = 0 the test is the
+// significance test alone (|slope| within t_max standard errors, no widening), which
+// passes any trend the scatter hides: for the small demo and test scenes only.
 #pragma once
 
 #include <string>
@@ -28,7 +32,8 @@ struct Series {
   std::string name;
   std::vector<double> values; // one per cycle (or block)
   double tol_factor = 1.0;    // of rel_tol
-  double abs_tol = 0.0;       // least tolerance, in the series' units
+  double max_rel_tol = 0.0;   // the tolerance at most this (0: no cap)
+  double at_rest = 0.0;       // at rest below this, in the series' units (0: never)
 };
 
 struct TrendTest {
@@ -37,8 +42,10 @@ struct TrendTest {
   double slope = 0, slope_se = 0, t = 0, scatter = 0, drift = 0;
   double relative_drift = 0;    // |slope| x window length / |mean|
   double relative_drift_se = 0; // its standard error
+  double se_inflation = 1;      // of the change's SE, for the blocks' autocorrelation
   double tolerance = 0;         // relative to |mean| (0: significance test)
   bool resolved = false;        // relative_drift_se <= tolerance
+  bool at_rest = false;         // every value below the series' at_rest bound
   bool steady = false;
 };
 
