@@ -210,13 +210,14 @@ int run_steady(const SteadyOptions &o) {
       {"min_window", criteria.min_window},
       {"min_fraction", o.criteria.min_fraction},
       {"rel_tol", o.criteria.rel_tol},
-      {"test", o.criteria.rel_tol > 0
-                   ? "equivalence: every series at rest (velocities below 1e-3, ke below 1e-5) "
-                     "or its least-squares change over the window and that change's standard "
-                     "error (widened for the blocks' lag-1 autocorrelation) both within the "
-                     "tolerance (rel_tol of the mean, twice that for ke, at most 0.005 for bvf)"
-                   : "significance: the least-squares slope over the window within t_max "
-                     "standard errors, every series"}};
+      {"test",
+       o.criteria.rel_tol > 0
+           ? "equivalence: each series at rest (every block's velocity below 1e-3, ke "
+             "below 1e-5) or its least-squares change over the window and that change's standard "
+             "error (widened for the blocks' lag-1 autocorrelation) both within the "
+             "tolerance (rel_tol of the mean, twice that for ke, at most 0.005 for bvf)"
+           : "significance: the least-squares slope over the window within t_max "
+             "standard errors, every series"}};
   const bool equivalence = o.criteria.rel_tol > 0;
   for (std::size_t q = 0; q < series.size(); ++q) {
     const auto &t = res.tests[q];
