@@ -131,14 +131,19 @@ TEST(Steady, ABedAtRestIsSteady) {
   EXPECT_TRUE(r.tests[0].at_rest);
   EXPECT_EQ(r.from, 0u);
   // ... but a bed that creeps at 1e-2 and slows down by a fifth is not at rest, nor one
-  // whose creep doubles from 1e-3 to 2e-3: a change far below 1e-3 in size, but not a
-  // bed whose every value is below the bound
+  // whose creep doubles from 1e-3 to 2e-3
   Series creep{"u", noisy(20, 7, 2e-4, [](double k) { return 0.01 * (1 - 0.2 * k / 20); })};
   creep.at_rest = kStaticVelocity;
   EXPECT_FALSE(detect_steady({creep}, c).steady);
   Series doubling{"u", noisy(20, 7, 1e-5, [](double k) { return 1e-3 * (1 + k / 20); })};
   doubling.at_rest = kStaticVelocity;
   EXPECT_FALSE(detect_steady({doubling}, c).steady);
+  // at rest means every block below the bound, not the mean: a ramp from 0 to 1.5e-3
+  // (mean 7.6e-4) is not at rest
+  Series ramp{"u", noisy(20, 7, 1e-5, [](double k) { return 8e-5 * k; })};
+  ramp.at_rest = kStaticVelocity;
+  c.min_fraction = 1.0;
+  EXPECT_FALSE(detect_steady({ramp}, c).steady);
 }
 
 TEST(Steady, CorrelatedBlocksWidenTheChangesError) {

@@ -36,14 +36,21 @@ class WindowCheck(unittest.TestCase):
         self.assertAlmostEqual(tol, 0.005)
 
     def test_the_equivalence_tests_own_verdicts_stand_at_its_tolerance(self):
-        # written by the equivalence test at the same tolerance: its verdict, which knows
-        # the at-rest bounds the relative numbers alone do not (a bed at rest: u ~ 1e-5)
-        at_rest = {"relative_drift": 0.7, "relative_drift_se": 0.2, "tolerance": 30.0, "t": 3.4,
-                   "slope": 1e-7, "steady": True}
-        verdict = {"criteria": {"rel_tol": 0.1}, "tests": {"u_mean": at_rest}}
+        # written by the test in force at the same tolerance: its verdict, which knows
+        # the at-rest bounds the relative numbers alone do not (a bed at rest: u ~ 1e-5),
+        # even where its drift is null (a mean of 0)
+        at_rest = {"relative_drift": 0.7, "relative_drift_se": 0.2, "se_inflation": 1.1, "tolerance": 0.1,
+                   "t": 3.4, "slope": 1e-7, "steady": True, "at_rest": True}
+        zero = dict(at_rest, relative_drift=None, relative_drift_se=None)
+        verdict = {"criteria": {"rel_tol": 0.1}, "tests": {"u_mean": at_rest, "u_surface": zero}}
         self.assertEqual(window_check(verdict, 0.1), [])
         # at another tolerance it is judged on the relative numbers
-        self.assertEqual(len(window_check(verdict, 0.005)), 1)
+        self.assertEqual(len(window_check(verdict, 0.005)), 2)
+        # the first equivalence test's verdicts (no se_inflation: an absolute floor, no
+        # cap) are not trusted: a BVF change of 5 % it passed at 10 % fails the cap
+        first = {"relative_drift": 0.05, "relative_drift_se": 0.001, "tolerance": 0.1, "t": 50.0,
+                 "slope": 1e-4, "steady": True}
+        self.assertEqual(len(window_check({"criteria": {"rel_tol": 0.1}, "tests": {"bvf": first}}, 0.1)), 1)
 
     def test_the_volume_fractions_tolerance_is_capped_and_an_unknown_se_fails(self):
         verdict = {"criteria": {"rel_tol": 0.005}, "tests": {"bvf": old_test(0.02, 10.0)}}

@@ -137,14 +137,17 @@ def steady_tolerance(scene, theta):
 
 def current_test_cell(got, rel_tol):
     """Whether the window a case was judged on passes the steady test in force (a case
-    run before the test became an equivalence test was judged by the earlier one)."""
+    run before the test became an equivalence test was judged by the earlier one), and
+    which series passed by being at rest."""
     failing = window_check(got["verdict"], rel_tol)
     if failing is None:
         return "no equivalence test (tolerance 0)"
-    if not failing:
-        return f"passes (tolerance {rel_tol:.2g})"
-    return "fails: " + "; ".join(f"{n} {d:+.2%} +/- {se:.2%} (tolerance {tol:.2%})" if se is not None
-                                 else f"{n} (its SE not known)" for n, d, se, tol in failing)
+    if failing:
+        return "fails: " + "; ".join(
+            f"{n} {d:+.2%} +/- {se:.2%} (tolerance {tol:.2%})" if d is not None and se is not None
+            else f"{n} (its change or that change's SE not known)" for n, d, se, tol in failing)
+    resting = [n for n, t in sorted(got["verdict"].get("tests", {}).items()) if t.get("at_rest")]
+    return f"passes (tolerance {rel_tol:.2g}" + (f"; at rest: {', '.join(resting)})" if resting else ")")
 
 
 def approach_section(a):
@@ -157,9 +160,11 @@ def approach_section(a):
              "steady's: mean u_x of the flow particles within 2 d of the free surface, not the top bin of "
              "the headline table); the signed drift of u_mean over the last window tested, +/- its SE, "
              "the verdict, and whether that window passes the steady test in force (chutepost steady's "
-             "equivalence test: every series' change over the window and its SE within the scene's "
-             "tolerance, twice that for the kinetic energy; a case judged by the earlier test, a slope "
-             "within 2.5 SE or a change below the tolerance, is checked on its steady.json's numbers).", "",
+             "equivalence test: every series at rest, each block's velocities below 1e-3 (g d)^1/2 and "
+             "kinetic energy below 1e-5 m g d, or its change over the window and that change's SE, "
+             "widened for the blocks' autocorrelation, within the scene's tolerance, twice that for the "
+             "kinetic energy, at most 0.5 % for BVF; a case judged by the earlier test, a slope within "
+             "2.5 SE or a change below the tolerance, is checked on its steady.json's numbers).", "",
              "| case | NV u_mean | u_mean at t (t0) | u_surface at t | drift over the tested window | verdict "
              "| the window by the test in force |",
              "|---|---|---|---|---|---|---|"]

@@ -98,27 +98,33 @@ def window_check(verdict, rel_tol):
     relative_drift_se) or at another tolerance is judged on its own numbers: the change's
     SE relative_drift / t (both from the same slope; not widened for the blocks'
     autocorrelation, which the earlier test did not measure, so a lower bound), the
-    tolerance rel_tol x the series' factor; a bed at rest cannot be told from them (its
-    relative numbers fail), nor a series whose t is 0 or missing (SE not known: fails)."""
+    tolerance rel_tol x the series' factor, at most its cap; a bed at rest cannot be told
+    from them (its relative numbers fail), nor a series whose t is 0 or missing or whose
+    change is null (not known: fails)."""
     if not rel_tol:
         return None
     failing = []
     for name, t in sorted(verdict.get("tests", {}).items()):
-        if t.get("relative_drift") is None:  # chutepost writes an infinite drift (mean 0) as null
-            failing.append((name, math.nan, None, rel_tol))
-            continue
-        drift = math.copysign(t["relative_drift"], t.get("slope") or 0.0)
         tol = min(rel_tol * TOL_FACTOR.get(name, 1.0), MAX_REL_TOL.get(name, math.inf))
-        if t.get("relative_drift_se") is not None and verdict.get("criteria", {}).get("rel_tol") == rel_tol:
-            ok, se, tol = t["steady"], t["relative_drift_se"], t.get("tolerance") or tol
-        elif t.get("t"):
-            se = t["relative_drift"] / t["t"]
-            ok = abs(drift) <= tol and se <= tol
-        else:
-            ok, se = False, None
-        if not ok:
+        # the test in force wrote it at this tolerance (se_inflation: not the first
+        # equivalence test's verdicts, which had an absolute floor and no cap)
+        if "se_inflation" in t and verdict.get("criteria", {}).get("rel_tol") == rel_tol:
+            if not t["steady"]:
+                failing.append((name, signed(t), t.get("relative_drift_se"), t.get("tolerance") or tol))
+            continue
+        drift = signed(t)
+        se = t["relative_drift"] / t["t"] if drift is not None and t.get("t") else None
+        if drift is None or se is None or not (abs(drift) <= tol and se <= tol):
             failing.append((name, drift, se, tol))
     return failing
+
+
+def signed(test):
+    """A test's relative change signed by its slope (chutepost gives its size), None where
+    chutepost wrote it as null (infinite: a mean of 0)."""
+    if test.get("relative_drift") is None:
+        return None
+    return math.copysign(test["relative_drift"], test.get("slope") or 0.0)
 
 
 def approach(stage_dir, every=100.0):

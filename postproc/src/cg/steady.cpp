@@ -59,7 +59,8 @@ TrendTest trend_test(const Series &series, std::size_t s, const SteadyCriteria &
   t.drift = t.scatter > 0 ? std::fabs(t.slope) * static_cast<double>(n) / t.scatter
                           : (t.slope == 0 ? 0.0 : INFINITY);
   const double change = std::fabs(t.slope) * static_cast<double>(n);
-  t.se_inflation = residual_inflation(v, s, my, t.slope, mx);
+  // the significance test (rel_tol 0) is the plain one: no widening there
+  t.se_inflation = c.rel_tol > 0 ? residual_inflation(v, s, my, t.slope, mx) : 1.0;
   const double change_se = t.slope_se * t.se_inflation * static_cast<double>(n);
   const double mean = std::fabs(my);
   t.relative_drift = mean > 0 ? change / mean : (change == 0 ? 0.0 : INFINITY);
