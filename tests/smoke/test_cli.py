@@ -212,6 +212,42 @@ class Cli(unittest.TestCase):
                 self.assertIn(message, res.stderr)
                 self.assertIn(steady, res.stderr)
 
+    def test_each_series_has_its_own_tolerance_and_at_rest_bound(self):
+        # the equivalence test's per-series settings (cmd_steady.cpp): KE twice rel_tol,
+        # BVF at most 0.005, velocities at rest below 1e-3 and KE below 1e-5
+        series = os.path.join(self.tmp, "tol-series.csv")
+        opts = ["--frames-per-block", "2", "--min-window", "2", "--bulk-series", series]
+        res = chutepost("steady", "--run", FLOW, "-o", os.path.join(self.tmp, "tol.csv"), *opts, "--rel-tol", "0.1")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.tmp, "tol.json")) as fh:
+            tests = json.load(fh)["tests"]
+        self.assertEqual({k: v["tolerance"] for k, v in tests.items()},
+                         {"u_surface": 0.1, "u_mean": 0.1, "bvf": 0.005, "ke": 0.2})
+        self.assertFalse(any(v["at_rest"] for v in tests.values()))  # a flowing bed
+        # the same frames with the velocities of a bed at rest (u_x below 1e-3) and the KE
+        # of a flowing one: the velocities are at rest, the KE is not
+        with open(series) as fh:
+            lines = fh.read().splitlines()
+        header = lines[1].split(",")
+        iu, im = header.index("u_surface"), header.index("u_mean")
+        rows = []
+        for k, line in enumerate(lines[2:]):
+            cells = line.split(",")
+            cells[iu], cells[im] = repr(5e-4 + 1e-5 * (k % 3)), repr(-2e-4)
+            rows.append(",".join(cells))
+        empty = os.path.join(self.tmp, "at-rest")
+        os.makedirs(empty)
+        shutil.copy(self.meta, empty)
+        with open(os.path.join(empty, "series.csv"), "w") as fh:
+            fh.write("\n".join(lines[:2] + rows) + "\n")
+        res = chutepost("steady", "--run", empty, "-o", os.path.join(self.tmp, "rest.csv"), "--frames-per-block", "2",
+                        "--min-window", "2", "--bulk-series", os.path.join(empty, "series.csv"), "--rel-tol", "0.1")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.tmp, "rest.json")) as fh:
+            tests = json.load(fh)["tests"]
+        self.assertEqual({k: v["at_rest"] for k, v in tests.items()},
+                         {"u_surface": True, "u_mean": True, "bvf": False, "ke": False})
+
     def test_a_kept_bulk_series_stands_in_for_dumps_that_are_gone(self):
         # CYCLES=auto keeps chutepost steady's per-frame series beside the run, so that a
         # run carried to another machine with its restart but not its early dumps is
