@@ -113,10 +113,16 @@ def window_check(verdict, rel_tol):
                 failing.append((name, signed(t), t.get("relative_drift_se"), t.get("tolerance") or tol))
             continue
         drift = signed(t)
-        se = t["relative_drift"] / t["t"] if drift is not None and t.get("t") else None
+        se = earlier_se(t) if drift is not None else None
         if drift is None or se is None or not (abs(drift) <= tol and se <= tol):
             failing.append((name, drift, se, tol))
     return failing
+
+
+def earlier_se(test):
+    """The change's SE of a test the earlier steady test wrote: relative_drift / t (both
+    from the same slope); None where t is 0 or missing."""
+    return test["relative_drift"] / test["t"] if test.get("t") else None
 
 
 def signed(test):
@@ -146,9 +152,9 @@ def approach(stage_dir, every=100.0):
         picked.append((rows[-1]["time"], rows[-1]["u_mean"], rows[-1]["u_surface"]))
     test = verdict.get("tests", {}).get("u_mean", {})
     drift = drift_se = None
-    if test.get("relative_drift") is not None and test.get("slope") is not None:
-        drift = math.copysign(abs(test["relative_drift"]), test["slope"])  # chutepost gives its size; the slope its sign
-        drift_se = test.get("relative_drift_se", abs(drift) / test["t"] if test.get("t") else None)
+    if test.get("slope") is not None:
+        drift = signed(test)
+        drift_se = test.get("relative_drift_se", earlier_se(test)) if drift is not None else None
     return {"series": picked, "drift": drift, "drift_se": drift_se, "steady": bool(verdict.get("steady")),
             "window_from": verdict.get("from_first_time"), "verdict": verdict}
 
