@@ -6,54 +6,15 @@ by 7/8 x 10 % = 8.75 % in its means and by sqrt(7/8) x 10 % = 9.35 % rms in u_x.
 preset that loses the dilation differs although its BVF is within 3 % of the reference's:
 the vibration effects are held to 3 % of the reference's effect."""
 import argparse
-import csv
-import json
 import os
 import shutil
 import tempfile
 import unittest
 
+from fabricate import finished_stage as stage
 from vibrochute import preset_compare
 
-NPHASE, BINS = 8, 12
-LOG = "Loop time of 36.0 on 1 procs for 1000 steps with 2000 atoms\n"
-
-
-def write_csv(path, rows):
-    with open(path, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-
-
-def stage(d, nphase, speed, bvf=0.567, bvf_plateau=None):
-    """A finished, post-processed stage whose velocities at phase bin k are speed(k) and
-    whose BVF is bvf at every phase (its BVF_plateau column bvf_plateau, none when None)."""
-    os.makedirs(d)
-    vibrated = nphase > 1
-    meta = {"stage": "vibrate" if vibrated else "flow", "status": "done", "final_step": 2000000, "dt": 1e-4,
-            "base_top": 4.0, "params": {"dt_max": "1e-4", "freq": "10", "nphase": str(nphase)},
-            "derived": {"kn": 2e5, "diameter": 1.0, "particle_mass": 1.0}}
-    if vibrated:
-        meta["vibration"] = {"period_steps": 1000}
-    with open(os.path.join(d, "meta.json"), "w") as fh:
-        json.dump(meta, fh)
-    for name, text in (("done", ""), ("log.lammps", LOG)):
-        with open(os.path.join(d, name), "w") as fh:
-            fh.write(text)
-    with open(os.path.join(d, "steady.json" if vibrated else "flow-check.json"), "w") as fh:
-        json.dump({"steady": True, "from_first_time": 0.0, "window": [0, 200], "thermo": {}}, fh)
-    with open(os.path.join(d, "profiles.json"), "w") as fh:
-        json.dump({"first_step": 0, "last_step": 2000000}, fh)
-    phases = [k / nphase for k in range(nphase)]
-    plateau = {} if bvf_plateau is None else {"BVF_plateau": bvf_plateau}
-    write_csv(os.path.join(d, "bulk.csv"), [
-        {"phase_bin": k, "phase": p, "BNS": 40.0, "BNS_se": 0.5, "BVF": bvf, "BVF_se": 1e-4, "surface": BINS,
-         "u_surface": 4.0 * speed(k), "u_surface_se": 0.01, **plateau} for k, p in enumerate(phases)])
-    write_csv(os.path.join(d, "profiles.csv"), [
-        {"phase_bin": k, "phase": p, "z_lo": j, "z_mid": j + 0.5, "z_hi": j + 1, "phi": 0.57, "rho": 0.6,
-         "ux": (j + 1) * 0.25 * speed(k), "ux_se": 0.002, "s_zz": 20.0 - j, "s_zz_se": 0.1}
-        for k, p in enumerate(phases) for j in range(BINS + 1)])
+NPHASE = 8
 
 
 class PresetCompare(unittest.TestCase):
@@ -111,6 +72,29 @@ class PresetCompare(unittest.TestCase):
         self.assertRegex(r[6], r"^[-+0-9.]+ \+/- [0-9.]+ / [-+0-9.]+ \+/- >=[0-9.]+$")
         self.assertNotIn("at most", r[2])  # u_surface's SE is the blocks' own
         self.assertNotIn(">=", self.row("24 deg, NV")[2])
+
+    def test_two_beds_at_rest_are_shown_not_divided(self):
+        # two static NV beds (u_surface 4e-6 and -2e-6): a relative difference would be
+        # -300 %; the cell shows both velocities, the verdict agrees (both at rest)
+        for preset, speed in (("", -5e-7), ("-fast", 1e-6)):
+            d = os.path.join(self.runs, f"paper-particles{preset}", "theta24", "flow")
+            shutil.rmtree(d)
+            stage(d, 1, lambda k, x=speed: x)
+        r = self.row("24 deg, NV")
+        self.assertEqual(r[2], "both at rest (4e-06 / -2e-06)", r)
+        self.assertTrue(r[3].startswith("both at rest ("), r)
+        self.assertEqual(r[7], "both at rest", r)
+        self.assertEqual(r[13], "agrees")
+
+    def test_one_bed_at_rest_is_a_difference(self):
+        # a preset whose bed stays at rest against a reference that flows: a number, not
+        # "both at rest", and it differs
+        d = os.path.join(self.runs, "paper-particles-fast", "theta24", "flow")
+        shutil.rmtree(d)
+        stage(d, 1, lambda k: 1e-6)
+        r = self.row("24 deg, NV")
+        self.assertTrue(r[2].startswith("-100.00 %"), r)
+        self.assertIn("differs: u_surface, u_mean", r[13])
 
 
 if __name__ == "__main__":

@@ -97,6 +97,20 @@ def fmt(rel_z, bound=""):
     return f"{100 * rel:+.2f} % (at most {abs(z):.1f} SE)" if bound else f"{100 * rel:+.2f} % ({z:+.1f} SE)"
 
 
+def both_at_rest(m, ref, key):
+    """Both velocities below the static speed: a relative difference of two numbers near 0
+    is noise over noise (thousands of per cent), so such a pair is shown as it is."""
+    return abs(m[key][0]) < STATIC_SPEED and abs(ref[key][0]) < STATIC_SPEED
+
+
+def scalar_cell(m, ref, key):
+    """The cell of u_surface, u_mean or BVF: the difference with its SE count, or both
+    velocities where both beds are at rest."""
+    if key != "bvf" and both_at_rest(m, ref, key):
+        return f"both at rest ({m[key][0]:.2g} / {ref[key][0]:.2g})"
+    return fmt(scalar_difference(m[key], ref[key]), bound_of(m, ref, key))
+
+
 def effect_cell(m, key, scale, digits):
     """'e +/- se' of an effect, '+/- >=se' where its SE is a lower bound."""
     e, se = m[key]
@@ -121,8 +135,8 @@ def agreement(m, ref):
     with nothing and widens nothing."""
     off = []
     for name in ("u_surface", "u_mean", "bvf"):
-        if name != "bvf" and abs(m[name][0]) < STATIC_SPEED and abs(ref[name][0]) < STATIC_SPEED:
-            continue  # both at rest
+        if name != "bvf" and both_at_rest(m, ref, name):
+            continue
         rel, z = scalar_difference(m[name], ref[name])
         if not abs(rel) <= AGREE and not abs(z) <= 2:
             off.append(name)
@@ -205,15 +219,17 @@ def table(a):
                 dilation = f"{effect_cell(m, 'bvf_effect', 1, 4)} / {effect_cell(ref, 'bvf_effect', 1, 4)}"
             pairs = phase_aligned(m, ref)
             ux = profile_difference(*pairs, "ux", (m["relative_scatter"], ref["relative_scatter"]))
+            ux_cell = ("both at rest" if both_at_rest(m, ref, "u_surface")
+                       else f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f})")
             szz = profile_difference(*pairs, "s_zz")
             sound = (f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(m), freq):.3g} / "
                      f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(ref), freq):.3g}"
                      if float(freq) > 0 else "")
             lines.append(
                 f"| {preset} | {label} | "
-                + " | ".join(fmt(scalar_difference(m[k], ref[k]), bound_of(m, ref, k)) for k in ("u_surface", "u_mean", "bvf"))
+                + " | ".join(scalar_cell(m, ref, k) for k in ("u_surface", "u_mean", "bvf"))
                 + f" | {effect} | {dilation} | "
-                f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f}) | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
+                f"{ux_cell} | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps')}) | "
                 f"{m['wall_s'] / 3600:.3g} ({per_t0(m, ref, 'wall_s')}) | {rule_cells(preset, m, ref, freq)}{unsteady(m, ref)} |")

@@ -13,7 +13,7 @@ import os
 import shutil
 import time
 
-from .casedata import LOWER_BOUND_NOTE, Run, Value, cell, ratio, read_rows, value_of
+from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from . import fast_path
@@ -324,12 +324,13 @@ def headline_cells(scatter, d, b, nv_dir, nv):
     run, run_nv = Run(d, scatter), Run(nv_dir, scatter)
     u = run.widened(value_of(b, "u_surface"))
     u_nv = run_nv.widened(value_of(nv, "u_surface"))
-    nan = Value(float("nan"), float("nan"))
-    gain = ratio(u, u_nv) if u_nv.v else nan
-    mean_gain = ratio(run.cycle_mean("u_surface"), u_nv) if u_nv.v else nan
+    if abs(u_nv.v) < STATIC_SPEED:  # over a bed at rest a ratio is noise over noise
+        gains = ["n/a (NV at rest)"] * 2
+    else:
+        gains = [f"{ratio(u, u_nv):.3f}", f"{ratio(run.cycle_mean('u_surface'), u_nv):.3f}"]
     bvf = run.series("BVF")
     lo, hi = min(bvf, key=lambda v: v.v), max(bvf, key=lambda v: v.v)
-    return [str(u), str(u_nv), f"{gain:.3f}", f"{mean_gain:.3f}",
+    return [str(u), str(u_nv), *gains,
             f"{run.cycle_mean('BVF').v:.4f} ({lo.v:.4f}, {hi.v:.4f})", f"{value_of(nv, 'BVF'):.4f}"]
 
 
