@@ -35,7 +35,8 @@ def measures(a, preset, theta, freq, scatter=None):
 
 def summary(d):
     # every stage folder of the stubbed runs has finished, one hour each
-    return {"wall_s": 3600.0, "core_s": 3600.0, "atom_steps": 1e9, "meta": {}}
+    return {"wall_s": 3600.0, "core_s": 3600.0, "atom_steps": 1e9, "meta": {}, "ran_t0": 200.0,
+            "steady": "steady from 0 t0"}
 
 
 def totals(d):
@@ -102,6 +103,15 @@ class FastPath(unittest.TestCase):
         self.assertIn("their cost is unknown", fast_path.target_line(chains, c(small, unknown=["base"]), 2))
         self.assertIn("not excluded by these bounds", fast_path.target_line(chains, c(small), 2))
         self.assertNotIn(": met", fast_path.target_line(chains, c(small), 2))
+
+    def test_where_the_time_goes(self):
+        # the three stages of most core time, largest first, with how long each ran
+        h = 3600.0
+        c = {"spent": {"/runs/a/base": (0.1 * h, 0.1 * h), "/runs/a/nv": (2 * h, 2 * h),
+                       "/runs/a/f1": (1 * h, 1 * h), "/runs/a/f10": (0.5 * h, 4 * h)}}
+        line = fast_path.largest_stages(c, "/runs")
+        self.assertEqual(line, "Most of that core time: `a/f10` 4 h (200 t0 run, steady from 0 t0); "
+                               "`a/nv` 2 h (200 t0 run, steady from 0 t0); `a/f1` 1 h (200 t0 run, steady from 0 t0).")
 
     def test_a_missing_reference_bed_leaves_the_case_to_the_reference(self):
         with mock.patch.dict(RUNS, {"reference": {}}):

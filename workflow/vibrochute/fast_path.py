@@ -115,6 +115,19 @@ def target_line(chains, c, cores):
             f"wall time: {verdict}.")
 
 
+def largest_stages(c, runs, n=3):
+    """Where the time goes: the n stages that spent the most core time, with how long each
+    ran and from when it was steady (a transient of a few relaxation times, about 220 t0
+    each, costs more than the window sampled after it)."""
+    top = sorted(c["spent"].items(), key=lambda kv: -kv[1][1])[:n]
+    parts = []
+    for d, (_, core_s) in top:
+        s = stage_summary(d)
+        ran = f"{s['ran_t0']:.4g} t0 run, {s['steady'] or 'no steady test'}" if s else "not finished"
+        parts.append(f"`{os.path.relpath(d, runs)}` {core_s / 3600:.3g} h ({ran})")
+    return "Most of that core time: " + "; ".join(parts) + "."
+
+
 def versus(preset, m, ref):
     if m is None:
         return "not run yet (planned)"
@@ -165,7 +178,7 @@ def lines(a, scatter):
             f"each once): {len(stages) - len(missing)} of {len(stages)} finished, {c['wall_s'] / 3600:.3g} h of "
             f"LIGGGHTS loop time (summed over stages, whichever ran in parallel), {c['atom_steps']:.3g} atom-steps"
             + (f"; not finished: {len(missing)}." if missing else "."),
-            "", target_line(chains, c, a.cores)]
+            "", target_line(chains, c, a.cores) + " " + largest_stages(c, a.runs)]
     starts = warm_starts(a, stages)
     if starts:
         out += ["", "Warm starts, whose profile's own run is not counted: " + "; ".join(starts) + "."]
