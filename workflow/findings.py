@@ -32,7 +32,7 @@ import os
 import sys
 
 from vibrochute.casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
-                                 both, cell, fitted, fundamental, mean_of_correlated, near, peak_near,
+                                 both, cell, extreme_near, fitted, fundamental, mean_of_correlated, near, peak_of,
                                  phase_distance, phase_resolved, ratio, unresolved_text, value_of)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
@@ -69,7 +69,8 @@ def findings_19(rep, nv, cases, gamma):
     u_nv = nv.cycle_mean("u_surface")
     rep.add("19", "NV: the bed is static", f"u_surface = {u_nv}", f"|u_surface| < {STATIC_SPEED:g} (g d)^1/2",
             abs(u_nv.v) < STATIC_SPEED)
-    speeds_19(rep, u_nv, {f: c.cycle_mean("u_surface") for f, c in cases.items() if c.present})
+    speeds_19(rep, u_nv, {f: c.cycle_mean("u_surface") for f, c in cases.items() if c.present},
+              sorted(f for f, c in cases.items() if not c.present))
     for f, c in sorted(cases.items()):
         if c.present:
             case_19(rep, f, c, nv, gamma)
@@ -77,39 +78,53 @@ def findings_19(rep, nv, cases, gamma):
             rep.missing("19", f"f = {f:g}", c.path)
 
 
-def speeds_19(rep, u_nv, speeds):
-    """The bed flows for f <= 1, faster as f falls, and hardly at f = 10."""
+def speeds_19(rep, u_nv, speeds, absent=()):
+    """The bed flows for f <= 1, faster as f falls, and hardly at f = 10. While some of the
+    sweep's f <= 1 cases are absent, a finding about all of them is decided only by what
+    the absent ones cannot change: a case that breaks it (not consistent), or for f = 10
+    a case already fast enough (more cases only raise the fastest); else not measured."""
     a = "19"
     slow = sorted(f for f in speeds if f <= 1)
+    gaps = [f for f in absent if f <= 1]
+    pending = f"; not measured yet: {', '.join(f'f={f:g}' for f in gaps)}" if gaps else ""
+
+    def so_far(ok):  # True needs every f <= 1
+        return None if gaps and ok is not False else ok
     if slow:
         text = ", ".join(f"f={f:g}: {speeds[f]}" for f in slow)
-        rep.add(a, "vibrated at f <= 1 the bed flows", text,
+        rep.add(a, "vibrated at f <= 1 the bed flows", text + pending,
                 f"u_surface > NV + 3 SE and > {STATIC_SPEED:g} at every f <= 1",
-                all(speeds[f].v > max(u_nv.v + 3 * math.hypot(u_nv.se, speeds[f].se), STATIC_SPEED)
-                    for f in slow))
+                so_far(all(speeds[f].v > max(u_nv.v + 3 * math.hypot(u_nv.se, speeds[f].se), STATIC_SPEED)
+                           for f in slow)))
     else:
         rep.missing(a, "vibrated at f <= 1 the bed flows", "cases with f <= 1")
     if len(slow) >= 2:
         steps = [(speeds[lo].v - speeds[hi].v, math.hypot(speeds[lo].se, speeds[hi].se))
                  for lo, hi in zip(slow, slow[1:])]
-        rep.add(a, "faster as f falls", ", ".join(f"f={f:g}: {speeds[f]}" for f in slow),
+        rep.add(a, "faster as f falls", ", ".join(f"f={f:g}: {speeds[f]}" for f in slow) + pending,
                 "u_surface falls by more than 2 SE from each f <= 1 to the next higher one",
-                all(d > 2 * se for d, se in steps) or
-                (WITHIN_SE if all(d > 0 for d, _ in steps) else False))
+                so_far(all(d > 2 * se for d, se in steps) or
+                       (WITHIN_SE if all(d > 0 for d, _ in steps) else False)))
     if 10.0 in speeds and slow:
         fastest = max(speeds[f].v for f in slow)
-        rep.add(a, "at f = 10 nearly static", f"u_surface(f=10) = {speeds[10.0]}; fastest f <= 1: {fastest:.4g}",
-                "u_surface(f=10) < 0.1 x the fastest f <= 1 case", speeds[10.0].v < 0.1 * fastest)
+        static = speeds[10.0].v < 0.1 * fastest
+        rep.add(a, "at f = 10 nearly static",
+                f"u_surface(f=10) = {speeds[10.0]}; fastest f <= 1: {fastest:.4g}{pending}",
+                "u_surface(f=10) < 0.1 x the fastest f <= 1 case", static or (None if gaps else False))
 
 
 def case_19(rep, f, c, nv, gamma):
     """One vibrated case at 19 degrees against its NV control."""
     a = "19"
     if f <= 1:
-        ok, text = peak_near(c.series("u_surface"), c.phases(), 0.5, 0.125)
-        rep.add(a, f"f = {f:g}: velocity peaks near T/2, lowest near 0/T", "u_surface: " + text,
-                "significant fundamental (> 3 SE) peaking within 1/8 of 0.5 (its minimum then "
-                "within 1/8 of 0)", ok)
+        u = c.series("u_surface")
+        high, high_text = extreme_near(u, c.phases(), 0.5, PHASE_TOL)
+        low, low_text = extreme_near(u, c.phases(), 0.0, PHASE_TOL, lowest=True)
+        rep.add(a, f"f = {f:g}: velocity peaks near T/2, lowest near 0/T",
+                f"u_surface: {high_text}; {low_text.split(' (')[0]}",
+                "significant oscillation (fundamental > 3 SE), highest within 1/8 of 0.5 and lowest "
+                "within 1/8 of 0 (each the parabola's vertex through its extreme bin)",
+                None if high is None else both(high, low))
     bvf = c.series("BVF")
     dev = max(abs(v.v - nv.cycle_mean("BVF").v) for v in bvf)
     rep.add(a, f"f = {f:g}: volume fraction stays at the static value",
@@ -297,6 +312,13 @@ def compression(rep, a, f, c, bvf_nv):
     phi lower than NV's except at the peak around 3T/4: where the peak is, and (the
     abstract's mechanism: vibration lowers the solid fraction) whether phi is below NV
     away from whichever peak it has (at every phase when it has none)."""
+    # the abstract's "reduction in the solid volume fraction": over the cycle
+    mean = c.cycle_mean("BVF")
+    gap, gap_se = bvf_nv.v - mean.v, math.hypot(mean.se, bvf_nv.se)
+    rep.add(a, f"f = {f:g}: phi lower than NV over the cycle",
+            f"cycle mean {mean}, NV {bvf_nv}: below by {gap / gap_se:.3g} SE",
+            "cycle-mean BVF below NV by more than 2 SE (below by less: undecided)",
+            gap > 2 * gap_se or (WITHIN_SE if gap > 0 else False))
     bvf = c.series("BVF")
     peak_name, lower_name = (f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4",
                              f"f = {f:g}: phi lower than NV except at its peak")
@@ -304,18 +326,23 @@ def compression(rep, a, f, c, bvf_nv):
         for name in (peak_name, lower_name):
             rep.add(a, name, unresolved(c, "BVF"), "", None)
         return
-    ok, text = peak_near(bvf, c.phases(), 0.75, PHASE_TOL)
-    rep.add(a, peak_name, f"BVF {text}", "significant fundamental peaking within 1/8 of 0.75", ok)
-    R, R_se, peak, _ = fundamental(bvf, c.phases())
-    peaked = R > 3 * R_se and math.isfinite(peak)
-    others = [v for p, v in zip(c.phases(), bvf) if not peaked or phase_distance(p, peak) > PHASE_TOL]
-    excess = max(v.v - bvf_nv.v + 2 * math.hypot(v.se, bvf_nv.se) for v in others)
+    ok, text = extreme_near(bvf, c.phases(), 0.75, PHASE_TOL)
+    rep.add(a, peak_name, f"BVF {text}",
+            "significant oscillation (fundamental > 3 SE) highest within 1/8 of 0.75 (the parabola's "
+            "vertex through the highest bin)", ok)
+    R, R_se, _, _ = fundamental(bvf, c.phases())
+    peaked = R > 3 * R_se
+    peak = peak_of(bvf, c.phases())[0]
+    # a bin exactly 1/8 from the peak is near it (phases are multiples of 1/nphase)
+    others = [v for p, v in zip(c.phases(), bvf) if not peaked or phase_distance(p, peak) > PHASE_TOL + 1e-9]
+    gaps = [(bvf_nv.v - v.v, math.hypot(v.se, bvf_nv.se)) for v in others]
     where = f"away from the peak ({peak:.3g})" if peaked else "at every phase (no significant peak)"
     rep.add(a, lower_name,
-            f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; {where} at most {max(v.v for v in others):.4g}",
-            "BVF below NV by more than 2 SE at every phase more than 1/8 from the fundamental's peak "
-            "(at every phase without one)",
-            excess < 0)
+            f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; {where} at most {max(v.v for v in others):.4g}, "
+            f"the least below NV by {min(d / se for d, se in gaps):.2g} SE",
+            "BVF below NV by more than 2 SE at every phase more than 1/8 from the peak (at every "
+            "phase without one); below, but not all by 2 SE: undecided",
+            all(d > 2 * se for d, se in gaps) or (WITHIN_SE if all(d > 0 for d, _ in gaps) else False))
 
 
 def surface_rise(rep, a, f, c, u_nv, gain):

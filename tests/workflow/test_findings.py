@@ -216,6 +216,13 @@ class Findings(unittest.TestCase):
             missing = [r for r in rows if r["finding"] == "f = 1"]
             self.assertEqual(len(missing), 1)
             self.assertEqual(missing[0]["verdict"], "not measured")
+            # findings about every f <= 1: not decided while f = 1 is missing, though the
+            # cases there hold them; f = 10 is slow beside them already, whatever f = 1 does
+            rows = {r["finding"]: r for r in rows}
+            for name in ("vibrated at f <= 1 the bed flows", "faster as f falls"):
+                self.assertEqual(rows[name]["verdict"], "not measured", name)
+                self.assertIn("not measured yet: f=1", rows[name]["measured"])
+            self.assertEqual(rows["at f = 10 nearly static"]["verdict"], "consistent")
 
     def test_replicas_side_by_side(self):
         with tempfile.TemporaryDirectory() as runs:
@@ -351,10 +358,65 @@ class Findings(unittest.TestCase):
             for name in expected:
                 self.assertEqual(rows.get(name), "not measured", (kind, name))
 
+    def test_a_wave_that_is_not_a_sine_peaks_where_it_is_highest(self):
+        # the measured 24 degree f = 0.1 BVF (reference campaign, bulk.csv): highest at
+        # 0.75, its fundamental at 0.885, more than 1/8 from 3T/4; the peak is where phi
+        # is highest (the parabola through 0.625, 0.75, 0.875: 0.78). Away from it phase 0
+        # is the closest to NV: below an NV of 0.57 by 29 SE, of 0.5661 by 1.3 SE
+        # (undecided), above an NV of 0.5655
+        measured = (0.56592, 0.56299, 0.55692, 0.55026, 0.54964, 0.56181, 0.57129, 0.56761)
+        late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731
+        for nv, lower in ((0.57, "consistent"), (0.5661, "undecided (missed by less than 2 SE)"),
+                          (0.5655, "not consistent")):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p, x=nv: x, lambda p: 4.0)
+                stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE, late,
+                      lambda p: measured[round(p * NPHASE)], lambda p: 4.6)
+                rows = {r["finding"]: r for r in run(scene, "24", "0.1")}
+            peak = rows["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4"]
+            self.assertEqual(peak["verdict"], "consistent", peak["measured"])
+            self.assertIn("highest at phase 0.778", peak["measured"])
+            self.assertIn("peak 0.885", peak["measured"])
+            self.assertEqual(rows["f = 0.1: phi lower than NV except at its peak"]["verdict"], lower, nv)
+
+    def test_a_velocity_highest_at_t2_but_lowest_at_t4_is_not_the_studys(self):
+        # 19 degrees, f = 0.1: highest at T/2 as the study says, but lowest at T/4, not 0/T
+        table = (1.0, 0.9, 0.5, 1.2, 1.5, 1.3, 1.1, 1.05)
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+            stage(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  lambda p: 10.0, lambda p: 0.592, lambda p: table[round(p * NPHASE)])
+            row = {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: velocity peaks near T/2, lowest near 0/T"]
+        self.assertEqual(row["verdict"], "not consistent", row["measured"])
+        self.assertIn("highest at phase 0.5", row["measured"])
+        self.assertIn("lowest at phase 0.2", row["measured"])
+
+    def test_the_peak_is_the_vertex_through_the_highest_bin(self):
+        from vibrochute.casedata import Value, peak_of
+        phases = [k / 8 for k in range(8)]
+        # a parabola about 0.8 near its top (phase distance linear there): its vertex
+        top = [Value(1 - min(abs(p - 0.8), 1 - abs(p - 0.8)) ** 2, 0.01) for p in phases]
+        peak, se = peak_of(top, phases)
+        self.assertAlmostEqual(peak, 0.8, places=12)
+        # the SE by propagation equals finite differences of the three bins' errors
+        def shifted(k, h):
+            vals = [Value(v.v + (h if i == k else 0.0), v.se) for i, v in enumerate(top)]
+            return peak_of(vals, phases)[0]
+        numeric = math.sqrt(sum(((shifted(k, 1e-7) - shifted(k, -1e-7)) / 2e-7 * 0.01) ** 2 for k in (5, 6, 7)))
+        self.assertAlmostEqual(se, numeric, places=6)
+        # across the cycle's end: highest at bin 0, the vertex just before it
+        wrapped = [Value(1 - min(abs(p - 0.98), 1 - abs(p - 0.98)) ** 2, 0.01) for p in phases]
+        self.assertAlmostEqual(peak_of(wrapped, phases)[0], 0.98, places=12)
+
     def test_a_bed_dilated_at_every_phase_is_lower_than_nv(self):
         late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731
         rows = self.verdicts_24(late, lambda p: 0.55)
         self.assertEqual(rows["f = 0.1: phi lower than NV except at its peak"], "consistent")
+        self.assertEqual(rows["f = 0.1: phi lower than NV over the cycle"], "consistent")
+        # a bed denser than NV's (0.57) at every phase: not lower, over the cycle or at any phase
+        rows = self.verdicts_24(late, lambda p: 0.575)
+        self.assertEqual(rows["f = 0.1: phi lower than NV over the cycle"], "not consistent")
+        self.assertEqual(rows["f = 0.1: phi lower than NV except at its peak"], "not consistent")
         self.assertEqual(rows["f = 0.1: the bed compresses and dilates, phi peaks near 3T/4"], "not consistent")
 
     def out_of_phase_verdict(self, bns):

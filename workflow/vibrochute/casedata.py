@@ -1,7 +1,7 @@
 """The post-processed outputs of a stage folder as measured values with standard errors,
 and the tests the findings are built from (workflow/findings.py): a Value, a Run (one
 stage folder's bulk, profiles, balance, network and flow-curve outputs), a Report of
-verdicts, and the comparisons (near, peak_near, fundamental, both) that treat a miss by
+verdicts, and the comparisons (near, extreme_near, fundamental, both) that treat a miss by
 less than 2 SE as undecided rather than as a verdict."""
 import csv
 import json
@@ -147,15 +147,37 @@ def unresolved_text(values):
     return f"{len(values)} phase bins, SEs {known} (a fit needs {MIN_PHASES} with SEs)"
 
 
-def peak_near(values, phases, target, tol):
-    """Verdict and text: the fundamental's peak lies within tol (cycles) of target. A
-    series without a significant fundamental (R < 3 SE) has no peak to speak of: False;
-    one too short or without SEs cannot tell: None (not measured)."""
+def peak_of(values, phases):
+    """Where a phase series (equally spaced phases, periodic) is highest: the highest bin's
+    phase moved to the vertex of the parabola through it and its two neighbours, with the
+    SE of that phase from the three bins' errors; (peak, peak_se) in cycles. Not the
+    fundamental's phase: a wave that is not a sine peaks elsewhere (the 24 degree f = 0.1
+    BVF is highest at 0.75, its fundamental at 0.885)."""
+    n = len(values)
+    k = max(range(n), key=lambda i: values[i].v)
+    lo, mid, hi = values[(k - 1) % n], values[k], values[(k + 1) % n]
+    curvature = lo.v - 2 * mid.v + hi.v  # <= 0 at the highest bin
+    if curvature == 0:  # flat top: the bin itself
+        return phases[k] % 1.0, 0.5 / n
+    shift = 0.5 * (lo.v - hi.v) / curvature  # in bins, within +/- 1/2
+    # d shift / d (lo, mid, hi)
+    grads = ((hi.v - mid.v) / curvature ** 2, (lo.v - hi.v) / curvature ** 2, (mid.v - lo.v) / curvature ** 2)
+    shift_se = math.sqrt(sum((g * x.se) ** 2 for g, x in zip(grads, (lo, mid, hi))))
+    return (phases[k] + shift / n) % 1.0, shift_se / n
+
+
+def extreme_near(values, phases, target, tol, lowest=False):
+    """Verdict and text: the series' highest (lowest) phase, peak_of, lies within tol
+    (cycles) of target. A series without a significant oscillation (fundamental amplitude
+    R < 3 SE) has no peak to speak of: False; one too short or without SEs cannot tell:
+    None (not measured); a peak off by less than tol + 2 SE: undecided."""
     if not phase_resolved(values):
         return None, unresolved_text(values)
-    R, R_se, peak, peak_se = fundamental(values, phases)
-    text = (f"fundamental peak at phase {fitted(peak, peak_se, values):.3g} (amplitude "
-            f"{fitted(R, R_se, values):.3g})")
+    R, R_se, phase, phase_se = fundamental(values, phases)
+    signed = [Value(-v.v, v.se, v.lower_bound) for v in values] if lowest else values
+    peak, peak_se = peak_of(signed, phases)
+    text = (f"{'lowest' if lowest else 'highest'} at phase {fitted(peak, peak_se, values):.3g} "
+            f"(fundamental: amplitude {fitted(R, R_se, values):.3g}, peak {phase:.3g})")
     if not R > 3 * R_se:
         return False, text + "; amplitude not significant"
     off = phase_distance(peak, target)
