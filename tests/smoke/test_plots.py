@@ -65,7 +65,8 @@ class Plots(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(figdir, "fig3b-24-velocity_by_frequency.png")))
         self.assertIn("](reproduction/fig3b-24-velocity_by_frequency.png)", text)
         # figure 9 is of f = 0.1, not run here
-        self.assertIn("Ours: not run yet (no `theta24/f0.1-G0.5-n8/vibrate/plots/velocity_phi.png`)", text)
+        self.assertIn("Ours: the case has not finished (no `theta24/f0.1-G0.5-n8/vibrate/plots/velocity_phi.png`)",
+                      text)
         self.assertIn("| f = 10: surface velocity changes little |", text)
         # the approach to the steady state: this case ran a fixed number of cycles
         self.assertRegex(text, r"\| 24 deg, f = 10 \| [^|]+ \| no steady test \(a fixed number of cycles\) \|")

@@ -101,11 +101,13 @@ def balance_case_19(scene, **balance):
           lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), **balance)
 
 
-def scatter_file(scene, relative, window):
-    """A window-scatter JSON (workflow/window_scatter.py's keys) in the scene folder."""
+def scatter_file(scene, relative, window, theta=None):
+    """A window-scatter JSON (workflow/window_scatter.py's keys) in the scene folder,
+    measured at `theta` (None: no angle recorded)."""
     path = os.path.join(scene, "scatter.json")
     with open(path, "w") as f:
-        json.dump({"window_t0": window, "u_x": {"relative_scatter": relative}}, f)
+        json.dump({"window_t0": window, "u_x": {"relative_scatter": relative},
+                   **({} if theta is None else {"theta": theta})}, f)
     return path
 
 
@@ -486,6 +488,21 @@ class Findings(unittest.TestCase):
         self.assertIn("0.0005", row["measured"])
         self.assertIn("theta19/flow", note)  # the NV control has none here
         self.assertNotIn("vibrate", note)
+
+    def test_a_scatter_of_another_angle_leaves_a_lower_bound(self):
+        # a 24 degree scatter widens a 24 degree case's surface velocity (plainly) and a
+        # 19 degree case's to a lower bound (>=): the 19 degree bed's scatter is unmeasured
+        def measured(theta, scatter_theta):
+            with tempfile.TemporaryDirectory() as scene:
+                for d, n in ((os.path.join(scene, f"theta{theta}", "flow"), 1),
+                             (os.path.join(scene, f"theta{theta}", f"f10-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE)):
+                    stage(d, n, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                    with open(os.path.join(d, "meta.json"), "w") as f:
+                        json.dump({"dt": 1e-4, "params": {"theta": str(theta)}}, f)
+                rows = run(scene, theta, "10", "--window-scatter", scatter_file(scene, 0.01, 200, scatter_theta))
+                return {r["finding"]: r["measured"] for r in rows}
+        self.assertNotIn(">=", measured("24", 24)["f = 10: surface velocity changes little"])
+        self.assertIn(">=", measured("19", 24)["NV: the bed is static"])
 
     def test_an_se_without_a_blocking_plateau_is_shown_as_a_lower_bound(self):
         # BNS, BVF, u_surface flagged 0 (no plateau): their SEs are written >=; flagged 1 or

@@ -84,7 +84,7 @@ class Figures(unittest.TestCase):
         # Fig. 9 whose plot exists: the first is removed and said not run, the second copied
         root = tempfile.mkdtemp(prefix="vc-figures-")
         self.addCleanup(shutil.rmtree, root, True)
-        a = argparse.Namespace(scene_dir=os.path.join(root, "campaign"), gamma="0.5", nphase="8")
+        a = argparse.Namespace(scene_dir=os.path.join(root, "campaign"), gamma="0.5", nphase="8", freqs="0.1 10")
         plots = os.path.join(case_dir(a.scene_dir, "24", "0.1", "0.5", "8"), "plots")
         os.makedirs(plots)
         with open(os.path.join(plots, "velocity_phi.png"), "wb") as f:
@@ -100,7 +100,7 @@ class Figures(unittest.TestCase):
         self.assertEqual(sorted(os.listdir(figdir)), ["fig9-24-velocity_phi.png"])
         self.assertIn("![figure 9](reproduction/fig9-24-velocity_phi.png)", text)
         self.assertIn("### Figure 4 (19 deg, f = 0.1)\n\nStudy:", text)
-        self.assertRegex(text, r"### Figure 4 \(19 deg, f = 0.1\)\n\nStudy: [^\n]*\n\nOurs: not run yet")
+        self.assertRegex(text, r"### Figure 4 \(19 deg, f = 0.1\)\n\nStudy: [^\n]*\n\nOurs: the case has not finished")
 
 
 if __name__ == "__main__":

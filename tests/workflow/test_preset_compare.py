@@ -81,9 +81,11 @@ class PresetCompare(unittest.TestCase):
             shutil.rmtree(d)
             stage(d, 1, lambda k, x=speed: x)
         r = self.row("24 deg, NV")
-        self.assertEqual(r[2], "both at rest (4e-06 / -2e-06)", r)
-        self.assertTrue(r[3].startswith("both at rest ("), r)
+        self.assertEqual(r[2], "both at rest: 4e-06 / -2e-06 (g d)^1/2", r)
+        self.assertTrue(r[3].startswith("both at rest: "), r)
+        self.assertEqual(r[4], "+0.00 % (beds at rest: no sampling error)", r)  # BVF: no SE count
         self.assertEqual(r[7], "both at rest", r)
+        self.assertEqual(r[8], "0.00 % (beds at rest: no sampling error)", r)
         self.assertEqual(r[13], "agrees")
 
     def test_one_bed_at_rest_is_a_difference(self):

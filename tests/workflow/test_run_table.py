@@ -51,6 +51,18 @@ class RunTable(unittest.TestCase):
         for name, vib_from in (("unset", None), ("nv", "nv")):
             self.assertIn("| vibrate | NV, 3 cycles | 15 | steady from 4 t0 |", self.row(vibrate(self.root, name, vib_from)))
 
+    def test_a_case_judged_by_the_earlier_steady_test_says_so(self):
+        # its tests without se_inflation: the slope test before the equivalence test
+        d = vibrate(self.root, "earlier")
+        tests = {"u_mean": {"steady": True, "relative_drift": 0.002, "t": 1.0}}
+        with open(os.path.join(d, "steady.json"), "w") as fh:
+            json.dump({"steady": True, "from_first_time": 4.0, "tests": tests}, fh)
+        self.assertIn("| steady from 4 t0 (earlier test) |", self.row(d))
+        tests["u_mean"]["se_inflation"] = 1.2
+        with open(os.path.join(d, "steady.json"), "w") as fh:
+            json.dump({"steady": True, "from_first_time": 4.0, "tests": tests}, fh)
+        self.assertIn("| steady from 4 t0 |", self.row(d))
+
     def test_a_case_from_a_neighbouring_frequency(self):
         self.assertIn("| vibrate | f = 0.1, 3 cycles |", self.row(vibrate(self.root, "from01", "0.1")))
 

@@ -233,6 +233,9 @@ class Run:
         self.network = read_rows(os.path.join(path, "network.csv"))
         self.flowcurve = read_json(os.path.join(path, "flowcurve.json"))
         self.flow_check = read_json(os.path.join(path, "flow-check.json"))  # NV only
+        meta = read_json(os.path.join(path, "meta.json")) or {}
+        theta = (meta.get("params") or {}).get("theta")
+        self.theta = float(theta) if theta is not None else None
 
     @property
     def present(self):
@@ -247,10 +250,14 @@ class Run:
         """A window-mean velocity's Value with its SE widened by the window-to-window
         scatter, the variation of a window's mean that no block within it sees: a lower
         bound no more once that scatter is at least the blocks' SE (a static bed's, near 0,
-        leaves it one); unchanged without a scatter."""
+        leaves it one); unchanged without a scatter. A scatter measured at another angle
+        leaves a lower bound: the 19 degree bed flows in bursts that the 24 degree flow's
+        scatter does not know."""
         v, se = widened(self.scatter, (value.v, value.se), self.path)
         scatter = math.sqrt(max(se * se - value.se * value.se, 0.0)) if math.isfinite(se) else 0.0
-        return Value(v, se, value.lower_bound and not scatter >= value.se)
+        foreign = (self.scatter is not None and None not in (self.scatter.theta, self.theta)
+                   and abs(self.scatter.theta - self.theta) > 1e-9)
+        return Value(v, se, foreign or (value.lower_bound and not scatter >= value.se))
 
     def phases(self):
         return [r["phase"] for r in self.bulk]

@@ -97,6 +97,11 @@ def fmt(rel_z, bound=""):
     return f"{100 * rel:+.2f} % (at most {abs(z):.1f} SE)" if bound else f"{100 * rel:+.2f} % ({z:+.1f} SE)"
 
 
+# Two beds at rest: every frame samples the same frozen packing, so an SE from the frames
+# is about 0 and says nothing of how another packing would differ; no SE count is shown
+AT_REST_SE = "(beds at rest: no sampling error)"
+
+
 def both_at_rest(m, ref, key):
     """Both velocities below the static speed: a relative difference of two numbers near 0
     is noise over noise (thousands of per cent), so such a pair is shown as it is."""
@@ -107,7 +112,9 @@ def scalar_cell(m, ref, key):
     """The cell of u_surface, u_mean or BVF: the difference with its SE count, or both
     velocities where both beds are at rest."""
     if key != "bvf" and both_at_rest(m, ref, key):
-        return f"both at rest ({m[key][0]:.2g} / {ref[key][0]:.2g})"
+        return f"both at rest: {m[key][0]:.2g} / {ref[key][0]:.2g} (g d)^1/2"
+    if both_at_rest(m, ref, "u_surface"):  # a frozen bed's samples are one state: SE about 0
+        return f"{100 * scalar_difference(m[key], ref[key])[0]:+.2f} % {AT_REST_SE}"
     return fmt(scalar_difference(m[key], ref[key]), bound_of(m, ref, key))
 
 
@@ -187,14 +194,16 @@ def table(a):
     lines = [note(scatter) + f" Rule: a softened preset is valid for a vibrated case when t_sound / T <= "
              f"{preset_rule.SOUND_RULE:g} (H the reference bed's depth above the base's top); a preset with the "
              "study's contacts (reference, stiff) is valid at every f, whatever its t_sound / T, which is the "
-             "reference's own. Measured: u_surface, u_mean and BVF (cycle means over the phase bins; profile "
-             f"differences rms over phases and depths) each within {AGREE:.0%} of the reference or within 2 SE; the vibration "
+             "reference's own. Measured: u_surface, u_mean and BVF (cycle means over the phase bins) "
+             f"each within {AGREE:.0%} of the reference or within 2 SE; the vibration "
              f"effects (u_surface's relative rise, BVF's change) within {AGREE:.0%} of the reference's effect or 2 SE "
-             "(two static beds agree in their velocities). Costs: the "
+             f"(two static beds agree in their velocities). BVF's {AGREE:.0%} (about 0.017) exceeds every "
+             "vibration effect on it, which is why the BVF change is held to the reference's change. The u_x and "
+             "sigma_zz profile differences (rms over phases and depths) are shown, not part of the verdict. Costs: the "
              "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "
              "made at different times, on a shared machine and at other rank counts, are only "
-             "indicative; atom-steps are exact). " + LOWER_BOUND_NOTE + " A difference whose SE is "
-             "one is written (at most z SE): its count of SEs is an upper bound.", "",
+             "indicative; atom-steps are exact). " + LOWER_BOUND_NOTE + " A difference with such an "
+             "SE is written (at most z SE): its count of SEs is an upper bound.", "",
              "| preset | case | u_surface | u_mean | BVF | u_surface effect (preset / reference) | "
              "BVF change (preset / reference) | "
              "u_x rms (rms of diff / SE) | sigma_zz rms (rms of diff / SE) | t_sound / T (preset / reference) | "
@@ -219,9 +228,11 @@ def table(a):
                 dilation = f"{effect_cell(m, 'bvf_effect', 1, 4)} / {effect_cell(ref, 'bvf_effect', 1, 4)}"
             pairs = phase_aligned(m, ref)
             ux = profile_difference(*pairs, "ux", (m["relative_scatter"], ref["relative_scatter"]))
-            ux_cell = ("both at rest" if both_at_rest(m, ref, "u_surface")
-                       else f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f})")
             szz = profile_difference(*pairs, "s_zz")
+            at_rest = both_at_rest(m, ref, "u_surface")
+            ux_cell = "both at rest" if at_rest else f"{100 * ux['rms_rel']:.2f} % ({ux['rms_z']:.2f})"
+            szz_cell = (f"{100 * szz['rms_rel']:.2f} % {AT_REST_SE}" if at_rest
+                        else f"{100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f})")
             sound = (f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(m), freq):.3g} / "
                      f"{preset_rule.sound_over_period(ref, preset_rule.stiffness(ref), freq):.3g}"
                      if float(freq) > 0 else "")
@@ -229,7 +240,7 @@ def table(a):
                 f"| {preset} | {label} | "
                 + " | ".join(scalar_cell(m, ref, k) for k in ("u_surface", "u_mean", "bvf"))
                 + f" | {effect} | {dilation} | "
-                f"{ux_cell} | {100 * szz['rms_rel']:.2f} % ({szz['rms_z']:.2f}) | "
+                f"{ux_cell} | {szz_cell} | "
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps')}) | "
                 f"{m['wall_s'] / 3600:.3g} ({per_t0(m, ref, 'wall_s')}) | {rule_cells(preset, m, ref, freq)}{unsteady(m, ref)} |")

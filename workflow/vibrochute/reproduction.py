@@ -96,7 +96,7 @@ def figure_section(a, findings, figdir, rel_figdir):
             written.add(target)
             lines.append(f"![figure {fig}]({rel_figdir}/{target})")
         else:
-            lines.append(f"Ours: not run yet (no `{os.path.relpath(src, a.scene_dir)}`).")
+            lines.append(f"Ours: {figure_missing(a, angle, freq)} (no `{os.path.relpath(src, a.scene_dir)}`).")
         lines.append("")
         rows = matching(findings, angle, prefixes)
         if rows:
@@ -105,6 +105,16 @@ def figure_section(a, findings, figdir, rel_figdir):
                       f"{r['verdict']} |" for r in rows]
             lines.append("")
     return lines, written
+
+
+def figure_missing(a, angle, freq):
+    """Why a figure of the study has no counterpart yet: its case(s) have not finished,
+    or they have and the figure was not plotted."""
+    freqs = a.freqs.split() if freq is None else [freq]
+    running = [f for f in freqs if stage_summary(case_dir(a.scene_dir, angle, f, a.gamma, a.nphase)) is None]
+    if not running:
+        return "not plotted yet (`make plots`)" if freq else "not plotted yet (`make plots-angle`)"
+    return "the case has not finished" if freq else f"not every case has finished (f = {', '.join(running)})"
 
 
 def remove_stale_figures(figdir, written):
@@ -116,7 +126,12 @@ def remove_stale_figures(figdir, written):
 
 
 def findings_section(findings):
-    lines = ["## Findings (docs/definitions.md, the study's statements as tests)", ""]
+    lines = ["## Findings (docs/definitions.md, the study's statements as tests)", "",
+             "SPEC.md 8 states the findings for the vibrated cases in general (19 degrees: every f <= 1; "
+             "24 degrees: f <= 0.2). The study shows the 19 degree phase findings (velocity, network, "
+             "stresses, balance) and the 24 degree compression, binary collisions and stress phase at "
+             "f = 0.1 only: a row at another frequency tests SPEC 8's reading, not a statement the study made.",
+             ""]
     if findings is None:
         return lines + ["Not written yet: `make findings` has not run on these runs.", ""]
     lines += ["| angle | finding | measured | criterion | verdict |", "|---|---|---|---|---|"]
@@ -143,11 +158,18 @@ def current_test_cell(got, rel_tol):
     if failing is None:
         return "no equivalence test (tolerance 0)"
     if failing:
-        return "fails: " + "; ".join(
-            f"{n} {d:+.2%} +/- {se:.2%} (tolerance {tol:.2%})" if d is not None and se is not None
-            else f"{n} (its change or that change's SE not known)" for n, d, se, tol in failing)
+        return "fails: " + "; ".join(failure(*f) for f in failing)
     resting = [n for n, t in sorted(got["verdict"].get("tests", {}).items()) if t.get("at_rest")]
-    return f"passes (tolerance {rel_tol:.2g}" + (f"; at rest: {', '.join(resting)})" if resting else ")")
+    return f"passes (tolerance {rel_tol:.2%}" + (f"; at rest: {', '.join(resting)})" if resting else ")")
+
+
+def failure(name, change, se, tol):
+    """One series that fails the equivalence test, and why: its change beyond the
+    tolerance, or its SE too large to resolve it (or either not known)."""
+    if change is None or se is None:
+        return f"{name} (its change or that change's SE not known)"
+    why = [w for w, bad in (("change above", abs(change) > tol), ("SE above", se > tol)) if bad]
+    return f"{name} {change:+.2%} +/- {se:.2%} ({' and '.join(why)} the tolerance {tol:.2%})"
 
 
 def approach_section(a):
@@ -186,6 +208,8 @@ def approach_section(a):
             drift = f"{got['drift']:+.2%}" if got["drift"] is not None else ""
             if drift and got["drift_se"] is not None:
                 drift += f" +/- {got['drift_se']:.2%}"
+            if got["verdict"].get("tests", {}).get("u_mean", {}).get("at_rest"):
+                drift = "at rest"  # a relative change of a mean near 0 is noise over noise
             verdict = f"steady from {got['window_from']:.4g} t0" if got["steady"] else "not steady yet"
             lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {surface} | {drift} | {verdict} "
                          f"| {current_test_cell(got, rel_tol)} |")
@@ -338,6 +362,23 @@ def headline_cells(scatter, d, b, nv_dir, nv):
             f"{run.cycle_mean('BVF').v:.4f} ({lo.v:.4f}, {hi.v:.4f})", f"{value_of(nv, 'BVF'):.4f}"]
 
 
+def preset_line(a, runs):
+    """What each preset is, as its campaign ran it: contact stiffness and time step (per
+    contact time) from the first NV control's meta.json found in its tree."""
+    parts = []
+    for preset in ["reference"] + [p for p in a.presets.split() if p != "reference"]:
+        tree = scene_dir(runs, a.scene, a.mode, preset)
+        metas = [load_json(os.path.join(flow_dir(tree, t), "meta.json")) for t in a.thetas.split()]
+        meta = next((m for m in metas if m and m.get("derived")), None)
+        if meta is None:
+            parts.append(f"{preset}: not run")
+            continue
+        d = meta["derived"]
+        parts.append(f"{preset}: kn {d['kn']:g}, dt {d['dt']:.3g} t0 (t_c / {d['contact_time'] / d['dt']:.3g})")
+    return ("The presets, as their campaigns ran them (NV control's meta.json; restitution, friction "
+            "and kt/kn are the study's in every one): " + "; ".join(parts) + ".")
+
+
 def presets_section(a, scatter):
     """Each accuracy preset's campaign against the reference, case by case, and its cost
     (the campaigns RUNS/<scene>-<mode>-<preset>/ beside the reference's scene folder)."""
@@ -346,6 +387,7 @@ def presets_section(a, scatter):
              "Each preset's case against the reference preset's same case (differences with "
              "the combined standard error in brackets, profiles in rms; t_sound / T: the time "
              "sound needs to cross the bed, H / (d sqrt(kn / m)), over the period).", ""]
+    lines += [preset_line(a, runs), ""]
     cases = " ".join(f"{t}:{f}" for t in a.thetas.split() for f in ["0"] + a.freqs.split())
     opts = argparse.Namespace(runs=runs, scene=a.scene, mode=a.mode, presets=a.presets, cases=cases,
                               gamma=a.gamma, nphase=a.nphase, window_scatter=a.window_scatter,
@@ -461,11 +503,13 @@ def other_start_section(a, scatter):
 
 
 def compared_cell(x, y):
-    """'x / y (+z SE)' of two Values, z their difference over the combined SE."""
+    """'x / y (+z SE)' of two Values, z their difference over the combined SE; '(at most
+    |z| SE)' where an SE is a lower bound (the count of SEs is then an upper bound)."""
     se = math.hypot(x.se, y.se)
-    bound = ", an SE >=: the size an upper bound" if x.lower_bound or y.lower_bound else ""
-    z = f" ({(x.v - y.v) / se:+.1f} SE{bound})" if math.isfinite(se) and se > 0 else ""
-    return f"{x} / {y}{z}"
+    if not (math.isfinite(se) and se > 0):
+        return f"{x} / {y}"
+    z = (x.v - y.v) / se
+    return f"{x} / {y} " + (f"(at most {abs(z):.1f} SE)" if x.lower_bound or y.lower_bound else f"({z:+.1f} SE)")
 
 
 def write(a):

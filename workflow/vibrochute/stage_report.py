@@ -33,7 +33,10 @@ def stage_summary(stage_dir):
         out["start"] = "NV" if vib_from in ("nv", None, "") else f"f = {vib_from}"
         steady = load_json(os.path.join(stage_dir, "steady.json"))
         if steady and steady.get("steady"):
-            out["steady"] = f"steady from {steady['from_first_time']:.4g} t0"
+            # judged before the steady test became an equivalence test (its tests have no
+            # se_inflation): docs/reproduction.md's approach table checks it by the test in force
+            earlier = steady.get("tests") and not any("se_inflation" in t for t in steady["tests"].values())
+            out["steady"] = f"steady from {steady['from_first_time']:.4g} t0" + (" (earlier test)" if earlier else "")
         else:
             out["steady"] = "not steady" if steady else "not checked"
     return out

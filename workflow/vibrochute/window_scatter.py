@@ -112,7 +112,8 @@ class WindowScatter:
     def describe(self):
         # measured on one angle's NV flow; applied to every case of the scene, at other
         # angles an assumption (a creeping bed's own block SEs are far larger anyway)
-        where = f", measured on the {self.theta:g} degree NV flow and applied to every angle" if self.theta else ""
+        where = (f", measured on the {self.theta:g} degree NV flow and applied to every angle; at other angles "
+                 "the SE so widened is written as a lower bound" if self.theta else "")
         return (f"{self.relative:.2%} of the velocity per {self.width:g} t0 window "
                 f"({os.path.relpath(self.path, ROOT)}{where})")
 
