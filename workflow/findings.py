@@ -298,7 +298,9 @@ def case_24(rep, f, c, nv):
                 f"binary fraction of contacts: cycle mean {mean_of_correlated(binary)}, "
                 f"highest {binary[top]} at phase {c.network[top]['phase']:g}, "
                 f"lowest {binary[low]} at phase {c.network[low]['phase']:g}",
-                "the highest phase's binary fraction > 0.5 (most contacts isolated pairs)", binary[top].v > 0.5)
+                "the highest phase's binary fraction > 0.5: most contacts isolated pairs (our reading of "
+                "the study's \"dominated by binary collisions\", which it shows in pictures of the network, "
+                "binary bonds \"clearly visible especially at T/4 and T/2\")", binary[top].v > 0.5)
     out_of_phase(rep, a, f, c, nv)
 
 

@@ -5,6 +5,7 @@ wrote (slope within 2.5 SE or change below the tolerance), judged on its numbers
 change's SE is relative_drift / t, a kinetic energy's tolerance twice the velocities'."""
 import unittest
 
+from vibrochute import reproduction
 from vibrochute.stage_report import window_check
 
 
@@ -68,6 +69,23 @@ class WindowCheck(unittest.TestCase):
     def test_no_tolerance_no_equivalence_test(self):
         self.assertIsNone(window_check({"tests": {"u_mean": old_test(0.5, 1.0)}}, 0))
 
+
+
+class ApproachCells(unittest.TestCase):
+    """reproduction.py's cells of the approach table from these verdicts."""
+
+    def test_both_velocities_signed_or_at_rest(self):
+        got = {"drifts": {"u_mean": (-0.0309, 0.0773), "u_surface": "at rest"}, "window_from": 240.0}
+        self.assertEqual(reproduction.drift_cell(got), "u_mean -3.09% +/- 7.73%; u_surface at rest "
+                                                       "(window from 240 t0 to the last block tested)")
+
+    def test_a_failure_says_what_is_above_the_tolerance(self):
+        self.assertEqual(reproduction.failure("u_mean", 0.0984, 0.1458, 0.1),
+                         "u_mean +9.84% +/- 14.58% (SE above the tolerance 10.00%)")
+        self.assertEqual(reproduction.failure("u_surface", 0.006, 0.0028, 0.005),
+                         "u_surface +0.60% +/- 0.28% (change above the tolerance 0.50%)")
+        self.assertIn("change above and SE above", reproduction.failure("ke", 0.3, 0.3, 0.2))
+        self.assertIn("not known", reproduction.failure("ke", None, 0.1, 0.2))
 
 if __name__ == "__main__":
     unittest.main()

@@ -172,6 +172,20 @@ def failure(name, change, se, tol):
     return f"{name} {change:+.2%} +/- {se:.2%} ({' and '.join(why)} the tolerance {tol:.2%})"
 
 
+def drift_cell(got):
+    """The tested window's drift of u_mean and u_surface, each +/- its SE or "at rest" (a
+    relative change of a mean near 0 is noise over noise), and where the window begins."""
+    parts = []
+    for name in ("u_mean", "u_surface"):
+        d = got["drifts"].get(name)
+        if isinstance(d, str):
+            parts.append(f"{name} {d}")
+        elif d is not None:
+            parts.append(f"{name} {d[0]:+.2%}" + (f" +/- {d[1]:.2%}" if d[1] is not None else ""))
+    start = got["window_from"]
+    return "; ".join(parts) + (f" (window from {start:.4g} t0 to the last block tested)" if start is not None else "")
+
+
 def approach_section(a):
     """How each vibrated case of the reference campaign approached its steady state:
     the mean and surface velocity of chutepost steady's blocks against its NV control's."""
@@ -180,7 +194,7 @@ def approach_section(a):
              "steady's series, steady.csv) about every 100 t0, beside the NV control's (the thermo mean "
              "of its checked window, flow-check.json), and the surface velocity of the same blocks (chutepost "
              "steady's: mean u_x of the flow particles within 2 d of the free surface, not the top bin of "
-             "the headline table); the signed drift of u_mean over the last window tested, +/- its SE, "
+             "the headline table); the signed drift of u_mean and of u_surface over the last window tested, +/- its SE, "
              "the verdict, and whether that window passes the steady test in force (chutepost steady's "
              "equivalence test: every series at rest, each block's velocities below 1e-3 (g d)^1/2 and "
              "kinetic energy below 1e-5 m g d, or its change over the window and that change's SE, "
@@ -205,11 +219,7 @@ def approach_section(a):
                 continue
             series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u, _ in got["series"])
             surface = ", ".join(f"{us:.4g}" for _, _, us in got["series"])
-            drift = f"{got['drift']:+.2%}" if got["drift"] is not None else ""
-            if drift and got["drift_se"] is not None:
-                drift += f" +/- {got['drift_se']:.2%}"
-            if got["verdict"].get("tests", {}).get("u_mean", {}).get("at_rest"):
-                drift = "at rest"  # a relative change of a mean near 0 is noise over noise
+            drift = drift_cell(got)
             verdict = f"steady from {got['window_from']:.4g} t0" if got["steady"] else "not steady yet"
             lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {surface} | {drift} | {verdict} "
                          f"| {current_test_cell(got, rel_tol)} |")

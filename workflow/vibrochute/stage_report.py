@@ -139,9 +139,10 @@ def signed(test):
 def approach(stage_dir, every=100.0):
     """How a vibrated stage approached its steady state, from chutepost steady's block
     series (steady.csv: mean and surface velocity per block) and verdict (steady.json):
-    [(block time, u_mean, u_surface)] about every `every` t0 and the last block, the
-    window's relative drift of u_mean (signed: a falling mean drifts by a negative
-    amount) and its SE, the verdict and the steady.json; None without them."""
+    [(block time, u_mean, u_surface)] about every `every` t0 and the last block; per
+    velocity (u_mean, u_surface) the tested window's relative drift (signed: a falling
+    mean drifts by a negative amount) and its SE (None where not known), or "at rest";
+    the verdict and the steady.json; None without them."""
     path, verdict = os.path.join(stage_dir, "steady.csv"), load_json(os.path.join(stage_dir, "steady.json"))
     if not os.path.exists(path) or not verdict:
         return None
@@ -153,12 +154,14 @@ def approach(stage_dir, every=100.0):
             t_next = r["time"] + every
     if rows and picked[-1][0] != rows[-1]["time"]:
         picked.append((rows[-1]["time"], rows[-1]["u_mean"], rows[-1]["u_surface"]))
-    test = verdict.get("tests", {}).get("u_mean", {})
-    drift = drift_se = None
-    if test.get("slope") is not None:
-        drift = signed(test)
-        drift_se = test.get("relative_drift_se", earlier_se(test)) if drift is not None else None
-    return {"series": picked, "drift": drift, "drift_se": drift_se, "steady": bool(verdict.get("steady")),
+    drifts = {}
+    for name in ("u_mean", "u_surface"):
+        test = verdict.get("tests", {}).get(name, {})
+        if test.get("at_rest"):
+            drifts[name] = "at rest"
+        elif test.get("slope") is not None and signed(test) is not None:
+            drifts[name] = (signed(test), test.get("relative_drift_se", earlier_se(test)))
+    return {"series": picked, "drifts": drifts, "steady": bool(verdict.get("steady")),
             "window_from": verdict.get("from_first_time"), "verdict": verdict}
 
 
