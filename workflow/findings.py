@@ -32,8 +32,9 @@ import os
 import sys
 
 from vibrochute.casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
-                                 both, cell, extreme_near, fitted, fundamental, mean_of_correlated, near, peak_of,
-                                 phase_distance, phase_resolved, ratio, unresolved_text, value_of)
+                                 both, cell, exceeds, extreme_near, fitted, fundamental, in_se,
+                                 mean_of_correlated, near, peak_of, phase_distance, phase_resolved, ratio,
+                                 unresolved_text, value_of)
 from vibrochute.layout import case_dir, flow_dir
 from vibrochute.files import write_atomic
 from vibrochute.window_scatter import choose, note
@@ -103,8 +104,7 @@ def speeds_19(rep, u_nv, speeds, absent=()):
                  for lo, hi in zip(slow, slow[1:])]
         rep.add(a, "faster as f falls", ", ".join(f"f={f:g}: {speeds[f]}" for f in slow) + pending,
                 "u_surface falls by more than 2 SE from each f <= 1 to the next higher one",
-                so_far(all(d > 2 * se for d, se in steps) or
-                       (WITHIN_SE if all(d > 0 for d, _ in steps) else False)))
+                so_far(exceeds(steps)))
     if 10.0 in speeds and slow:
         fastest = max(speeds[f].v for f in slow)
         static = speeds[10.0].v < 0.1 * fastest
@@ -318,9 +318,8 @@ def compression(rep, a, f, c, bvf_nv):
     mean = c.cycle_mean("BVF")
     gap, gap_se = bvf_nv.v - mean.v, math.hypot(mean.se, bvf_nv.se)
     rep.add(a, f"f = {f:g}: phi lower than NV over the cycle",
-            f"cycle mean {mean}, NV {bvf_nv}: below by {gap / gap_se:.3g} SE",
-            "cycle-mean BVF below NV by more than 2 SE (below by less: undecided)",
-            gap > 2 * gap_se or (WITHIN_SE if gap > 0 else False))
+            f"cycle mean {mean}, NV {bvf_nv}: below by {in_se(gap, gap_se)} SE",
+            "cycle-mean BVF below NV by more than 2 SE (below by less: undecided)", exceeds([(gap, gap_se)]))
     bvf = c.series("BVF")
     peak_name, lower_name = (f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4",
                              f"f = {f:g}: phi lower than NV except at its peak")
@@ -334,17 +333,19 @@ def compression(rep, a, f, c, bvf_nv):
             "vertex through the highest bin)", ok)
     R, R_se, _, _ = fundamental(bvf, c.phases())
     peaked = R > 3 * R_se
-    peak = peak_of(bvf, c.phases())[0]
-    # a bin exactly 1/8 from the peak is near it (phases are multiples of 1/nphase)
-    others = [v for p, v in zip(c.phases(), bvf) if not peaked or phase_distance(p, peak) > PHASE_TOL + 1e-9]
+    # "at its peak": within 1/8 cycle of where phi is highest (the vertex, not the highest
+    # bin: a bin 0.15 from a peak between two bins is away from it; a bin exactly 1/8 from
+    # a vertex on a bin is near)
+    top = peak_of(bvf, c.phases())[0]
+    others = [v for p, v in zip(c.phases(), bvf) if not peaked or phase_distance(p, top) > PHASE_TOL + 1e-9]
     gaps = [(bvf_nv.v - v.v, math.hypot(v.se, bvf_nv.se)) for v in others]
-    where = f"away from the peak ({peak:.3g})" if peaked else "at every phase (no significant peak)"
+    where = f"more than 1/8 from the peak ({top:.3g})" if peaked else "at every phase (no significant peak)"
+    least = min(gaps, key=lambda g: g[0] / g[1] if g[1] > 0 else (math.inf if g[0] > 0 else -math.inf))
     rep.add(a, lower_name,
             f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; {where} at most {max(v.v for v in others):.4g}, "
-            f"the least below NV by {min(d / se for d, se in gaps):.2g} SE",
+            f"the least below NV by {in_se(*least)} SE",
             "BVF below NV by more than 2 SE at every phase more than 1/8 from the peak (at every "
-            "phase without one); below, but not all by 2 SE: undecided",
-            all(d > 2 * se for d, se in gaps) or (WITHIN_SE if all(d > 0 for d, _ in gaps) else False))
+            "phase without a significant oscillation); below, but not all by 2 SE: undecided", exceeds(gaps))
 
 
 def surface_rise(rep, a, f, c, u_nv, gain):

@@ -393,6 +393,47 @@ class Findings(unittest.TestCase):
         self.assertIn("highest at phase 0.5", row["measured"])
         self.assertIn("lowest at phase 0.2", row["measured"])
 
+    def test_a_case_that_breaks_a_finding_about_every_f_breaks_it_while_others_run(self):
+        # f = 1 still running: f = 0.2 faster than f = 0.1 breaks "faster as f falls"
+        # whatever f = 1 does; f = 10 at 0.5 against the fastest 3.0 is not "nearly static"
+        # yet, and a faster f = 1 could still make it so: not measured
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+            for f, speed in ((0.1, 2.0), (0.2, 3.0), (10, 0.5)):
+                stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                      lambda p: 10.0, lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
+            rows = {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1 0.2 1 10")}
+        self.assertEqual(rows["faster as f falls"], "not consistent")
+        self.assertEqual(rows["at f = 10 nearly static"], "not measured")
+        self.assertEqual(rows["vibrated at f <= 1 the bed flows"], "not measured")
+
+    def test_a_cycle_mean_below_nv_within_its_error_is_undecided(self):
+        # cycle means 0.5695 and 0.57, each +/- 0.001 (bulk-cycle.csv): 0.35 SE below
+        with tempfile.TemporaryDirectory() as scene:
+            stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0,
+                  cycle_se=0.001)
+            stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                  lambda p: 10.0, lambda p: 0.5695, lambda p: 4.6, cycle_se=0.001)
+            rows = {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1")}
+        self.assertEqual(rows["f = 0.1: phi lower than NV over the cycle"], "undecided (missed by less than 2 SE)")
+
+    def test_two_peaks_as_high_leave_where_it_peaks_undecided(self):
+        from vibrochute.casedata import Value, exceeds, extreme_near
+        phases = [k / 8 for k in range(8)]
+        # highest at 0.25 (1.00), a second peak at 0.75 (0.99) within 2 SE (0.02 each):
+        # the vertex's own SE (0.0013 cycles) would call 3T/4 excluded
+        values = [Value(v, 0.02) for v in (0.6, 0.8, 1.0, 0.8, 0.5, 0.7, 0.99, 0.7)]
+        ok, text = extreme_near(values, phases, 0.75, 0.125)
+        self.assertEqual(ok, "within 2 SE", text)
+        # the second peak 0.1 lower (2.5 SE): not near 3T/4
+        values[6] = Value(0.9, 0.02)
+        self.assertIs(extreme_near(values, phases, 0.75, 0.125)[0], False)
+        # every d above 0 by 2 SE; above but not all by 2 SE; one below; an SE unknown
+        self.assertIs(exceeds([(3.0, 1.0), (2.5, 1.0)]), True)
+        self.assertEqual(exceeds([(3.0, 1.0), (0.5, 1.0)]), "within 2 SE")
+        self.assertIs(exceeds([(3.0, 1.0), (-0.5, 1.0)]), False)
+        self.assertIsNone(exceeds([(3.0, float("inf"))]))
+
     def test_the_peak_is_the_vertex_through_the_highest_bin(self):
         from vibrochute.casedata import Value, peak_of
         phases = [k / 8 for k in range(8)]

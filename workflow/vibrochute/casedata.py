@@ -138,13 +138,14 @@ MIN_PHASES = 4
 def phase_resolved(values):
     """A phase series a harmonic fit can judge: MIN_PHASES bins or more, every SE a
     number (a phase bin of a single block has none)."""
-    return len(values) >= MIN_PHASES and all(math.isfinite(v.se) for v in values)
+    return len(values) >= MIN_PHASES and all(math.isfinite(v.v) and math.isfinite(v.se) for v in values)
 
 
 def unresolved_text(values):
     """Why a phase series cannot be fitted: its bins and whether their SEs are known."""
     known = "known" if all(math.isfinite(v.se) for v in values) else "unknown"
-    return f"{len(values)} phase bins, SEs {known} (a fit needs {MIN_PHASES} with SEs)"
+    finite = "" if all(math.isfinite(v.v) for v in values) else ", a value not a number"
+    return f"{len(values)} phase bins, SEs {known}{finite} (a fit needs {MIN_PHASES} with SEs)"
 
 
 def peak_of(values, phases):
@@ -173,7 +174,7 @@ def extreme_near(values, phases, target, tol, lowest=False):
     None (not measured); a peak off by less than tol + 2 SE: undecided."""
     if not phase_resolved(values):
         return None, unresolved_text(values)
-    R, R_se, phase, phase_se = fundamental(values, phases)
+    R, R_se, phase, _ = fundamental(values, phases)
     signed = [Value(-v.v, v.se, v.lower_bound) for v in values] if lowest else values
     peak, peak_se = peak_of(signed, phases)
     text = (f"{'lowest' if lowest else 'highest'} at phase {fitted(peak, peak_se, values):.3g} "
@@ -183,7 +184,15 @@ def extreme_near(values, phases, target, tol, lowest=False):
     off = phase_distance(peak, target)
     if off <= tol:
         return True, text
-    return (WITHIN_SE if off <= tol + 2 * peak_se else False), text
+    if off <= tol + 2 * peak_se:
+        return WITHIN_SE, text
+    # the vertex's SE takes the highest bin as known; a bin near the target within 2 SE of
+    # it (a flat top, a second peak as high) leaves where the series peaks undecided
+    top = max(signed, key=lambda v: v.v)
+    rivals = [v for p, v in zip(phases, signed) if phase_distance(p, target) <= tol + 1e-9]
+    if any(top.v - v.v <= 2 * math.hypot(top.se, v.se) for v in rivals):
+        return WITHIN_SE, text + "; a bin near the target as high within 2 SE"
+    return False, text
 
 
 def near(value, target, tol):
@@ -193,6 +202,22 @@ def near(value, target, tol):
     if off < tol:
         return True
     return WITHIN_SE if math.isfinite(value.se) and off < tol + 2 * value.se else False
+
+
+def exceeds(gaps):
+    """Verdict of "every d above 0" for (d, se) pairs, the project's convention: each d
+    more than 2 SE above 0, True; all above 0 but not all by 2 SE, WITHIN_SE (undecided);
+    else False. An SE that is not a finite number leaves it None (not measured)."""
+    if not all(math.isfinite(se) for _, se in gaps):
+        return None
+    if all(d > 2 * se for d, se in gaps):
+        return True
+    return WITHIN_SE if all(d > 0 for d, _ in gaps) else False
+
+
+def in_se(d, se):
+    """d in units of se for a report ("n/a" where se is 0 or not a number)."""
+    return f"{d / se:.3g}" if math.isfinite(se) and se > 0 else "n/a"
 
 
 def both(*oks):

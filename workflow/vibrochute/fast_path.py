@@ -119,7 +119,7 @@ def largest_stages(c, runs, n=3):
     """Where the time goes: the n stages that spent the most core time, with how long each
     ran and from when it was steady (a transient of a few relaxation times, about 220 t0
     each, costs more than the window sampled after it)."""
-    top = sorted(c["spent"].items(), key=lambda kv: -kv[1][1])[:n]
+    top = sorted(((d, x) for d, x in c["spent"].items() if x[1] > 0), key=lambda kv: -kv[1][1])[:n]
     parts = []
     for d, (_, core_s) in top:
         s = stage_summary(d)

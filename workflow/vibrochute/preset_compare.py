@@ -14,7 +14,7 @@ from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_
 from .stage_report import not_finished, stage_summary
 from . import preset_rule
 from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, Value, mean_of, value_of
-from .window_scatter import choose, note, sample_window, widened
+from .window_scatter import choose, note, sample_window
 
 
 def stage_of(a, preset, theta, freq):
@@ -39,8 +39,7 @@ def measures(a, preset, theta, freq, scatter=None):
     if run.cycle is not None and "u_mean" in run.cycle:
         u_mean = run.cycle_mean("u_mean")  # its error from the cycles, widened
     else:  # older outputs: the phases' profile means, as independent, widened
-        u_mean = mean_of([Value(*mean_ux(phase_rows(rows, k))) for k in range(len(run.bulk))])
-        u_mean.se = widened(scatter, (u_mean.v, u_mean.se), d)[1]
+        u_mean = run.widened(mean_of([Value(*mean_ux(phase_rows(rows, k))) for k in range(len(run.bulk))]))
     out = {"dir": d, "rows": rows, "phase_bins": len(run.bulk),
            "relative_scatter": scatter.relative_for(sample_window(d)) if scatter else 0.0,
            "u_surface": (u_surface.v, u_surface.se), "surface": run.bulk[0]["surface"], "meta": summary["meta"],
