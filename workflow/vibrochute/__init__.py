@@ -11,7 +11,8 @@
     energy     the energy budget of a stage (energy_budget.py)
     stats      trend test and block standard error
     profiles   reading and comparing profiles.csv (compare_profiles.py)
-    casedata   a stage folder's outputs as values with SEs (findings.py)
+    casedata   a stage folder's outputs as values with SEs, and the comparisons findings use
+    findings   the study's findings as tests of a sweep (findings.py)
     reproduction the campaign report (reproduction.py)
     accuracy_report the speed-against-error report (bench_accuracy.py)
     files      atomic writes, JSON

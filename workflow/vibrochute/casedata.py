@@ -1,5 +1,5 @@
 """The post-processed outputs of a stage folder as measured values with standard errors,
-and the tests the findings are built from (workflow/findings.py): a Value, a Run (one
+and the tests the findings are built from (vibrochute.findings): a Value, a Run (one
 stage folder's bulk, profiles, balance, network and flow-curve outputs), a Report of
 verdicts, and the comparisons (near, extreme_near, fundamental, both) that treat a miss by
 less than 2 SE as undecided rather than as a verdict."""

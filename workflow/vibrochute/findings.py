@@ -1,0 +1,457 @@
+"""The study's findings (SPEC.md 8) as tests of a sweep's outputs (workflow/findings.py is
+its command line).
+
+Reads, for every angle, the NV control (thetaT/flow) and the vibrated cases
+(thetaT/fF-GG-nN/vibrate): bulk.csv and bulk-cycle.csv (BNS, BVF, surface velocity, stress
+ratio per phase and over the cycle), profiles.csv, balance.csv (A/B), network.csv (spanning
+cluster, binary fraction) and the NV flowcurve.json; per finding the measured numbers with
+their standard errors (block averages of the post-processor: bulk.csv's depth means and A/B
+sums and bulk-cycle.csv's cycle means from the profiles' blocks, the correlation of bins and
+phases in them; a velocity's cycle mean widened by the window scatter; where outputs lack
+them (older or pruned stages), the phases' or bins' errors as independent for a velocity,
+else as moving together: the mean of their SEs, an upper bound), the criterion that turns
+the study's qualitative statement into a test, and the verdict: consistent, not
+consistent, undecided or not measured (a case is missing). Every number in the report is
+computed here; findings.md and findings.csv are written atomically.
+"""
+import csv
+import io
+import math
+import os
+
+from .casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
+                       both, cell, exceeds, extreme_near, fitted, fundamental, in_se,
+                       mean_of_correlated, near, peak_of, phase_distance, phase_resolved, ratio,
+                       unresolved_text, value_of)
+from .layout import case_dir, flow_dir
+from .files import write_atomic
+
+
+def bagnold_fit(nv):
+    """u_x = c (H^a - (H - z)^a) over the bulk bins of the NV profile: the best exponent a,
+    surface height H (searched across the surface bin) and R^2."""
+    rows = [r for r in nv.profiles if int(r["phase_bin"]) == 0]
+    bins = nv.bulk_bins(0)
+    top = min(bins[-1] + 1, len(rows) - 1)  # the surface bin, above the highest bulk bin
+    pts = [(rows[k]["z_mid"], rows[k]["ux"]) for k in bins]
+    best = None
+    for j in range(21):
+        h = rows[top]["z_lo"] + j * (rows[top]["z_hi"] - rows[top]["z_lo"]) / 20
+        for i in range(301):
+            a = 0.5 + i * 0.01
+            xs = [h ** a - (h - z) ** a for z, _ in pts]
+            c = sum(x * u for x, (_, u) in zip(xs, pts)) / sum(x * x for x in xs)
+            rss = sum((u - c * x) ** 2 for x, (_, u) in zip(xs, pts))
+            if best is None or rss < best[0]:
+                best = (rss, a, h)
+    mu = sum(u for _, u in pts) / len(pts)
+    tss = sum((u - mu) ** 2 for _, u in pts)
+    return best[1], best[2], 1.0 - best[0] / tss if tss > 0 else float("nan")
+
+
+def findings_19(rep, nv, cases, gamma):
+    """19 degrees: static without vibration, mobilised by slow vibration (SPEC.md 8)."""
+    if not nv.present:
+        rep.missing("19", "NV static", nv.path)
+        return
+    u_nv = nv.cycle_mean("u_surface")
+    rep.add("19", "NV: the bed is static", f"u_surface = {u_nv}", f"|u_surface| < {STATIC_SPEED:g} (g d)^1/2",
+            abs(u_nv.v) < STATIC_SPEED)
+    speeds_19(rep, u_nv, {f: c.cycle_mean("u_surface") for f, c in cases.items() if c.present},
+              sorted(f for f, c in cases.items() if not c.present))
+    for f, c in sorted(cases.items()):
+        if c.present:
+            case_19(rep, f, c, nv, gamma)
+        else:
+            rep.missing("19", f"f = {f:g}", c.path)
+
+
+def speeds_19(rep, u_nv, speeds, absent=()):
+    """The bed flows for f <= 1, faster as f falls, and hardly at f = 10. While some of the
+    sweep's f <= 1 cases are absent, a finding about all of them is decided only by what
+    the absent ones cannot change: a case that breaks it (not consistent), or for f = 10
+    a case already fast enough (more cases only raise the fastest); else not measured."""
+    a = "19"
+    slow = sorted(f for f in speeds if f <= 1)
+    gaps = [f for f in absent if f <= 1]
+    pending = f"; not measured yet: {', '.join(f'f={f:g}' for f in gaps)}" if gaps else ""
+
+    def so_far(ok):  # True needs every f <= 1
+        return None if gaps and ok is not False else ok
+    if slow:
+        text = ", ".join(f"f={f:g}: {speeds[f]}" for f in slow)
+        rep.add(a, "vibrated at f <= 1 the bed flows", text + pending,
+                f"u_surface > NV + 3 SE and > {STATIC_SPEED:g} at every f <= 1",
+                so_far(all(speeds[f].v > max(u_nv.v + 3 * math.hypot(u_nv.se, speeds[f].se), STATIC_SPEED)
+                           for f in slow)))
+    else:
+        rep.missing(a, "vibrated at f <= 1 the bed flows", "cases with f <= 1")
+    if len(slow) >= 2:
+        steps = [(speeds[lo].v - speeds[hi].v, math.hypot(speeds[lo].se, speeds[hi].se))
+                 for lo, hi in zip(slow, slow[1:])]
+        rep.add(a, "faster as f falls", ", ".join(f"f={f:g}: {speeds[f]}" for f in slow) + pending,
+                "u_surface falls by more than 2 SE from each f <= 1 to the next higher one",
+                so_far(exceeds(steps)))
+    if 10.0 in speeds and slow:
+        fastest = max(speeds[f].v for f in slow)
+        static = speeds[10.0].v < 0.1 * fastest
+        rep.add(a, "at f = 10 nearly static",
+                f"u_surface(f=10) = {speeds[10.0]}; fastest f <= 1: {fastest:.4g}{pending}",
+                "u_surface(f=10) < 0.1 x the fastest f <= 1 case", static or (None if gaps else False))
+
+
+def case_19(rep, f, c, nv, gamma):
+    """One vibrated case at 19 degrees against its NV control."""
+    a = "19"
+    if f <= 1:
+        u = c.series("u_surface")
+        high, high_text = extreme_near(u, c.phases(), 0.5, PHASE_TOL)
+        low, low_text = extreme_near(u, c.phases(), 0.0, PHASE_TOL, lowest=True)
+        rep.add(a, f"f = {f:g}: velocity peaks near T/2, lowest near 0/T",
+                f"u_surface: {high_text}; {low_text.split(' (')[0]}",
+                "significant oscillation (fundamental > 3 SE), highest within 1/8 of 0.5 and lowest "
+                "within 1/8 of 0 (each the parabola's vertex through its extreme bin)",
+                None if high is None else both(high, low))
+    bvf = c.series("BVF")
+    dev = max(abs(v.v - nv.cycle_mean("BVF").v) for v in bvf)
+    rep.add(a, f"f = {f:g}: volume fraction stays at the static value",
+            f"max |BVF - BVF_NV| over phases = {dev:.3g} (NV {nv.cycle_mean('BVF')})", "< 0.01",
+            dev < 0.01)
+    if c.network is None:
+        rep.missing(a, f"f = {f:g}: a force network spans the bed at all phases", os.path.join(c.path, "network.csv"))
+    else:
+        spans = [r["cluster_spans"] for r in c.network]
+        rep.add(a, f"f = {f:g}: a force network spans the bed at all phases",
+                f"spanning fraction of frames, lowest phase: {min(spans):.3g}", "> 0.5 at every phase",
+                min(spans) > 0.5)
+    if f <= 1:
+        # the study's reduced normal load, the 19 degree mechanism, is where the bed flows;
+        # at f = 10 (nearly static) sound crosses the bed in about a period: no rigid-bed
+        # scaling is claimed or expected there
+        stress_scaling(rep, a, f, c, nv, gamma)
+    mu_nv = nv.bulk_stress_ratio(0)
+    mus = [c.bulk_stress_ratio(k) for k in range(len(c.bulk))]
+    if mu_nv is None or mu_nv.v == 0 or None in mus:
+        rep.missing(a, f"f = {f:g}: stress ratio about the same", "bulk bins with a stress ratio")
+    else:
+        dev = max(abs(m.v / mu_nv.v - 1) for m in mus)
+        rep.add(a, f"f = {f:g}: stress ratio about the same",
+                f"tau/s_zz NV {mu_nv}; max relative change {dev:.3g}", "< 0.2 at every phase", dev < 0.2)
+    # the study's Fig. 7 shows the balance at the phases of the cycle: a balance broken at
+    # T/4 and at 3T/4 in opposite senses has a cycle mean of 1, so each phase is held to it
+    abs_ = [balance_ratio(c, k) for k in range(len(c.bulk))]
+    if None in abs_ or not abs_:
+        rep.missing(a, f"f = {f:g}: A/B close to 1", "bulk bins with A/B")
+    else:
+        worst = max(range(len(abs_)), key=lambda k: abs(abs_[k].v - 1))
+        forces = [balance_ratio(c, k, "B_force") for k in range(len(c.bulk))]
+        beside = ("" if None in forces else
+                  f"; with a_z from the particles' forces (B_force) {min(x.v for x in forces):.4g} to "
+                  f"{max(x.v for x in forces):.4g}")
+        rep.add(a, f"f = {f:g}: A/B close to 1",
+                f"A/B (sums over the bulk bins) per phase {min(x.v for x in abs_):.3g} to "
+                f"{max(x.v for x in abs_):.3g}, farthest at phase {c.phases()[worst]:g}: {abs_[worst]}; "
+                f"mean over phases {mean_of_correlated(abs_)}{beside}",
+                "|A/B - 1| < 0.1 at every phase", both(*(near(x, 1.0, 0.1) for x in abs_)))
+
+
+def balance_ratio(c, k, b="B"):
+    """A/B of phase bin k as the ratio of its bulk bins' sums, sum A / sum B: the normal
+    momentum balance integrated over the bulk. A mean of the bins' own ratios is ruled by
+    the bins where B = rho_p phi (g cos theta + a_z) nears 0, a bed in free flight (19
+    degrees, f = 1: a_z = -0.99 g at 5T/8, bin ratios from -67 to 2), where the balance
+    itself holds (its sums' ratio 1.01). bulk.csv's (chutepost profiles: its error from
+    blocks of whole cycles) where the outputs have it; else from balance.csv, the bins'
+    errors taken as moving together (sums of their SEs, an upper bound)."""
+    column = {"B": "A_over_B", "B_force": "A_over_B_force"}[b]
+    if c.bulk and column in c.bulk[k]:
+        r = c.bulk[k]
+        return value_of(r, column) if math.isfinite(r[column]) else None
+    if c.balance and b not in c.balance[0]:
+        return None  # a balance.csv written before chutepost balance had B_force
+    sel = c.bulk_rows(c.balance, k, ("A", b), derivative=True)
+    if not sel:
+        return None
+    total = {x: sum(r[x] for r in sel) for x in ("A", "A_se", b, b + "_se")}
+    return ratio(Value(total["A"], total["A_se"]), Value(total[b], total[b + "_se"]))
+
+
+def rigid_bed_scaling(gamma, theta):
+    """BNS / BNS_NV at T/4 and 3T/4 of a bed moving rigidly with the base (SPEC.md 5):
+    1 -+ Gamma / cos(theta), 0.471 and 1.529 at 19 degrees."""
+    k = gamma / math.cos(math.radians(theta))
+    return 1 - k, 1 + k
+
+
+def stress_scaling(rep, a, f, c, nv, gamma):
+    """BNS at T/4 and 3T/4 against NV and against a bed moving rigidly with the base."""
+    bns_nv = nv.cycle_mean("BNS")
+    at = dict(zip(c.phases(), c.series("BNS")))
+    if 0.25 in at and 0.75 in at:
+        lo, hi = rigid_bed_scaling(gamma, float(a))
+        q1, q3 = ratio(at[0.25], bns_nv), ratio(at[0.75], bns_nv)
+        rep.add(a, f"f = {f:g}: stresses scale with the phase (0.5x at T/4, 1.5x at 3T/4)",
+                f"BNS/BNS_NV: T/4 {q1}, 3T/4 {q3}",
+                f"within 0.15 of a rigid bed's {lo:.3f} and {hi:.3f} (1 -+ Gamma / cos theta)",
+                both(near(q1, lo, 0.15), near(q3, hi, 0.15)))
+
+
+def findings_24(rep, nv, cases, gamma):
+    """24 degrees: steady inertial flow, little changed except by slow vibration."""
+    if not nv.present:
+        rep.missing("24", "NV inertial flow", nv.path)
+        return
+    nv_24(rep, nv)
+    for f, c in sorted(cases.items()):
+        if c.present:
+            case_24(rep, f, c, nv)
+        else:
+            rep.missing("24", f"f = {f:g}", c.path)
+
+
+def nv_24(rep, nv):
+    """The NV control: steady (a precondition), Bagnold profile, bulk phi, the inertial branch."""
+    a = "24"
+    steady_nv(rep, a, nv)
+    expo, h, r2 = bagnold_fit(nv)
+    rep.add(a, "NV: Bagnold profile u_x ~ H^3/2 - (H - z)^3/2",
+            f"fitted exponent {expo:.3g} (H = {h:.3g} d, R^2 {r2:.4f})", "exponent within 0.2 of 1.5, R^2 > 0.98",
+            abs(expo - 1.5) < 0.2 and r2 > 0.98)
+    bvf_nv = nv.cycle_mean("BVF")
+    rep.add(a, "NV: bulk volume fraction about 0.57", f"BVF = {bvf_nv}", "within 0.01 of 0.57",
+            near(bvf_nv, 0.57, 0.01))
+    if nv.flowcurve is not None:
+        fc = nv.flowcurve
+        source = fc.get("master", {}).get("constants_source", "?")
+        name = "NV: data on the inertial branch of the flow curve"
+        ib = fc.get("inertial_branch")
+        if ib is None:
+            rep.missing(a, name, "flowcurve.json's inertial_branch (rerun chutepost flowcurve)")
+        else:
+            share = ib["points_below_phi_c"] / ib["usable_points"] if ib["usable_points"] else 0.0
+            rep.add(a, name, f"rms log misfit to P* = b^2 g*^2: {ib['rms_log_misfit']:.3g} over "
+                    f"{ib['points_below_phi_c']} of {ib['usable_points']} usable bins (below phi_c "
+                    f"{fc['phi_c_used']:g}, {source})",
+                    "at least 3/4 of the usable bins below phi_c, rms log misfit < 0.4 (a factor 1.5)",
+                    share >= 0.75 and ib["rms_log_misfit"] < 0.4)
+
+
+def steady_nv(rep, a, nv):
+    """The NV control is steady over its NV window (workflow/flow_check.py): the study's
+    NV findings are about a steady flow."""
+    name = "NV control steady over its sample window (precondition)"
+    fc = nv.flow_check
+    if fc is None:
+        rep.missing(a, name, os.path.join(nv.path, "flow-check.json"))
+        return
+    th = fc["thermo"]
+    measured = (f"drift over {fc['window'][1] - fc['window'][0]:g} t0: u_x {th['u_x']['relative_drift']:+.2%} "
+                f"({th['u_x']['slope_over_se']:+.1f} SE), KE {th['ke']['relative_drift']:+.2%} "
+                f"({th['ke']['slope_over_se']:+.1f} SE); NV dumps {'steady' if fc['dumps']['steady'] else 'not steady'}")
+    criterion = (f"each drift below {th['u_x']['tolerance']:.1%} (u_x), {th['ke']['tolerance']:.1%} (KE) "
+                 "with its SE below the same, or at rest; chutepost steady on the dumps")
+    rep.add(a, name, measured, criterion, bool(fc["steady"]))
+
+
+# The study's "free surface velocity increased by up to 15 %" (its section 4.3, Fig. 9a:
+# the profiles at the phases against NV) read as the highest phase's rise, 15 % within
+# a third of itself.
+SURFACE_RISE, SURFACE_RISE_TOL = 0.15, 0.05
+# A phase lag counts once it is beyond the tolerance "near 3T/4" allows the BVF peak.
+PHASE_TOL = 0.125
+
+
+def case_24(rep, f, c, nv):
+    """One vibrated case at 24 degrees against its NV control. The study states the rise
+    of the surface velocity, the bed's compression, its binary collisions and the
+    out-of-phase stresses for slow vibration (f = 0.1; SPEC 8: f <= 0.2), and that f = 1
+    and 10 change little: only those are tested at each f."""
+    a = "24"
+    u_nv, bvf_nv = nv.cycle_mean("u_surface"), nv.cycle_mean("BVF")
+    gain = ratio(c.cycle_mean("u_surface"), u_nv)
+    if f > 0.2:
+        rep.add(a, f"f = {f:g}: surface velocity changes little", f"cycle-mean u_surface / NV = {gain}",
+                "within 0.05 of 1", near(gain, 1.0, 0.05))
+        return
+    surface_rise(rep, a, f, c, u_nv, gain)
+    compression(rep, a, f, c, bvf_nv)
+    if c.network is None:
+        rep.missing(a, f"f = {f:g}: binary collisions dominate", os.path.join(c.path, "network.csv"))
+    else:
+        binary = [value_of(r, "binary_fraction") for r in c.network]
+        top = max(range(len(binary)), key=lambda k: binary[k].v)
+        low = min(range(len(binary)), key=lambda k: binary[k].v)
+        rep.add(a, f"f = {f:g}: binary collisions dominate",
+                f"binary fraction of contacts: cycle mean {mean_of_correlated(binary)}, "
+                f"highest {binary[top]} at phase {c.network[top]['phase']:g}, "
+                f"lowest {binary[low]} at phase {c.network[low]['phase']:g}",
+                "the highest phase's binary fraction > 0.5: most contacts isolated pairs (our reading of "
+                "the study's \"dominated by binary collisions\", which it shows in pictures of the network, "
+                "binary bonds \"clearly visible especially at T/4 and T/2\")", binary[top].v > 0.5)
+    out_of_phase(rep, a, f, c, nv)
+
+
+def unresolved(c, name):
+    """The 'measured' text of a phase finding that cannot be judged."""
+    return f"{name}: {unresolved_text(c.series(name))}"
+
+
+def compression(rep, a, f, c, bvf_nv):
+    """The study: the bed compresses (T/2 - 3T/4) and dilates within a cycle, its bulk
+    phi lower than NV's except at the peak around 3T/4: where the peak is, and (the
+    abstract's mechanism: vibration lowers the solid fraction) whether phi is below NV
+    away from whichever peak it has (at every phase when it has none)."""
+    # the abstract's "reduction in the solid volume fraction": over the cycle
+    mean = c.cycle_mean("BVF")
+    gap, gap_se = bvf_nv.v - mean.v, math.hypot(mean.se, bvf_nv.se)
+    rep.add(a, f"f = {f:g}: phi lower than NV over the cycle",
+            f"cycle mean {mean}, NV {bvf_nv}: below by {in_se(gap, gap_se)} SE",
+            "cycle-mean BVF below NV by more than 2 SE (below by less: undecided)", exceeds([(gap, gap_se)]))
+    bvf = c.series("BVF")
+    peak_name, lower_name = (f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4",
+                             f"f = {f:g}: phi lower than NV except at its peak")
+    if not phase_resolved(bvf):
+        for name in (peak_name, lower_name):
+            rep.add(a, name, unresolved(c, "BVF"), "", None)
+        return
+    ok, text = extreme_near(bvf, c.phases(), 0.75, PHASE_TOL)
+    rep.add(a, peak_name, f"BVF {text}",
+            "significant oscillation (fundamental > 3 SE) highest within 1/8 of 0.75 (the parabola's "
+            "vertex through the highest bin)", ok)
+    R, R_se, _, _ = fundamental(bvf, c.phases())
+    peaked = R > 3 * R_se
+    # "at its peak": within 1/8 cycle of where phi is highest (the vertex, not the highest
+    # bin: a bin 0.15 from a peak between two bins is away from it; a bin exactly 1/8 from
+    # a vertex on a bin is near)
+    top = peak_of(bvf, c.phases())[0]
+    others = [v for p, v in zip(c.phases(), bvf) if not peaked or phase_distance(p, top) > PHASE_TOL + 1e-9]
+    gaps = [(bvf_nv.v - v.v, math.hypot(v.se, bvf_nv.se)) for v in others]
+    where = f"more than 1/8 from the peak ({top:.3g})" if peaked else "at every phase (no significant peak)"
+    least = min(gaps, key=lambda g: g[0] / g[1] if g[1] > 0 else (math.inf if g[0] > 0 else -math.inf))
+    rep.add(a, lower_name,
+            f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; {where} at most {max(v.v for v in others):.4g}, "
+            f"the least below NV by {in_se(*least)} SE",
+            "BVF below NV by more than 2 SE at every phase more than 1/8 from the peak (at every "
+            "phase without a significant oscillation); below, but not all by 2 SE: undecided", exceeds(gaps))
+
+
+def surface_rise(rep, a, f, c, u_nv, gain):
+    """The study's "increased by up to 15 %" of a bed vibration makes more mobile: the
+    highest phase bin's surface velocity over NV's rises by about 15 % and the cycle mean
+    is above NV's (a bed slower on average with one fast phase is not). The highest of 8
+    bins sits about 1.4 of their SEs above its true value: small beside the 0.05 band."""
+    name = f"f = {f:g}: surface velocity rises (by up to about 15 %)"
+    per_phase = [ratio(c.widened(v), u_nv) for v in c.series("u_surface")]
+    if not all(math.isfinite(g.se) for g in per_phase + [gain]):
+        rep.add(a, name, unresolved(c, "u_surface"), "", None)
+        return
+    k = max(range(len(per_phase)), key=lambda i: per_phase[i].v)
+    rise = Value(per_phase[k].v - 1, per_phase[k].se, per_phase[k].lower_bound)
+    faster = True if gain.v - 1 > 2 * gain.se else WITHIN_SE if gain.v - 1 >= -2 * gain.se else False
+    rep.add(a, name, f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}; cycle mean {gain}",
+            f"the highest phase's rise within {SURFACE_RISE_TOL:g} of {SURFACE_RISE:g} (the study: up to 15 %) "
+            "and the cycle mean above NV by 2 SE (missed by less than 2 SE: undecided)",
+            both(near(rise, SURFACE_RISE, SURFACE_RISE_TOL), faster))
+
+
+def out_of_phase(rep, a, f, c, nv):
+    """The bulk normal stress's fundamental lags or leads a bed moving with the base (peak
+    at 3T/4) by more than the 1/8 cycle "near 3T/4" allows; a stress without a significant
+    fundamental does not respond to the base at all, so not out of phase either. Then the
+    study's "periodic but not sinusoidal" (its Fig. 11a inset): a harmonic above the first
+    significant and a tenth of the fundamental at least."""
+    bns = c.series("BNS")
+    names = (f"f = {f:g}: stress response out of phase with the base",
+             f"f = {f:g}: stress response periodic but not sinusoidal")
+    if not phase_resolved(bns):
+        for name in names:
+            rep.add(a, name, unresolved(c, "BNS"), "", None)
+        return
+    R, R_se, peak, peak_se = fundamental(bns, c.phases())
+    text = (f"BNS fundamental: amplitude {fitted(R, R_se, bns):.3g} m g / d^2 (NV BNS "
+            f"{nv.cycle_mean('BNS')}), peak at phase {fitted(peak, peak_se, bns):.3g} (a bed moving "
+            "with the base: 0.75)")
+    if not R > 3 * R_se:
+        verdict = False
+        text += "; amplitude not significant"
+    else:
+        off = phase_distance(peak, 0.75)
+        verdict = True if off > PHASE_TOL + 2 * peak_se else WITHIN_SE if off > PHASE_TOL - 2 * peak_se else False
+    rep.add(a, names[0], text,
+            f"significant fundamental (> 3 SE) whose peak is more than {PHASE_TOL:g} cycle from 0.75 "
+            "(within 2 SE of that: undecided)", verdict)
+    # harmonics 2 .. below Nyquist (n / 2 is not a sinusoid's amplitude this fit measures)
+    upper = {k: fundamental(bns, c.phases(), k)[:2] for k in range(2, (len(bns) + 1) // 2)}
+    if not upper:
+        rep.add(a, names[1], f"{len(bns)} phase bins: no harmonic above the first below Nyquist", "", None)
+        return
+    passing = [k for k, (R_k, se_k) in upper.items() if R_k > 3 * se_k and R_k > 0.1 * R]
+    k = passing[0] if passing else max(upper, key=lambda j: upper[j][0])
+    rep.add(a, names[1], f"BNS harmonic {k}: amplitude {fitted(*upper[k], bns):.3g}, against the "
+            f"fundamental's {R:.3g}", "a harmonic above the first > 3 SE and > 0.1 x the fundamental", bool(passing))
+
+
+def without_blocks_note(stages):
+    if not stages:
+        return ""
+    return (" Stages without bulk-cycle.csv (post-processed before chutepost profiles wrote it, or "
+            "their dumps pruned), whose cycle and depth means take the phases' and bins' errors "
+            "combined (as moving together, an upper bound; a velocity's phases as independent): "
+            + ", ".join(stages) + ".")
+
+
+def write_report(rep, scene_dir, command, errors_note):
+    md = ["# The study's findings against this sweep (generated by workflow/findings.py)", "",
+          f"Command: `{command}`.", "",
+          "Numbers are block averages of chutepost with their standard errors; the criteria "
+          "turn the study's statements (SPEC.md 8) into tests. " + errors_note + " " + LOWER_BOUND_NOTE
+          + without_blocks_note(rep.without_blocks), "",
+          "| angle | finding | measured | criterion | verdict |", "|---|---|---|---|---|"]
+    md += ["| " + " | ".join(cell(x) for x in row) + " |" for row in rep.rows]
+    counts = {v: sum(r[4] == v for r in rep.rows) for v in VERDICTS}
+    md += ["", ", ".join(f"{n} {v}" for v, n in counts.items()) + "."]
+    write_atomic(os.path.join(scene_dir, "findings.md"), "\n".join(md) + "\n")
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["angle", "finding", "measured", "criterion", "verdict"])
+    w.writerows(rep.rows)
+    write_atomic(os.path.join(scene_dir, "findings.csv"), buf.getvalue())
+    return counts
+
+
+def write_replicas(reports, path, command):
+    """One row per finding, the verdict and measured numbers of every replica side by side."""
+    names = [os.path.basename(os.path.normpath(d)) for d, _ in reports]
+    keys = []
+    for _, rep in reports:
+        keys += [(r[0], r[1]) for r in rep.rows if (r[0], r[1]) not in keys]
+    md = ["# The study's findings over independent replicas (generated by workflow/findings.py)", "",
+          f"Command: `{command}`.", "",
+          "Each replica is the same scene from another random packing of base and bed (SEED); "
+          "a finding that holds in every replica does not hang on one packing.", "",
+          "| angle | finding | " + " | ".join(names) + " | consistent in |",
+          "|---|---|" + "---|" * len(names) + "---|"]
+    for key in keys:
+        cells, hits = [], 0
+        for _, rep in reports:
+            row = next((r for r in rep.rows if (r[0], r[1]) == key), None)
+            cells.append(cell(f"{row[4]}: {row[2]}") if row else "not measured")
+            hits += bool(row and row[4] == "consistent")
+        md.append(f"| {key[0]} | {cell(key[1])} | " + " | ".join(cells) + f" | {hits} of {len(reports)} |")
+    write_atomic(path, "\n".join(md) + "\n")
+
+
+def findings_of(scene_dir, a, scatter):
+    rep = Report()
+    for theta in a.thetas.split():
+        nv = Run(flow_dir(scene_dir, theta), scatter)
+        cases = {float(f): Run(case_dir(scene_dir, theta, f, a.gamma, a.nphase), scatter)
+                 for f in a.freqs.split()}
+        rep.without_blocks += [os.path.relpath(r.path, scene_dir) for r in (nv, *cases.values())
+                               if r.present and r.cycle is None]
+        check = {19.0: findings_19, 24.0: findings_24}.get(float(theta))
+        if check is None:
+            rep.add(theta, "(the study reports findings at 19 and 24 degrees only)", "", "", None)
+        else:
+            check(rep, nv, cases, float(a.gamma))
+    return rep
