@@ -10,6 +10,7 @@ import os
 import shutil
 import tempfile
 import unittest
+from unittest import mock
 
 from vibrochute import reproduction
 from vibrochute.layout import case_dir, flow_dir
@@ -76,6 +77,28 @@ class OtherStart(unittest.TestCase):
     def test_no_other_start_no_section(self):
         self.a.other_start = None
         self.assertEqual(reproduction.other_start_section(self.a, None), [])
+
+
+class VerdictsByStart(unittest.TestCase):
+    def test_only_findings_measured_from_both_starts_with_two_verdicts(self):
+        # the other start's findings computed in memory; ours from findings.csv
+        other = [("19", "NV: the bed is static", "", "", "not consistent"),
+                 ("19", "at f = 10 nearly static", "", "", "not consistent"),
+                 ("19", "f = 1: stress ratio about the same", "", "", "consistent"),
+                 ("19", "faster as f falls", "", "", "not measured")]
+        ours = [{"angle": "19", "finding": "NV: the bed is static", "verdict": "consistent"},
+                {"angle": "19", "finding": "at f = 10 nearly static", "verdict": "consistent"},
+                {"angle": "19", "finding": "f = 1: stress ratio about the same", "verdict": "consistent"},
+                {"angle": "19", "finding": "faster as f falls", "verdict": "not consistent"},
+                {"angle": "19", "finding": "f = 0.1: A/B close to 1", "verdict": "not measured"}]
+        a = argparse.Namespace(other_start="/elsewhere")
+        with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=other)):
+            lines = reproduction.verdicts_by_start(a, None, ours)
+        rows = [x for x in lines if x.startswith("| 19 |")]
+        self.assertEqual(rows, ["| 19 | NV: the bed is static | consistent | not consistent |",
+                                "| 19 | at f = 10 nearly static | consistent | not consistent |"])
+        with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=other[2:])):
+            self.assertIn("No finding measured from both starts", reproduction.verdicts_by_start(a, None, ours)[0])
 
 
 class Figures(unittest.TestCase):

@@ -16,6 +16,7 @@ import time
 from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
+from .findings import findings_of
 from . import fast_path
 from .preset_compare import table
 from .params import resolve_params
@@ -468,7 +469,7 @@ def resolution_section(a):
     return lines + [""]
 
 
-def other_start_section(a, scatter):
+def other_start_section(a, scatter, findings=None):
     """The same stages run from another start (a scene directory laid out as the
     campaign's, a.other_start: e.g. cases vibrated from a still-creeping NV bed before the
     NV control was run on to rest) beside the campaign's: what each started from and ran,
@@ -509,7 +510,22 @@ def other_start_section(a, scatter):
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
     if not any(line.startswith("| ") and "deg" in line for line in lines):
         lines.append(f"(no finished stage of `{a.other_start}` at these angles and frequencies)")
-    return lines + [""]
+    return lines + [""] + verdicts_by_start(a, scatter, findings)
+
+
+def verdicts_by_start(a, scatter, findings):
+    """The findings whose verdict the start decides: each finding measured from both
+    starts (the campaign's findings.csv, the other's computed here alike) with two
+    different verdicts."""
+    theirs = {(angle, name): verdict for angle, name, _, _, verdict in findings_of(a.other_start, a, scatter).rows}
+    differ = [(r["angle"], r["finding"], r["verdict"], theirs[(r["angle"], r["finding"])]) for r in findings or []
+              if theirs.get((r["angle"], r["finding"]), "not measured") not in ("not measured", r["verdict"])
+              and r["verdict"] != "not measured"]
+    if not differ:
+        return ["No finding measured from both starts has a different verdict.", ""]
+    return (["Findings whose verdict depends on the start (both measured):", "",
+             "| angle | finding | campaign | other start |", "|---|---|---|---|"]
+            + [f"| {t} | {cell(name)} | {ours} | {other} |" for t, name, ours, other in differ] + [""])
 
 
 def compared_cell(x, y):
@@ -543,7 +559,7 @@ def write(a):
     figure_lines, figures_written = figure_section(a, findings, figdir, rel_figdir)
     lines += figure_lines
     lines += resolution_section(a)
-    lines += other_start_section(a, scatter)
+    lines += other_start_section(a, scatter, findings)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
     remove_stale_figures(figdir, figures_written)
