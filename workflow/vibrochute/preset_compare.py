@@ -196,7 +196,7 @@ def table(a):
              "reference's own. Measured: u_surface, u_mean and BVF (cycle means over the phase bins) "
              f"each within {AGREE:.0%} of the reference or within 2 SE; the vibration "
              f"effects (u_surface's relative rise, BVF's change) within {AGREE:.0%} of the reference's effect or 2 SE "
-             f"(two static beds agree in their velocities). BVF's {AGREE:.0%} (about 0.017) exceeds every "
+             f"(two beds at rest, velocities below {STATIC_SPEED:g} (g d)^1/2, agree in their velocities). BVF's {AGREE:.0%} (about 0.017) exceeds every "
              "vibration effect on it, which is why the BVF change is held to the reference's change. The u_x and "
              "sigma_zz profile differences (rms over phases and depths) are shown, not part of the verdict. Costs: the "
              "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "

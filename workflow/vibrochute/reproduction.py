@@ -336,8 +336,10 @@ def headline_section(a, scatter):
     case's bulk.csv; velocity SEs widened by the window-to-window scatter (None: the
     blocks' only)."""
     lines = ["## Headline numbers", "",
-             "u_surface at T/2 (phase bin nphase/2 of bulk.csv, the phase of the study's Fig. 3) and "
-             "its mean over the phase bins, each against the NV control's; the bulk volume fraction "
+             "u_surface (u_x, (g d)^1/2, of the highest depth bin whose phi is above half the bed's 75th "
+             "percentile: docs/chutepost.md) at T/2 (phase bin nphase/2 of bulk.csv, the phase of the study's "
+             "Fig. 3) and its mean over the phase bins, each against the NV control's (no ratio over an NV "
+             f"bed at rest, u_surface below {STATIC_SPEED:g}); the bulk volume fraction "
              "(chutepost profiles, bulk.csv) as the mean over the phase bins with its lowest and highest phase. "
              + note(scatter) + " " + LOWER_BOUND_NOTE, "",
              "| angle | f | u_surface(T/2) | NV u_surface | ratio at T/2 | ratio of cycle means | "
