@@ -12,6 +12,7 @@ import unittest
 
 import smokelib as S
 from fabricate import scaled_profiles
+from vibrochute.stage_report import stage_summary
 
 CASE = os.path.join(S.scene_dir(), "theta24", "f10-G0.5-n8", "vibrate")
 
@@ -64,9 +65,11 @@ class Plots(unittest.TestCase):
         figdir = os.path.join(S.scene_dir(), "reproduction")
         self.assertTrue(os.path.exists(os.path.join(figdir, "fig3b-24-velocity_by_frequency.png")))
         self.assertIn("](reproduction/fig3b-24-velocity_by_frequency.png)", text)
-        # figure 9 is of f = 0.1, not run here
-        self.assertIn("Ours: the case has not finished (no `theta24/f0.1-G0.5-n8/vibrate/plots/velocity_phi.png`)",
-                      text)
+        # figure 9 is of f = 0.1, not plotted here: not finished, or (another smoke test ran
+        # it first) finished and not plotted; the report says which
+        f01 = os.path.join(S.scene_dir(), "theta24", "f0.1-G0.5-n8", "vibrate")
+        why = "not plotted yet (`make plots`)" if stage_summary(f01) else "the case has not finished"
+        self.assertIn(f"Ours: {why} (no `theta24/f0.1-G0.5-n8/vibrate/plots/velocity_phi.png`)", text)
         self.assertIn("| f = 10: surface velocity changes little |", text)
         # the approach to the steady state: this case ran a fixed number of cycles
         self.assertRegex(text, r"\| 24 deg, f = 10 \| [^|]+ \| no steady test \(a fixed number of cycles\) \|")
