@@ -678,6 +678,15 @@ class Findings(unittest.TestCase):
                 row = self.row(scene, name)
                 self.assertEqual(row["verdict"], verdict)
                 self.assertIn(f"u_x {drift:+.2%}", row["measured"])
+            # the drift's SE shown, ">=" where its blocking analysis found no plateau
+            fc = check(0.001, True)
+            fc["thermo"]["u_x"].update(relative_drift_se=0.002, se_plateau=False)
+            fc["thermo"]["ke"].update(relative_drift_se=0.003, se_plateau=True)
+            with open(os.path.join(nv, "flow-check.json"), "w") as f:
+                json.dump(fc, f)
+            measured = self.row(scene, name)["measured"]
+            self.assertIn("u_x +0.10% +/- >=0.20% (+9.0 SE)", measured)
+            self.assertIn("KE +0.20% +/- 0.30% (+9.0 SE)", measured)
 
     def row(self, scene, name):
         return {r["finding"]: r for r in run(scene, "24", "0.1")}[name]

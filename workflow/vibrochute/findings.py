@@ -245,9 +245,15 @@ def steady_nv(rep, a, nv):
         rep.missing(a, name, os.path.join(nv.path, "flow-check.json"))
         return
     th = fc["thermo"]
-    measured = (f"drift over {fc['window'][1] - fc['window'][0]:g} t0: u_x {th['u_x']['relative_drift']:+.2%} "
-                f"({th['u_x']['slope_over_se']:+.1f} SE), KE {th['ke']['relative_drift']:+.2%} "
-                f"({th['ke']['slope_over_se']:+.1f} SE); NV dumps {'steady' if fc['dumps']['steady'] else 'not steady'}")
+
+    def drift(name):  # "+0.18 % +/- >=0.20 %": an SE without a blocking plateau is a lower bound
+        t = th[name]
+        se = t.get("relative_drift_se")
+        bound = ">=" if t.get("se_plateau") is False else ""
+        return (f"{t['relative_drift']:+.2%}" + (f" +/- {bound}{se:.2%}" if se is not None else "")
+                + f" ({t['slope_over_se']:+.1f} SE)")
+    measured = (f"drift over {fc['window'][1] - fc['window'][0]:g} t0: u_x {drift('u_x')}, KE {drift('ke')}; "
+                f"NV dumps {'steady' if fc['dumps']['steady'] else 'not steady'}")
     criterion = (f"each drift below {th['u_x']['tolerance']:.1%} (u_x), {th['ke']['tolerance']:.1%} (KE) "
                  "with its SE below the same, or at rest; chutepost steady on the dumps")
     rep.add(a, name, measured, criterion, bool(fc["steady"]))
