@@ -677,7 +677,8 @@ class Findings(unittest.TestCase):
                     json.dump(check(drift, steady), f)
                 row = self.row(scene, name)
                 self.assertEqual(row["verdict"], verdict)
-                self.assertIn(f"u_x {drift:+.2%}", row["measured"])
+                # an older flow-check.json without relative_drift_se: drift / (slope / SE)
+                self.assertIn(f"u_x {drift:+.2%} +/- {drift / 9:.2%}", row["measured"])
             # the drift's SE shown, ">=" where its blocking analysis found no plateau
             fc = check(0.001, True)
             fc["thermo"]["u_x"].update(relative_drift_se=0.002, se_plateau=False)

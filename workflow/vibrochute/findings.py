@@ -249,6 +249,8 @@ def steady_nv(rep, a, nv):
     def drift(name):  # "+0.18 % +/- >=0.20 %": an SE without a blocking plateau is a lower bound
         t = th[name]
         se = t.get("relative_drift_se")
+        if se is None and t.get("slope_over_se"):  # an older flow-check.json: the same slope's
+            se = abs(t["relative_drift"] / t["slope_over_se"])
         bound = ">=" if t.get("se_plateau") is False else ""
         return (f"{t['relative_drift']:+.2%}" + (f" +/- {bound}{se:.2%}" if se is not None else "")
                 + f" ({t['slope_over_se']:+.1f} SE)")
