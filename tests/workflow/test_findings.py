@@ -82,14 +82,42 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
              "binary_fraction": binary, "binary_fraction_se": 0.01} for k, p in enumerate(phases)])
 
 
+MASTER = {"b": 0.172, "a_QS": 0.172, "a_int": 0.064, "phi_c": 0.59, "constants_source": "test"}
+
+
+def master_branches(g):
+    b, a_qs, a_int = MASTER["b"], MASTER["a_QS"], MASTER["a_int"]
+    return 1 / (1 / (b * b * g * g) + 1 / (a_int * math.sqrt(g))), a_qs + a_int * math.sqrt(g)
+
+
+def flowcurve(path, pstar, misfit=0.01):
+    """flowcurve.csv of usable bins at g* = 1e-4 ... 1e-2 whose P* is pstar(g*, k) (k the
+    bin's index), a base bin flagged, and its flowcurve.json (the master constants, the
+    mean squared log misfit)."""
+    gs = [10 ** (-4 + 2 * k / 39) for k in range(40)]
+    rows = [{"phase_bin": 0, "P_star": 1.0, "g_star": 1.0, "flag": "base"}]
+    rows += [{"phase_bin": k % NPHASE, "P_star": pstar(g, k), "g_star": g, "flag": ""} for k, g in enumerate(gs)]
+    write_csv(os.path.join(path, "flowcurve.csv"), rows)
+    with open(os.path.join(path, "flowcurve.json"), "w") as f:
+        json.dump({"master": MASTER, "misfit": misfit, "usable_points": len(gs), "phi_c_used": MASTER["phi_c"],
+                   "inertial_branch": {"points_below_phi_c": len(gs), "usable_points": len(gs),
+                                       "rms_log_misfit": math.sqrt(misfit)}}, f)
+
+
+def geometric_middle(g, k):
+    lo, hi = master_branches(g)
+    return math.sqrt(lo * hi)
+
+
 def study_like_19(scene, break_stress=False):
     stage(os.path.join(scene, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
     for f, speed in ((0.1, 3.0), (0.2, 2.0), (10, 0.05)):
         # a bed moving rigidly with the base: 1 - Gamma sin(2 pi p) / cos(theta) (SPEC.md 5)
         bns = (lambda p: 10.0) if break_stress else (
             lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p) / math.cos(math.radians(19))))
-        stage(os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE, bns,
-              lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
+        d = os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate")
+        stage(d, NPHASE, bns, lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
+        flowcurve(d, geometric_middle)  # between the quasi-static and inertial curves (Fig. 8)
 
 
 def balance_case_19(scene, **balance):
@@ -433,6 +461,36 @@ class Findings(unittest.TestCase):
         self.assertEqual(exceeds([(3.0, 1.0), (0.5, 1.0)]), "within 2 SE")
         self.assertIs(exceeds([(3.0, 1.0), (-0.5, 1.0)]), False)
         self.assertIsNone(exceeds([(3.0, float("inf"))]))
+
+    def test_flow_curve_data_between_the_master_curves_or_on_one(self):
+        # the study's Fig. 8 at 19 degrees: between the curves; data on the inertial curve
+        # (alternately 5 % above and below it) are not, nor are data below it
+        name = "f = 0.1: flow-curve data between the quasi-static and inertial master curves"
+        on_curve = lambda g, k: master_branches(g)[0] * (1.05 if k % 2 else 0.95)  # noqa: E731
+        for pstar, verdict in ((geometric_middle, "consistent"), (on_curve, "not consistent"),
+                               (lambda g, k: master_branches(g)[0] / 3, "not consistent")):
+            with tempfile.TemporaryDirectory() as scene:
+                study_like_19(scene)
+                flowcurve(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), pstar)
+                row = {r["finding"]: r for r in run(scene, "19", "0.1 0.2 10")}[name]
+            self.assertEqual(row["verdict"], verdict, row["measured"])
+        self.assertIn("0 of 40 usable bins (every phase and depth) between, 40 below the inertial curve",
+                      row["measured"])  # the flagged base bin is not counted
+
+    def test_vibrated_flow_curve_data_off_the_master_curve(self):
+        # 24 degrees: an rms log misfit of 0.5 (beyond a factor 1.5) deviates, 0.3 does not
+        name = "f = 0.1: flow-curve data deviate from the master curve"
+        for misfit, verdict in ((0.25, "consistent"), (0.09, "not consistent")):
+            with tempfile.TemporaryDirectory() as scene:
+                nv = os.path.join(scene, "theta24", "flow")
+                stage(nv, 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                flowcurve(nv, lambda g, k: master_branches(g)[0], misfit=0.01)
+                d = os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate")
+                stage(d, NPHASE, lambda p: 10.0, lambda p: 0.56, lambda p: 4.6)
+                flowcurve(d, lambda g, k: master_branches(g)[0], misfit=misfit)
+                row = {r["finding"]: r for r in run(scene, "24", "0.1")}[name]
+            self.assertEqual(row["verdict"], verdict, row["measured"])
+            self.assertIn(f"rms log misfit to the master curve {math.sqrt(misfit):.3g}", row["measured"])
 
     def test_the_peak_is_the_vertex_through_the_highest_bin(self):
         from vibrochute.casedata import Value, peak_of

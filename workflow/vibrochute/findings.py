@@ -22,7 +22,7 @@ import os
 from .casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
                        both, cell, exceeds, extreme_near, fitted, fundamental, in_se,
                        mean_of_correlated, near, peak_of, phase_distance, phase_resolved, ratio,
-                       unresolved_text, value_of)
+                       read_rows, unresolved_text, value_of)
 from .layout import case_dir, flow_dir
 from .files import write_atomic
 
@@ -124,6 +124,8 @@ def case_19(rep, f, c, nv, gamma):
         rep.add(a, f"f = {f:g}: a force network spans the bed at all phases",
                 f"spanning fraction of frames, lowest phase: {min(spans):.3g}", "> 0.5 at every phase",
                 min(spans) > 0.5)
+    if f <= 1:
+        between_master_curves(rep, a, f, c)
     if f <= 1:
         # the study's reduced normal load, the 19 degree mechanism, is where the bed flows;
         # at f = 10 (nearly static) sound crosses the bed in about a period: no rigid-bed
@@ -232,8 +234,8 @@ def nv_24(rep, nv):
             rep.add(a, name, f"rms log misfit to P* = b^2 g*^2: {ib['rms_log_misfit']:.3g} over "
                     f"{ib['points_below_phi_c']} of {ib['usable_points']} usable bins (below phi_c "
                     f"{fc['phi_c_used']:g}, {source})",
-                    "at least 3/4 of the usable bins below phi_c, rms log misfit < 0.4 (a factor 1.5)",
-                    share >= 0.75 and ib["rms_log_misfit"] < 0.4)
+                    f"at least 3/4 of the usable bins below phi_c, rms log misfit < {ON_CURVE_LOG:g} (a factor 1.5)",
+                    share >= 0.75 and ib["rms_log_misfit"] < ON_CURVE_LOG)
 
 
 def steady_nv(rep, a, nv):
@@ -297,6 +299,63 @@ def case_24(rep, f, c, nv):
                 "the study's \"dominated by binary collisions\", which it shows in pictures of the network, "
                 "binary bonds \"clearly visible especially at T/4 and T/2\")", binary[top].v > 0.5)
     out_of_phase(rep, a, f, c, nv)
+    off_master_curve(rep, a, f, c, nv)
+
+
+# A flow-curve bin within this log-distance of a curve is on it: a factor 1.5, the bound
+# of the 24 degree NV "on the inertial branch" finding
+ON_CURVE_LOG = 0.4
+
+
+def usable_number(x):
+    return isinstance(x, float) and math.isfinite(x) and x > 0
+
+
+def master_branches(master, g):
+    """The master curves at g*: (below phi_c, the inertial one; above phi_c, the
+    quasi-static one), SPEC.md 7."""
+    b, a_qs, a_int = master["b"], master["a_QS"], master["a_int"]
+    return 1 / (1 / (b * b * g * g) + 1 / (a_int * math.sqrt(g))), a_qs + a_int * math.sqrt(g)
+
+
+def between_master_curves(rep, a, f, c):
+    """The study's Fig. 8 at 19 degrees: the phases' P*-g* data fall between the
+    quasi-static and the inertial master curves, off steady simple shear. A bin is
+    between when its P* lies above the lower curve and below the upper one at its g*; data
+    on either curve put about half their bins on each side of it."""
+    name = f"f = {f:g}: flow-curve data between the quasi-static and inertial master curves"
+    rows = read_rows(os.path.join(c.path, "flowcurve.csv"))
+    if c.flowcurve is None or rows is None:
+        rep.missing(a, name, os.path.join(c.path, "flowcurve.csv and flowcurve.json"))
+        return
+    master = c.flowcurve["master"]
+    points = [(r["P_star"], r["g_star"]) for r in rows
+              if r.get("flag") in ("", None) and usable_number(r["P_star"]) and usable_number(r["g_star"])]
+    if not points:
+        rep.add(a, name, "no usable flow-curve bin", "", None)
+        return
+    sides = [("below" if p <= lo else "above" if p >= hi else "between")
+             for p, g in points for lo, hi in [master_branches(master, g)]]
+    n = len(points)
+    rep.add(a, name, f"{sides.count('between')} of {n} usable bins (every phase and depth) between, "
+            f"{sides.count('below')} below the inertial curve, {sides.count('above')} above the quasi-static one "
+            f"({master.get('constants_source', '?')})",
+            "at least 3/4 of the usable bins with P* between the two curves at their g*",
+            sides.count("between") >= 0.75 * n)
+
+
+def off_master_curve(rep, a, f, c, nv):
+    """The study's Fig. 8 at 24 degrees: the vibrated data deviate from the master curve the
+    NV data follow. Deviating: an rms log misfit to the master curve beyond a factor 1.5."""
+    name = f"f = {f:g}: flow-curve data deviate from the master curve"
+    if c.flowcurve is None or nv.flowcurve is None:
+        rep.missing(a, name, "flowcurve.json of the case and of its NV control")
+        return
+    rms, rms_nv = (math.sqrt(x.flowcurve["misfit"]) for x in (c, nv))
+    rep.add(a, name, f"rms log misfit to the master curve {rms:.3g} over {c.flowcurve['usable_points']} usable "
+            f"bins (NV {rms_nv:.3g})",
+            f"rms log misfit > {ON_CURVE_LOG:g} (a factor 1.5, the bound of the NV data on the inertial branch)",
+            rms > ON_CURVE_LOG)
 
 
 def unresolved(c, name):
