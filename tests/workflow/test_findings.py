@@ -10,6 +10,8 @@ import sys
 import tempfile
 import unittest
 
+from vibrochute.findings import master_branches
+
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FINDINGS = os.path.join(REPO, "workflow", "findings.py")
 NPHASE, GAMMA, H = 8, 0.5, 12
@@ -83,29 +85,28 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
 
 
 MASTER = {"b": 0.172, "a_QS": 0.172, "a_int": 0.064, "phi_c": 0.59, "constants_source": "test"}
+FLOWCURVE = {"master": MASTER, "b_used": MASTER["b"], "phi_c_used": MASTER["phi_c"]}
 
 
-def master_branches(g):
-    b, a_qs, a_int = MASTER["b"], MASTER["a_QS"], MASTER["a_int"]
-    return 1 / (1 / (b * b * g * g) + 1 / (a_int * math.sqrt(g))), a_qs + a_int * math.sqrt(g)
-
-
-def flowcurve(path, pstar, misfit=0.01):
-    """flowcurve.csv of usable bins at g* = 1e-4 ... 1e-2 whose P* is pstar(g*, k) (k the
-    bin's index), a base bin flagged, and its flowcurve.json (the master constants, the
-    mean squared log misfit)."""
-    gs = [10 ** (-4 + 2 * k / 39) for k in range(40)]
-    rows = [{"phase_bin": 0, "P_star": 1.0, "g_star": 1.0, "flag": "base"}]
-    rows += [{"phase_bin": k % NPHASE, "P_star": pstar(g, k), "g_star": g, "flag": ""} for k, g in enumerate(gs)]
+def flowcurve(path, pstar, dphi=lambda k: 0.05):
+    """flowcurve.csv of usable bins at g* = 1e-4 ... 1e3 (scaled at phi_c) whose P* is
+    pstar(g*, k) (k the bin's index) and whose phi is phi_c - dphi(k), unscaled to P^ and
+    g^ as chutepost writes them; a base bin flagged; and its flowcurve.json."""
+    gs = [10 ** (-4 + 7 * k / 39) for k in range(40)]
+    rows = [{"phase_bin": 0, "phi": 0.4, "P_hat": 1e-4, "g_hat": 1e-5, "P_star": 1.0, "g_star": 1.0, "flag": "base"}]
+    for k, g in enumerate(gs):
+        d = dphi(k)
+        rows.append({"phase_bin": k % NPHASE, "phi": MASTER["phi_c"] - d, "P_hat": pstar(g, k) * d ** (2 / 3),
+                     "g_hat": g * d ** (4 / 3), "P_star": pstar(g, k), "g_star": g, "flag": ""})
     write_csv(os.path.join(path, "flowcurve.csv"), rows)
     with open(os.path.join(path, "flowcurve.json"), "w") as f:
-        json.dump({"master": MASTER, "misfit": misfit, "usable_points": len(gs), "phi_c_used": MASTER["phi_c"],
-                   "inertial_branch": {"points_below_phi_c": len(gs), "usable_points": len(gs),
-                                       "rms_log_misfit": math.sqrt(misfit)}}, f)
+        json.dump(dict(FLOWCURVE, misfit=0.01, usable_points=len(gs),
+                       inertial_branch={"points_below_phi_c": len(gs), "usable_points": len(gs),
+                                        "rms_log_misfit": 0.1}), f)
 
 
 def geometric_middle(g, k):
-    lo, hi = master_branches(g)
+    lo, hi = master_branches(FLOWCURVE, g)
     return math.sqrt(lo * hi)
 
 
@@ -462,35 +463,58 @@ class Findings(unittest.TestCase):
         self.assertIs(exceeds([(3.0, 1.0), (-0.5, 1.0)]), False)
         self.assertIsNone(exceeds([(3.0, float("inf"))]))
 
-    def test_flow_curve_data_between_the_master_curves_or_on_one(self):
-        # the study's Fig. 8 at 19 degrees: between the curves; data on the inertial curve
-        # (alternately 5 % above and below it) are not, nor are data below it
-        name = "f = 0.1: flow-curve data between the quasi-static and inertial master curves"
-        on_curve = lambda g, k: master_branches(g)[0] * (1.05 if k % 2 else 0.95)  # noqa: E731
-        for pstar, verdict in ((geometric_middle, "consistent"), (on_curve, "not consistent"),
-                               (lambda g, k: master_branches(g)[0] / 3, "not consistent")):
-            with tempfile.TemporaryDirectory() as scene:
-                study_like_19(scene)
-                flowcurve(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), pstar)
-                row = {r["finding"]: r for r in run(scene, "19", "0.1 0.2 10")}[name]
-            self.assertEqual(row["verdict"], verdict, row["measured"])
-        self.assertIn("0 of 40 usable bins (every phase and depth) between, 40 below the inertial curve",
-                      row["measured"])  # the flagged base bin is not counted
+    def test_the_master_curves_are_chutepost_s(self):
+        # findings' curves against the grid chutepost wrote for the 24 degree NV flow
+        with open(os.path.join(REPO, "docs", "measured", "paper-24-nv-3000", "flowcurve.json")) as f:
+            fc = json.load(f)
+        with open(os.path.join(REPO, "docs", "measured", "paper-24-nv-3000", "flowcurve_master.csv")) as f:
+            grid = list(csv.DictReader(f))
+        for r in grid[::10]:
+            lo, hi = master_branches(fc, float(r["g_star"]))
+            self.assertAlmostEqual(lo / float(r["P_star_below"]), 1.0, places=6)
+            self.assertAlmostEqual(hi / float(r["P_star_above"]), 1.0, places=6)
 
-    def test_vibrated_flow_curve_data_off_the_master_curve(self):
-        # 24 degrees: an rms log misfit of 0.5 (beyond a factor 1.5) deviates, 0.3 does not
-        name = "f = 0.1: flow-curve data deviate from the master curve"
-        for misfit, verdict in ((0.25, "consistent"), (0.09, "not consistent")):
-            with tempfile.TemporaryDirectory() as scene:
-                nv = os.path.join(scene, "theta24", "flow")
-                stage(nv, 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
-                flowcurve(nv, lambda g, k: master_branches(g)[0], misfit=0.01)
-                d = os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate")
-                stage(d, NPHASE, lambda p: 10.0, lambda p: 0.56, lambda p: 4.6)
-                flowcurve(d, lambda g, k: master_branches(g)[0], misfit=misfit)
-                row = {r["finding"]: r for r in run(scene, "24", "0.1")}[name]
-            self.assertEqual(row["verdict"], verdict, row["measured"])
-            self.assertIn(f"rms log misfit to the master curve {math.sqrt(misfit):.3g}", row["measured"])
+    def between_verdict(self, pstar, dphi=lambda k: 0.05):
+        name = "f = 0.1: flow-curve data between the quasi-static and inertial master curves"
+        with tempfile.TemporaryDirectory() as scene:
+            study_like_19(scene)
+            flowcurve(os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), pstar, dphi)
+            return {r["finding"]: r for r in run(scene, "19", "0.1 0.2 10")}[name]
+
+    def test_flow_curve_data_between_the_master_curves_or_on_one(self):
+        # the study's Fig. 8 at 19 degrees: between the curves (their geometric middle,
+        # g* up to 1e3 where the curves close in); data on a curve (1.2 times the inertial
+        # one, or 0.9 times the quasi-static one) or below the inertial are not
+        lo = lambda g, k: master_branches(FLOWCURVE, g)[0]  # noqa: E731
+        hi = lambda g, k: master_branches(FLOWCURVE, g)[1]  # noqa: E731
+        row = self.between_verdict(geometric_middle)
+        self.assertEqual(row["verdict"], "consistent", row["measured"])
+        for pstar in (lambda g, k: 1.2 * lo(g, k), lambda g, k: 0.9 * hi(g, k), lambda g, k: lo(g, k) / 3):
+            row = self.between_verdict(pstar)
+            self.assertEqual(row["verdict"], "not consistent", row["measured"])
+        # the flagged base bin not counted; bins where the curves converge (g* large) apart
+        closed = sum(1 for k in range(40) if math.log(
+            (lambda lh: lh[1] / lh[0])(master_branches(FLOWCURVE, 10 ** (-4 + 7 * k / 39)))) <= 0.8)
+        self.assertGreater(closed, 0)
+        self.assertIn(f"0 of {40 - closed} usable bins (all phases and depths) between, {40 - closed} on or below "
+                      f"the inertial curve, 0 on or above the quasi-static one, {closed} more", row["measured"])
+        # 3/4 of the bins that can tell: between at their middle, the others on the inertial curve
+        n = 40 - closed
+        for between, verdict in ((math.ceil(0.75 * n), "consistent"), (math.ceil(0.75 * n) - 1, "not consistent")):
+            mixed = lambda g, k, m=between: geometric_middle(g, k) if k < m else lo(g, k)  # noqa: E731
+            self.assertEqual(self.between_verdict(mixed)["verdict"], verdict, between)
+
+    def test_a_verdict_that_phi_c_decides_is_undecided(self):
+        # the ten bins of lowest g* at half the inertial curve and 0.002 from phi_c, the
+        # others between: not 3/4 between at phi_c; at phi_c +/- 0.005 those ten scale by
+        # (0.002 / 0.007 or 0.003)^(2/3) in P* and ^(4/3) in g*, where the inertial curve
+        # goes as g*^2: they rise above it into the band, and the verdict turns
+        lo = lambda g, k: master_branches(FLOWCURVE, g)[0]  # noqa: E731
+        pstar = lambda g, k: lo(g, k) / 2 if k < 10 else geometric_middle(g, k)  # noqa: E731
+        row = self.between_verdict(pstar, dphi=lambda k: 0.002 if k < 10 else 0.05)
+        self.assertIn("undecided", row["verdict"], row["measured"])
+        # the same bins far from phi_c: phi_c's uncertainty does not reach them
+        self.assertEqual(self.between_verdict(pstar)["verdict"], "not consistent")
 
     def test_the_peak_is_the_vertex_through_the_highest_bin(self):
         from vibrochute.casedata import Value, peak_of

@@ -80,25 +80,31 @@ class OtherStart(unittest.TestCase):
 
 
 class VerdictsByStart(unittest.TestCase):
-    def test_only_findings_measured_from_both_starts_with_two_verdicts(self):
-        # the other start's findings computed in memory; ours from findings.csv
-        other = [("19", "NV: the bed is static", "", "", "not consistent"),
-                 ("19", "at f = 10 nearly static", "", "", "not consistent"),
-                 ("19", "f = 1: stress ratio about the same", "", "", "consistent"),
-                 ("19", "faster as f falls", "", "", "not measured")]
-        ours = [{"angle": "19", "finding": "NV: the bed is static", "verdict": "consistent"},
-                {"angle": "19", "finding": "at f = 10 nearly static", "verdict": "consistent"},
-                {"angle": "19", "finding": "f = 1: stress ratio about the same", "verdict": "consistent"},
-                {"angle": "19", "finding": "faster as f falls", "verdict": "not consistent"},
-                {"angle": "19", "finding": "f = 0.1: A/B close to 1", "verdict": "not measured"}]
-        a = argparse.Namespace(other_start="/elsewhere")
-        with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=other)):
-            lines = reproduction.verdicts_by_start(a, None, ours)
-        rows = [x for x in lines if x.startswith("| 19 |")]
-        self.assertEqual(rows, ["| 19 | NV: the bed is static | consistent | not consistent |",
-                                "| 19 | at f = 10 nearly static | consistent | not consistent |"])
-        with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=other[2:])):
-            self.assertIn("No finding measured from both starts", reproduction.verdicts_by_start(a, None, ours)[0])
+    def test_only_decided_differences_of_findings_measured_from_both_starts(self):
+        # both starts' findings computed alike (stubbed here): a consistent / not consistent
+        # pair is listed; a pair with an undecided side is counted apart; a finding not
+        # measured from one start, or alike from both, is not a difference
+        u = "undecided (missed by less than 2 SE)"
+        rows = {"campaign": [("19", "NV: the bed is static", "", "", "consistent"),
+                             ("19", "at f = 10 nearly static", "", "", "consistent"),
+                             ("19", "f = 1: A/B close to 1", "", "", u),
+                             ("19", "f = 1: stress ratio about the same", "", "", "consistent"),
+                             ("19", "faster as f falls", "", "", "not consistent")],
+                "other": [("19", "NV: the bed is static", "", "", "not consistent"),
+                          ("19", "at f = 10 nearly static", "", "", "not consistent"),
+                          ("19", "f = 1: A/B close to 1", "", "", "consistent"),
+                          ("19", "f = 1: stress ratio about the same", "", "", "consistent"),
+                          ("19", "faster as f falls", "", "", "not measured")]}
+        a = argparse.Namespace(scene_dir="campaign", other_start="other")
+        with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=rows[d])):
+            lines = reproduction.verdicts_by_start(a, None)
+        self.assertEqual([x for x in lines if x.startswith("| 19 |")],
+                         ["| 19 | NV: the bed is static | consistent | not consistent |",
+                          "| 19 | at f = 10 nearly static | consistent | not consistent |"])
+        self.assertIn("1 more differ only by an undecided verdict", "\n".join(lines))
+        rows["other"] = rows["campaign"]
+        with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=rows[d])):
+            self.assertIn("No finding measured from both starts", reproduction.verdicts_by_start(a, None)[0])
 
 
 class Figures(unittest.TestCase):

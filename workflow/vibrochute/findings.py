@@ -4,7 +4,7 @@ its command line).
 Reads, for every angle, the NV control (thetaT/flow) and the vibrated cases
 (thetaT/fF-GG-nN/vibrate): bulk.csv and bulk-cycle.csv (BNS, BVF, surface velocity, stress
 ratio per phase and over the cycle), profiles.csv, balance.csv (A/B), network.csv (spanning
-cluster, binary fraction) and the NV flowcurve.json; per finding the measured numbers with
+cluster, binary fraction) and flowcurve.json and flowcurve.csv; per finding the measured numbers with
 their standard errors (block averages of the post-processor: bulk.csv's depth means and A/B
 sums and bulk-cycle.csv's cycle means from the profiles' blocks, the correlation of bins and
 phases in them; a velocity's cycle mean widened by the window scatter; where outputs lack
@@ -227,7 +227,7 @@ def nv_24(rep, nv):
         source = fc.get("master", {}).get("constants_source", "?")
         name = "NV: data on the inertial branch of the flow curve"
         ib = fc.get("inertial_branch")
-        if ib is None:
+        if ib is None or ib.get("rms_log_misfit") is None:  # null: no usable bin (JSON has no inf)
             rep.missing(a, name, "flowcurve.json's inertial_branch (rerun chutepost flowcurve)")
         else:
             share = ib["points_below_phi_c"] / ib["usable_points"] if ib["usable_points"] else 0.0
@@ -299,63 +299,89 @@ def case_24(rep, f, c, nv):
                 "the study's \"dominated by binary collisions\", which it shows in pictures of the network, "
                 "binary bonds \"clearly visible especially at T/4 and T/2\")", binary[top].v > 0.5)
     out_of_phase(rep, a, f, c, nv)
-    off_master_curve(rep, a, f, c, nv)
 
 
 # A flow-curve bin within this log-distance of a curve is on it: a factor 1.5, the bound
 # of the 24 degree NV "on the inertial branch" finding
 ON_CURVE_LOG = 0.4
+# SPEC.md 7: phi_c's sensitivity is asked at +/- this
+PHI_C_SENSITIVITY = 0.005
 
 
 def usable_number(x):
     return isinstance(x, float) and math.isfinite(x) and x > 0
 
 
-def master_branches(master, g):
-    """The master curves at g*: (below phi_c, the inertial one; above phi_c, the
-    quasi-static one), SPEC.md 7."""
-    b, a_qs, a_int = master["b"], master["a_QS"], master["a_int"]
+def master_branches(fc, g):
+    """The master curves at g* with the constants chutepost scaled by (flowcurve.json:
+    b_used, a_QS, a_int): (the inertial one, below phi_c; the quasi-static one, above),
+    SPEC.md 7, as postproc/src/cg/flowcurve.cpp MasterCurve."""
+    b, a_qs, a_int = fc["b_used"], fc["master"]["a_QS"], fc["master"]["a_int"]
     return 1 / (1 / (b * b * g * g) + 1 / (a_int * math.sqrt(g))), a_qs + a_int * math.sqrt(g)
 
 
+def share_between(fc, bins, phi_c):
+    """The sides of (phi, P^, g^) bins scaled at phi_c: between the curves (more than
+    ON_CURVE_LOG from both), on or below the inertial one, on or above the quasi-static
+    one, and "closed" where the curves are within 2 ON_CURVE_LOG of each other (large g*,
+    where they converge: between cannot be told there); and the count of the others."""
+    sides = {"between": 0, "below": 0, "above": 0, "closed": 0}
+    n = 0
+    for phi, p_hat, g_hat in bins:
+        dphi = abs(phi - phi_c)
+        if dphi == 0:
+            continue
+        p, g = p_hat / dphi ** (2 / 3), g_hat / dphi ** (4 / 3)
+        lo, hi = master_branches(fc, g)
+        if math.log(hi / lo) <= 2 * ON_CURVE_LOG:
+            sides["closed"] += 1
+            continue
+        n += 1
+        if math.log(p / lo) <= ON_CURVE_LOG:
+            sides["below"] += 1
+        elif math.log(hi / p) <= ON_CURVE_LOG:
+            sides["above"] += 1
+        else:
+            sides["between"] += 1
+    return sides, n
+
+
 def between_master_curves(rep, a, f, c):
-    """The study's Fig. 8 at 19 degrees: the phases' P*-g* data fall between the
-    quasi-static and the inertial master curves, off steady simple shear. A bin is
-    between when its P* lies above the lower curve and below the upper one at its g*; data
-    on either curve put about half their bins on each side of it."""
+    """The study's Fig. 8 at 19 degrees (its text, not SPEC.md 8): the phases' P*-g* data
+    fall between the quasi-static and the inertial master curves, off steady simple shear.
+    A bin is between when its P* is more than a factor 1.5 (ON_CURVE_LOG) above the
+    inertial curve and below the quasi-static one at its g*; data on a curve are not. The
+    verdict at chutepost's phi_c is undecided when phi_c +/- 0.005 (SPEC.md 7's
+    sensitivity) gives the other one: bins near phi_c scale by large factors."""
     name = f"f = {f:g}: flow-curve data between the quasi-static and inertial master curves"
     rows = read_rows(os.path.join(c.path, "flowcurve.csv"))
-    if c.flowcurve is None or rows is None:
-        rep.missing(a, name, os.path.join(c.path, "flowcurve.csv and flowcurve.json"))
+    fc = c.flowcurve
+    if fc is None or rows is None or "flag" not in (rows[0] if rows else {}):
+        rep.missing(a, name, os.path.join(c.path, "flowcurve.csv (with its flag column) and flowcurve.json"))
         return
-    master = c.flowcurve["master"]
-    points = [(r["P_star"], r["g_star"]) for r in rows
-              if r.get("flag") in ("", None) and usable_number(r["P_star"]) and usable_number(r["g_star"])]
-    if not points:
+    bins = [(r["phi"], r["P_hat"], r["g_hat"]) for r in rows
+            if r["flag"] in ("", None) and usable_number(r["phi"]) and usable_number(r["P_hat"])
+            and usable_number(r["g_hat"])]
+    phi_c = fc["phi_c_used"]
+    shares = {}
+    for dp in (0.0, -PHI_C_SENSITIVITY, PHI_C_SENSITIVITY):
+        sides, n = share_between(fc, bins, phi_c + dp)
+        shares[dp] = (sides, n)
+    sides, n = shares[0.0]
+    if n == 0:
         rep.add(a, name, "no usable flow-curve bin", "", None)
         return
-    sides = [("below" if p <= lo else "above" if p >= hi else "between")
-             for p, g in points for lo, hi in [master_branches(master, g)]]
-    n = len(points)
-    rep.add(a, name, f"{sides.count('between')} of {n} usable bins (every phase and depth) between, "
-            f"{sides.count('below')} below the inertial curve, {sides.count('above')} above the quasi-static one "
-            f"({master.get('constants_source', '?')})",
-            "at least 3/4 of the usable bins with P* between the two curves at their g*",
-            sides.count("between") >= 0.75 * n)
-
-
-def off_master_curve(rep, a, f, c, nv):
-    """The study's Fig. 8 at 24 degrees: the vibrated data deviate from the master curve the
-    NV data follow. Deviating: an rms log misfit to the master curve beyond a factor 1.5."""
-    name = f"f = {f:g}: flow-curve data deviate from the master curve"
-    if c.flowcurve is None or nv.flowcurve is None:
-        rep.missing(a, name, "flowcurve.json of the case and of its NV control")
-        return
-    rms, rms_nv = (math.sqrt(x.flowcurve["misfit"]) for x in (c, nv))
-    rep.add(a, name, f"rms log misfit to the master curve {rms:.3g} over {c.flowcurve['usable_points']} usable "
-            f"bins (NV {rms_nv:.3g})",
-            f"rms log misfit > {ON_CURVE_LOG:g} (a factor 1.5, the bound of the NV data on the inertial branch)",
-            rms > ON_CURVE_LOG)
+    holds = [s["between"] >= 0.75 * m for s, m in shares.values() if m]
+    verdict = holds[0] if all(h == holds[0] for h in holds) else WITHIN_SE
+    rep.add(a, name, f"{sides['between']} of {n} usable bins (all phases and depths) between, {sides['below']} on or "
+            f"below the inertial curve, {sides['above']} on or above the quasi-static one, {sides['closed']} more "
+            f"where the curves are within a factor 1.5^2 (phi_c {phi_c:.3g}); "
+            + ", ".join(f"{shares[dp][0]['between'] / shares[dp][1]:.0%} at phi_c {phi_c + dp:.3g}"
+                        for dp in (-PHI_C_SENSITIVITY, PHI_C_SENSITIVITY) if shares[dp][1])
+            + f" ({fc['master'].get('constants_source', '?')})",
+            "at least 3/4 of the usable bins, pooled, where the curves are more than a factor 1.5^2 apart, "
+            "between them by more than a factor 1.5 from each; the verdict at phi_c +/- 0.005 different: "
+            "undecided", verdict)
 
 
 def unresolved(c, name):

@@ -13,7 +13,7 @@ import os
 import shutil
 import time
 
-from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, cell, ratio, read_rows, value_of
+from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, Run, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from .findings import findings_of
@@ -50,7 +50,7 @@ FIGURES = [
      ["f = 0.1: flow-curve data between"]),
     ("8", "24", "0.1", "plots/flowcurve.png",
      "24 deg: NV data on the inertial branch; vibrated data deviate from the master curve",
-     ["NV: data on the inertial branch", "f = 0.1: flow-curve data deviate"]),
+     ["NV: data on the inertial branch"]),
     ("9", "24", "0.1", "plots/velocity_phi.png",
      "24 deg: Bagnold NV profile, BVF about 0.57; vibrated u_surface up to 15 % higher, "
      "the bed compresses and dilates",
@@ -471,7 +471,7 @@ def resolution_section(a):
     return lines + [""]
 
 
-def other_start_section(a, scatter, findings=None):
+def other_start_section(a, scatter):
     """The same stages run from another start (a scene directory laid out as the
     campaign's, a.other_start: e.g. cases vibrated from a still-creeping NV bed before the
     NV control was run on to rest) beside the campaign's: what each started from and ran,
@@ -512,22 +512,27 @@ def other_start_section(a, scatter, findings=None):
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
     if not any(line.startswith("| ") and "deg" in line for line in lines):
         lines.append(f"(no finished stage of `{a.other_start}` at these angles and frequencies)")
-    return lines + [""] + verdicts_by_start(a, scatter, findings)
+    return lines + [""] + verdicts_by_start(a, scatter)
 
 
-def verdicts_by_start(a, scatter, findings):
-    """The findings whose verdict the start decides: each finding measured from both
-    starts (the campaign's findings.csv, the other's computed here alike) with two
-    different verdicts."""
-    theirs = {(angle, name): verdict for angle, name, _, _, verdict in findings_of(a.other_start, a, scatter).rows}
-    differ = [(r["angle"], r["finding"], r["verdict"], theirs[(r["angle"], r["finding"])]) for r in findings or []
-              if theirs.get((r["angle"], r["finding"]), "not measured") not in ("not measured", r["verdict"])
-              and r["verdict"] != "not measured"]
-    if not differ:
-        return ["No finding measured from both starts has a different verdict.", ""]
-    return (["Findings whose verdict depends on the start (both measured):", "",
-             "| angle | finding | campaign | other start |", "|---|---|---|---|"]
-            + [f"| {t} | {cell(name)} | {ours} | {other} |" for t, name, ours, other in differ] + [""])
+def verdicts_by_start(a, scatter):
+    """The findings whose verdict the start decides: each finding of both starts computed
+    here alike (the same code and window scatter), measured from both, one consistent and
+    the other not; those with an undecided verdict on one side are counted apart."""
+    verdicts = [{(t, name): v for t, name, _, _, v in findings_of(d, a, scatter).rows}
+                for d in (a.scene_dir, a.other_start)]
+    both_measured = [(key, verdicts[0][key], verdicts[1][key]) for key in verdicts[0]
+                     if key in verdicts[1] and "not measured" not in (verdicts[0][key], verdicts[1][key])
+                     and verdicts[0][key] != verdicts[1][key]]
+    decided = [x for x in both_measured if UNDECIDED not in x[1:]]
+    undecided = len(both_measured) - len(decided)
+    tail = ([f"{undecided} more differ only by an undecided verdict on one side (the data of one start "
+             "neither show nor exclude the finding).", ""] if undecided else [])
+    if not decided:
+        return ["No finding measured from both starts is consistent from one and not from the other.", ""] + tail
+    return (["Findings whose verdict depends on the start (consistent from one, not consistent from the other):",
+             "", "| angle | finding | campaign | other start |", "|---|---|---|---|"]
+            + [f"| {t} | {cell(name)} | {ours} | {other} |" for (t, name), ours, other in decided] + [""] + tail)
 
 
 def compared_cell(x, y):
@@ -561,7 +566,7 @@ def write(a):
     figure_lines, figures_written = figure_section(a, findings, figdir, rel_figdir)
     lines += figure_lines
     lines += resolution_section(a)
-    lines += other_start_section(a, scatter, findings)
+    lines += other_start_section(a, scatter)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
     remove_stale_figures(figdir, figures_written)
