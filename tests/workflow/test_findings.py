@@ -88,15 +88,16 @@ MASTER = {"b": 0.172, "a_QS": 0.172, "a_int": 0.064, "phi_c": 0.59, "constants_s
 FLOWCURVE = {"master": MASTER, "b_used": MASTER["b"], "phi_c_used": MASTER["phi_c"]}
 
 
-def flowcurve(path, pstar, dphi=lambda k: 0.05):
+def flowcurve(path, pstar, dphi=lambda k: 0.05, nphase=NPHASE):
     """flowcurve.csv of usable bins at g* = 1e-4 ... 1e3 (scaled at phi_c) whose P* is
     pstar(g*, k) (k the bin's index) and whose phi is phi_c - dphi(k), unscaled to P^ and
     g^ as chutepost writes them; a base bin flagged; and its flowcurve.json."""
     gs = [10 ** (-4 + 7 * k / 39) for k in range(40)]
-    rows = [{"phase_bin": 0, "phi": 0.4, "P_hat": 1e-4, "g_hat": 1e-5, "P_star": 1.0, "g_star": 1.0, "flag": "base"}]
+    rows = [{"phase_bin": 0, "phase": 0.0, "phi": 0.4, "P_hat": 1e-4, "g_hat": 1e-5, "P_star": 1.0, "g_star": 1.0,
+             "flag": "base"}]
     for k, g in enumerate(gs):
         d = dphi(k)
-        rows.append({"phase_bin": k % NPHASE, "phi": MASTER["phi_c"] - d, "P_hat": pstar(g, k) * d ** (2 / 3),
+        rows.append({"phase_bin": k % nphase, "phase": (k % nphase) / nphase, "phi": MASTER["phi_c"] - d, "P_hat": pstar(g, k) * d ** (2 / 3),
                      "g_hat": g * d ** (4 / 3), "P_star": pstar(g, k), "g_star": g, "flag": ""})
     write_csv(os.path.join(path, "flowcurve.csv"), rows)
     with open(os.path.join(path, "flowcurve.json"), "w") as f:
@@ -515,6 +516,28 @@ class Findings(unittest.TestCase):
         self.assertIn("undecided", row["verdict"], row["measured"])
         # the same bins far from phi_c: phi_c's uncertainty does not reach them
         self.assertEqual(self.between_verdict(pstar)["verdict"], "not consistent")
+
+    def test_vibrated_flow_curve_data_off_the_master_curve_at_some_phase(self):
+        # 24 degrees: NV data on the inertial curve; vibrated data there too but for one
+        # phase (k = 3 of 8) at 1.8 times it (log 0.59 > 0.4, a factor 1.5): they deviate;
+        # at 1.3 times (log 0.26) they do not; at 1.45 times (log 0.37, within 2 SE of
+        # 0.4: the scatter of a phase's bins alternating 1.45 x 0.9 and 1.45 x 1.1) undecided
+        name = "f = 0.1: flow-curve data deviate from the master curve"
+        on = lambda g, k: master_branches(FLOWCURVE, g)[0]  # noqa: E731
+        for factor, spread, verdict in ((1.8, 1.0, "consistent"), (1.3, 1.0, "not consistent"),
+                                        (1.45, 1.1, "undecided (missed by less than 2 SE)")):
+            shifted = (lambda g, k, x=factor, w=spread: on(g, k) * (x * (w if k % 16 < 8 else 2 - w)
+                                                                    if k % NPHASE == 3 else 1.0))
+            with tempfile.TemporaryDirectory() as scene:
+                nv = os.path.join(scene, "theta24", "flow")
+                stage(nv, 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                flowcurve(nv, on, nphase=1)
+                d = os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate")
+                stage(d, NPHASE, lambda p: 10.0, lambda p: 0.56, lambda p: 4.6)
+                flowcurve(d, shifted)
+                row = {r["finding"]: r for r in run(scene, "24", "0.1")}[name]
+            self.assertEqual(row["verdict"], verdict, row["measured"])
+            self.assertIn("farthest from NV's at phase 0.375", row["measured"])
 
     def test_the_peak_is_the_vertex_through_the_highest_bin(self):
         from vibrochute.casedata import Value, peak_of

@@ -299,6 +299,7 @@ def case_24(rep, f, c, nv):
                 "the study's \"dominated by binary collisions\", which it shows in pictures of the network, "
                 "binary bonds \"clearly visible especially at T/4 and T/2\")", binary[top].v > 0.5)
     out_of_phase(rep, a, f, c, nv)
+    off_master_curve(rep, a, f, c, nv)
 
 
 # A flow-curve bin within this log-distance of a curve is on it: a factor 1.5, the bound
@@ -382,6 +383,59 @@ def between_master_curves(rep, a, f, c):
             "at least 3/4 of the usable bins, pooled, where the curves are more than a factor 1.5^2 apart, "
             "between them by more than a factor 1.5 from each; the verdict at phi_c +/- 0.005 different: "
             "undecided", verdict)
+
+
+def phase_offsets(fc, rows):
+    """Per phase bin, the mean log residual of its usable flow-curve bins to the master
+    curve (each bin against its own branch: phi below or above phi_c) and that mean's SE
+    from the bins' scatter (bins taken as independent: a lower bound, depth bins move
+    together): {phase: Value}."""
+    phi_c = fc["phi_c_used"]
+    by_phase = {}
+    for r in rows:
+        if r.get("flag") not in ("", None) or not (usable_number(r["P_star"]) and usable_number(r["g_star"])):
+            continue
+        lo, hi = master_branches(fc, r["g_star"])
+        by_phase.setdefault(r["phase"], []).append(math.log(r["P_star"] / (lo if r["phi"] < phi_c else hi)))
+    out = {}
+    for phase, res in sorted(by_phase.items()):
+        n = len(res)
+        mean = sum(res) / n
+        sd = math.sqrt(sum((x - mean) ** 2 for x in res) / (n - 1)) if n > 1 else math.inf
+        out[phase] = Value(mean, sd / math.sqrt(n), True)
+    return out
+
+
+def off_master_curve(rep, a, f, c, nv):
+    """The study's Fig. 8 at 24 degrees (its text, not SPEC.md 8): the vibrated data
+    deviate from the master curve the NV data follow. Deviating: at some phase the data's
+    mean log offset from the curve differs from the NV data's own by more than a factor
+    1.5 (ON_CURVE_LOG); within 2 SE of that: undecided."""
+    name = f"f = {f:g}: flow-curve data deviate from the master curve"
+    rows, rows_nv = (read_rows(os.path.join(x.path, "flowcurve.csv")) for x in (c, nv))
+    if None in (c.flowcurve, nv.flowcurve, rows, rows_nv):
+        rep.missing(a, name, "flowcurve.csv and flowcurve.json of the case and of its NV control")
+        return
+    offsets, nv_offset = phase_offsets(c.flowcurve, rows), phase_offsets(nv.flowcurve, rows_nv)
+    if not offsets or len(nv_offset) != 1:
+        rep.add(a, name, "no usable flow-curve bin in the case or its NV control", "", None)
+        return
+    base = next(iter(nv_offset.values()))
+    shifts = {p: Value(v.v - base.v, math.hypot(v.se, base.se), True) for p, v in offsets.items()}
+    far = max(shifts, key=lambda p: abs(shifts[p].v))
+    rep.add(a, name, f"mean log offset from the master curve per phase {min(v.v for v in offsets.values()):+.3g} "
+            f"to {max(v.v for v in offsets.values()):+.3g} (NV {base:+.3g}); farthest from NV's at phase {far:g}: "
+            f"{shifts[far]:+.3g}",
+            f"at some phase the offset differs from NV's by more than {ON_CURVE_LOG:g} (a factor 1.5, the bound "
+            "of the NV data on the inertial branch); by less than that plus 2 SE: undecided",
+            beyond(abs(shifts[far].v), shifts[far].se, ON_CURVE_LOG))
+
+
+def beyond(x, se, bound):
+    """x > bound: True; short of it by less than 2 SE: WITHIN_SE (undecided); else False."""
+    if x > bound:
+        return True
+    return WITHIN_SE if math.isfinite(se) and x + 2 * se > bound else False
 
 
 def unresolved(c, name):

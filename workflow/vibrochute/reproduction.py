@@ -50,7 +50,7 @@ FIGURES = [
      ["f = 0.1: flow-curve data between"]),
     ("8", "24", "0.1", "plots/flowcurve.png",
      "24 deg: NV data on the inertial branch; vibrated data deviate from the master curve",
-     ["NV: data on the inertial branch"]),
+     ["NV: data on the inertial branch", "f = 0.1: flow-curve data deviate"]),
     ("9", "24", "0.1", "plots/velocity_phi.png",
      "24 deg: Bagnold NV profile, BVF about 0.57; vibrated u_surface up to 15 % higher, "
      "the bed compresses and dilates",
