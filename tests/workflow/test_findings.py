@@ -85,7 +85,8 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
 
 
 MASTER = {"b": 0.172, "a_QS": 0.172, "a_int": 0.064, "phi_c": 0.59, "constants_source": "test"}
-FLOWCURVE = {"master": MASTER, "b_used": MASTER["b"], "phi_c_used": MASTER["phi_c"]}
+# chutepost scales with b_used, phi_c_used (a fit may change them): not the master's own
+FLOWCURVE = {"master": MASTER, "b_used": 0.2, "phi_c_used": 0.6}
 
 
 def flowcurve(path, pstar, dphi=lambda k: 0.05, nphase=NPHASE):
@@ -93,11 +94,12 @@ def flowcurve(path, pstar, dphi=lambda k: 0.05, nphase=NPHASE):
     pstar(g*, k) (k the bin's index) and whose phi is phi_c - dphi(k), unscaled to P^ and
     g^ as chutepost writes them; a base bin flagged; and its flowcurve.json."""
     gs = [10 ** (-4 + 7 * k / 39) for k in range(40)]
-    rows = [{"phase_bin": 0, "phase": 0.0, "phi": 0.4, "P_hat": 1e-4, "g_hat": 1e-5, "P_star": 1.0, "g_star": 1.0,
+    rows = [{"phase_bin": 0, "phase": 0.0, "z_mid": 0.5, "phi": 0.4, "P_hat": 1e-4, "g_hat": 1e-5, "P_star": 1.0, "g_star": 1.0,
              "flag": "base"}]
     for k, g in enumerate(gs):
         d = dphi(k)
-        rows.append({"phase_bin": k % nphase, "phase": (k % nphase) / nphase, "phi": MASTER["phi_c"] - d, "P_hat": pstar(g, k) * d ** (2 / 3),
+        rows.append({"phase_bin": k % nphase, "phase": (k % nphase) / nphase, "z_mid": k // nphase + 1.5,
+                     "phi": FLOWCURVE["phi_c_used"] - d, "P_hat": pstar(g, k) * d ** (2 / 3),
                      "g_hat": g * d ** (4 / 3), "P_star": pstar(g, k), "g_star": g, "flag": ""})
     write_csv(os.path.join(path, "flowcurve.csv"), rows)
     with open(os.path.join(path, "flowcurve.json"), "w") as f:
@@ -468,6 +470,8 @@ class Findings(unittest.TestCase):
         # findings' curves against the grid chutepost wrote for the 24 degree NV flow
         with open(os.path.join(REPO, "docs", "measured", "paper-24-nv-3000", "flowcurve.json")) as f:
             fc = json.load(f)
+        # chutepost scaled with b_used (here the master's b): a decoy master b must not matter
+        fc["master"]["b"] = 3 * fc["b_used"]
         with open(os.path.join(REPO, "docs", "measured", "paper-24-nv-3000", "flowcurve_master.csv")) as f:
             grid = list(csv.DictReader(f))
         for r in grid[::10]:
@@ -518,26 +522,40 @@ class Findings(unittest.TestCase):
         self.assertEqual(self.between_verdict(pstar)["verdict"], "not consistent")
 
     def test_vibrated_flow_curve_data_off_the_master_curve_at_some_phase(self):
-        # 24 degrees: NV data on the inertial curve; vibrated data there too but for one
-        # phase (k = 3 of 8) at 1.8 times it (log 0.59 > 0.4, a factor 1.5): they deviate;
-        # at 1.3 times (log 0.26) they do not; at 1.45 times (log 0.37, within 2 SE of
-        # 0.4: the scatter of a phase's bins alternating 1.45 x 0.9 and 1.45 x 1.1) undecided
+        # 24 degrees: NV data at 1.2 times the inertial curve; vibrated data there too but
+        # for one phase (k = 3 of 8) at 1.2 x 1.8 (log 1.8 = 0.59 beyond 0.4, a factor 1.5,
+        # depth by depth against NV): they deviate; at 1.2 x 1.3 (0.26) they do not, though
+        # 1.56 times the curve; at 1.2 x 1.45 (0.37) with a scatter over depth (x 1.1, x 0.9)
+        # within 2 SE of 0.4: undecided; two of the phase's five depths at 1.8 (mean 0.24
+        # +/- 0.14): undecided too
         name = "f = 0.1: flow-curve data deviate from the master curve"
-        on = lambda g, k: master_branches(FLOWCURVE, g)[0]  # noqa: E731
-        for factor, spread, verdict in ((1.8, 1.0, "consistent"), (1.3, 1.0, "not consistent"),
-                                        (1.45, 1.1, "undecided (missed by less than 2 SE)")):
-            shifted = (lambda g, k, x=factor, w=spread: on(g, k) * (x * (w if k % 16 < 8 else 2 - w)
-                                                                    if k % NPHASE == 3 else 1.0))
+        on = lambda g, k: 1.2 * master_branches(FLOWCURVE, g)[0]  # noqa: E731
+        cases = ((1.8, 1.0, 40, "consistent"), (1.3, 1.0, 40, "not consistent"),
+                 (1.45, 1.1, 40, "undecided (missed by less than 2 SE)"),
+                 (1.8, 1.0, 16, "undecided (missed by less than 2 SE)"))
+        for factor, spread, bins, verdict in cases:
+            shifted = (lambda g, k, x=factor, w=spread, n=bins: on(g, k) * (
+                x * (w if k % 16 < 8 else 2 - w) if k % NPHASE == 3 and k < n else 1.0))
             with tempfile.TemporaryDirectory() as scene:
                 nv = os.path.join(scene, "theta24", "flow")
                 stage(nv, 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
-                flowcurve(nv, on, nphase=1)
+                flowcurve(nv, on)  # its rows over eight "phases" at the case's depths: pooled
                 d = os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate")
                 stage(d, NPHASE, lambda p: 10.0, lambda p: 0.56, lambda p: 4.6)
                 flowcurve(d, shifted)
                 row = {r["finding"]: r for r in run(scene, "24", "0.1")}[name]
-            self.assertEqual(row["verdict"], verdict, row["measured"])
-            self.assertIn("farthest from NV's at phase 0.375", row["measured"])
+            self.assertEqual(row["verdict"], verdict, (factor, bins, row["measured"]))
+
+    def test_a_phase_of_too_few_paired_depths_is_left_out(self):
+        from vibrochute.findings import MIN_PAIRED_BINS, paired_offsets
+        fc = dict(FLOWCURVE)
+        nv = [(0.0, z, 0.55, 1e-4, 1e-6) for z in range(5)]
+        case = [(0.5, z, 0.55, 2e-4, 1e-6) for z in range(MIN_PAIRED_BINS)]
+        case += [(0.25, z, 0.55, 2e-4, 1e-6) for z in range(MIN_PAIRED_BINS - 1)]
+        case += [(0.75, z + 10, 0.55, 2e-4, 1e-6) for z in range(5)]  # no NV bin at these depths
+        got = paired_offsets(fc, case, nv, 0.6)
+        self.assertEqual(list(got), [0.5])
+        self.assertAlmostEqual(got[0.5].v, math.log(2))
 
     def test_the_peak_is_the_vertex_through_the_highest_bin(self):
         from vibrochute.casedata import Value, peak_of

@@ -385,50 +385,89 @@ def between_master_curves(rep, a, f, c):
             "undecided", verdict)
 
 
-def phase_offsets(fc, rows):
-    """Per phase bin, the mean log residual of its usable flow-curve bins to the master
-    curve (each bin against its own branch: phi below or above phi_c) and that mean's SE
-    from the bins' scatter (bins taken as independent: a lower bound, depth bins move
-    together): {phase: Value}."""
-    phi_c = fc["phi_c_used"]
-    by_phase = {}
-    for r in rows:
-        if r.get("flag") not in ("", None) or not (usable_number(r["P_star"]) and usable_number(r["g_star"])):
-            continue
-        lo, hi = master_branches(fc, r["g_star"])
-        by_phase.setdefault(r["phase"], []).append(math.log(r["P_star"] / (lo if r["phi"] < phi_c else hi)))
+def usable_bins(rows):
+    """(phase, z_mid, phi, P^, g^) of a flowcurve.csv's usable bins (no flag), or None
+    when it has no flag column (it could not tell the base and surface bins)."""
+    if not rows or "flag" not in rows[0]:
+        return None
+    return [(r["phase"], r["z_mid"], r["phi"], r["P_hat"], r["g_hat"]) for r in rows
+            if r["flag"] in ("", None) and all(usable_number(r[k]) for k in ("phi", "P_hat", "g_hat"))]
+
+
+def log_residual(fc, phi, p_hat, g_hat, phi_c):
+    """log(P* / master curve) of a bin scaled at phi_c, against its own branch (phi below
+    or above phi_c, as chutepost's collapse_misfit); None at phi = phi_c."""
+    dphi = abs(phi - phi_c)
+    if dphi == 0:
+        return None
+    lo, hi = master_branches(fc, g_hat / dphi ** (4 / 3))
+    return math.log(p_hat / dphi ** (2 / 3) / (lo if phi < phi_c else hi))
+
+
+# A phase's offset from NV's needs at least this many depth bins paired with NV's
+MIN_PAIRED_BINS = 3
+
+
+def paired_offsets(fc, bins, nv_bins, phi_c):
+    """Per phase of the case, the mean over depth of its bins' log residual minus the NV
+    data's at the same depth (NV pooled over its phases; the depth profile both share
+    cancels), with the SE of that mean from the differences' scatter: {phase: Value};
+    phases with fewer than MIN_PAIRED_BINS pairs are left out."""
+    nv = {}
+    for _, z, phi, p, g in nv_bins:
+        r = log_residual(fc, phi, p, g, phi_c)
+        if r is not None:
+            nv.setdefault(z, []).append(r)
+    nv = {z: sum(rs) / len(rs) for z, rs in nv.items()}
+    diffs = {}
+    for phase, z, phi, p, g in bins:
+        r = log_residual(fc, phi, p, g, phi_c)
+        if r is not None and z in nv:
+            diffs.setdefault(phase, []).append(r - nv[z])
     out = {}
-    for phase, res in sorted(by_phase.items()):
-        n = len(res)
-        mean = sum(res) / n
-        sd = math.sqrt(sum((x - mean) ** 2 for x in res) / (n - 1)) if n > 1 else math.inf
-        out[phase] = Value(mean, sd / math.sqrt(n), True)
+    for phase, d in sorted(diffs.items()):
+        if len(d) >= MIN_PAIRED_BINS:
+            mean = sum(d) / len(d)
+            sd = math.sqrt(sum((x - mean) ** 2 for x in d) / (len(d) - 1))
+            out[phase] = Value(mean, sd / math.sqrt(len(d)))
     return out
 
 
 def off_master_curve(rep, a, f, c, nv):
     """The study's Fig. 8 at 24 degrees (its text, not SPEC.md 8): the vibrated data
     deviate from the master curve the NV data follow. Deviating: at some phase the data's
-    mean log offset from the curve differs from the NV data's own by more than a factor
-    1.5 (ON_CURVE_LOG); within 2 SE of that: undecided."""
+    log offset from the curve, depth by depth against the NV data's at the same depth,
+    averages more than a factor 1.5 (ON_CURVE_LOG); short of it by less than 2 SE, or a
+    verdict that phi_c +/- 0.005 turns: undecided. The largest of the phases sits about
+    1.4 of their SEs above its true value (as the surface-rise finding says of its
+    highest bin)."""
     name = f"f = {f:g}: flow-curve data deviate from the master curve"
-    rows, rows_nv = (read_rows(os.path.join(x.path, "flowcurve.csv")) for x in (c, nv))
-    if None in (c.flowcurve, nv.flowcurve, rows, rows_nv):
-        rep.missing(a, name, "flowcurve.csv and flowcurve.json of the case and of its NV control")
+    bins, nv_bins = (usable_bins(read_rows(os.path.join(x.path, "flowcurve.csv"))) for x in (c, nv))
+    if c.flowcurve is None or None in (bins, nv_bins):
+        rep.missing(a, name, "flowcurve.csv (with its flag column) and flowcurve.json of the case and its NV control")
         return
-    offsets, nv_offset = phase_offsets(c.flowcurve, rows), phase_offsets(nv.flowcurve, rows_nv)
-    if not offsets or len(nv_offset) != 1:
-        rep.add(a, name, "no usable flow-curve bin in the case or its NV control", "", None)
+    phi_c = c.flowcurve["phi_c_used"]
+    verdicts, text = [], ""
+    for dp in (0.0, -PHI_C_SENSITIVITY, PHI_C_SENSITIVITY):
+        shifts = paired_offsets(c.flowcurve, bins, nv_bins, phi_c + dp)
+        if not shifts:
+            verdicts.append(None)
+            continue
+        far = max(shifts, key=lambda p: abs(shifts[p].v))
+        verdicts.append(beyond(abs(shifts[far].v), shifts[far].se, ON_CURVE_LOG))
+        if dp == 0.0:
+            text = (f"log offset from the master curve against NV's at the same depth, per phase "
+                    f"{min(v.v for v in shifts.values()):+.3g} to {max(v.v for v in shifts.values()):+.3g}; "
+                    f"farthest at phase {far:g}: {shifts[far]:+.3g} (phi_c {phi_c:.3g})")
+        else:
+            text += f"; at phi_c {phi_c + dp:.3g}: {shifts[far]:+.3g}"
+    if verdicts[0] is None:
+        rep.add(a, name, f"no phase with {MIN_PAIRED_BINS} usable bins paired with the NV data's", "", None)
         return
-    base = next(iter(nv_offset.values()))
-    shifts = {p: Value(v.v - base.v, math.hypot(v.se, base.se), True) for p, v in offsets.items()}
-    far = max(shifts, key=lambda p: abs(shifts[p].v))
-    rep.add(a, name, f"mean log offset from the master curve per phase {min(v.v for v in offsets.values()):+.3g} "
-            f"to {max(v.v for v in offsets.values()):+.3g} (NV {base:+.3g}); farthest from NV's at phase {far:g}: "
-            f"{shifts[far]:+.3g}",
-            f"at some phase the offset differs from NV's by more than {ON_CURVE_LOG:g} (a factor 1.5, the bound "
-            "of the NV data on the inertial branch); by less than that plus 2 SE: undecided",
-            beyond(abs(shifts[far].v), shifts[far].se, ON_CURVE_LOG))
+    verdict = verdicts[0] if all(v == verdicts[0] for v in verdicts) else WITHIN_SE
+    rep.add(a, name, text,
+            f"at some phase the depth-paired offset beyond {ON_CURVE_LOG:g} (a factor 1.5, the bound of the NV data "
+            "on the inertial branch); short by less than 2 SE, or turned by phi_c +/- 0.005: undecided", verdict)
 
 
 def beyond(x, se, bound):
