@@ -94,8 +94,8 @@ def flowcurve(path, pstar, dphi=lambda k: 0.05, nphase=NPHASE):
     pstar(g*, k) (k the bin's index) and whose phi is phi_c - dphi(k), unscaled to P^ and
     g^ as chutepost writes them; a base bin flagged; and its flowcurve.json."""
     gs = [10 ** (-4 + 7 * k / 39) for k in range(40)]
-    rows = [{"phase_bin": 0, "phase": 0.0, "z_mid": 0.5, "phi": 0.4, "P_hat": 1e-4, "g_hat": 1e-5, "P_star": 1.0, "g_star": 1.0,
-             "flag": "base"}]
+    rows = [{"phase_bin": 0, "phase": 0.0, "z_mid": 0.5, "phi": 0.4, "P_hat": 1e-4, "g_hat": 1e-5,
+             "P_star": 1.0, "g_star": 1.0, "flag": "base"}]
     for k, g in enumerate(gs):
         d = dphi(k)
         rows.append({"phase_bin": k % nphase, "phase": (k % nphase) / nphase, "z_mid": k // nphase + 1.5,
@@ -802,6 +802,15 @@ class Findings(unittest.TestCase):
                 self.assertEqual(row["verdict"], verdict)
                 # an older flow-check.json without relative_drift_se: drift / (slope / SE)
                 self.assertIn(f"u_x {drift:+.2%} +/- {drift / 9:.2%}", row["measured"])
+            # an older file called a drift of 0.4 % +/- 0.8 % (0.5 SE) steady: the rule stated
+            # (the SE at most the tolerance) does not, and the row says whose verdict differs
+            fc = check(0.004, True)
+            fc["thermo"]["u_x"]["slope_over_se"] = 0.5
+            with open(os.path.join(nv, "flow-check.json"), "w") as f:
+                json.dump(fc, f)
+            row = self.row(scene, name)
+            self.assertEqual(row["verdict"], "not consistent")
+            self.assertIn("the flow-check file says steady (an earlier rule)", row["measured"])
             # the drift's SE shown, ">=" where its blocking analysis found no plateau
             fc = check(0.001, True)
             fc["thermo"]["u_x"].update(relative_drift_se=0.002, se_plateau=False)

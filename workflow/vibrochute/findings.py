@@ -247,20 +247,34 @@ def steady_nv(rep, a, nv):
         rep.missing(a, name, os.path.join(nv.path, "flow-check.json"))
         return
     th = fc["thermo"]
-
-    def drift(name):  # "+0.18 % +/- >=0.20 %": an SE without a blocking plateau is a lower bound
-        t = th[name]
-        se = t.get("relative_drift_se")
-        if se is None and t.get("slope_over_se"):  # an older flow-check.json: the same slope's
-            se = abs(t["relative_drift"] / t["slope_over_se"])
-        bound = ">=" if t.get("se_plateau") is False else ""
-        return (f"{t['relative_drift']:+.2%}" + (f" +/- {bound}{se:.2%}" if se is not None else "")
-                + f" ({t['slope_over_se']:+.1f} SE)")
-    measured = (f"drift over {fc['window'][1] - fc['window'][0]:g} t0: u_x {drift('u_x')}, KE {drift('ke')}; "
-                f"NV dumps {'steady' if fc['dumps']['steady'] else 'not steady'}")
+    series = {name: nv_drift(th[name]) for name in ("u_x", "ke")}
+    dumps = bool(fc["dumps"]["steady"])
+    # judged here by the rule the criterion states, not taken from the file (an older
+    # flow check decided by an older rule)
+    steady = dumps and all(ok for _, ok in series.values())
+    older = ("" if steady == bool(fc["steady"]) else
+             f"; the flow-check file says {'steady' if fc['steady'] else 'not steady'} (an earlier rule)")
+    measured = (f"drift over {fc['window'][1] - fc['window'][0]:g} t0: u_x {series['u_x'][0]}, KE {series['ke'][0]}; "
+                f"NV dumps {'steady' if dumps else 'not steady'}{older}")
     criterion = (f"each drift below {th['u_x']['tolerance']:.1%} (u_x), {th['ke']['tolerance']:.1%} (KE) "
                  "with its SE below the same, or at rest; chutepost steady on the dumps")
-    rep.add(a, name, measured, criterion, bool(fc["steady"]))
+    rep.add(a, name, measured, criterion, steady)
+
+
+def nv_drift(t):
+    """A flow check's thermo series: ("+0.18% +/- >=0.19% (+0.9 SE)", whether it passes the
+    rule: at rest, or its drift below the tolerance with an SE at most the tolerance). An
+    older flow-check.json has no relative_drift_se: its slope's drift over its
+    significance; an SE without a blocking plateau is a lower bound (>=)."""
+    se = t.get("relative_drift_se")
+    if se is None and t.get("slope_over_se"):
+        se = abs(t["relative_drift"] / t["slope_over_se"])
+    bound = ">=" if t.get("se_plateau") is False else ""
+    text = (f"{t['relative_drift']:+.2%}" + (f" +/- {bound}{se:.2%}" if se is not None else "")
+            + f" ({t['slope_over_se']:+.1f} SE)")
+    tol = t["tolerance"]
+    ok = bool(t.get("static")) or (abs(t["relative_drift"]) < tol and se is not None and se <= tol)
+    return text, ok
 
 
 # The study's "free surface velocity increased by up to 15 %" (its section 4.3, Fig. 9a:
