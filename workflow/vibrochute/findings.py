@@ -335,6 +335,13 @@ def master_branches(fc, g):
     return 1 / (1 / (b * b * g * g) + 1 / (a_int * math.sqrt(g))), a_qs + a_int * math.sqrt(g)
 
 
+def star(phi, p_hat, g_hat, phi_c):
+    """(P*, g*) of a bin scaled at phi_c (SPEC.md 7), None at phi = phi_c: the one place
+    the findings rescale chutepost's P^ and g^ (to ask what phi_c +/- 0.005 would say)."""
+    dphi = abs(phi - phi_c)
+    return None if dphi == 0 else (p_hat / dphi ** (2 / 3), g_hat / dphi ** (4 / 3))
+
+
 def share_between(fc, bins, phi_c):
     """The sides of (phi, P^, g^) bins scaled at phi_c: between the curves (more than
     ON_CURVE_LOG from both), on or below the inertial one, on or above the quasi-static
@@ -343,10 +350,10 @@ def share_between(fc, bins, phi_c):
     sides = {"between": 0, "below": 0, "above": 0, "closed": 0}
     n = 0
     for phi, p_hat, g_hat in bins:
-        dphi = abs(phi - phi_c)
-        if dphi == 0:
+        scaled = star(phi, p_hat, g_hat, phi_c)
+        if scaled is None:
             continue
-        p, g = p_hat / dphi ** (2 / 3), g_hat / dphi ** (4 / 3)
+        p, g = scaled
         lo, hi = master_branches(fc, g)
         if math.log(hi / lo) <= 2 * ON_CURVE_LOG:
             sides["closed"] += 1
@@ -411,11 +418,11 @@ def usable_bins(rows):
 def log_residual(fc, phi, p_hat, g_hat, phi_c):
     """log(P* / master curve) of a bin scaled at phi_c, against its own branch (phi below
     or above phi_c, as chutepost's collapse_misfit); None at phi = phi_c."""
-    dphi = abs(phi - phi_c)
-    if dphi == 0:
+    scaled = star(phi, p_hat, g_hat, phi_c)
+    if scaled is None:
         return None
-    lo, hi = master_branches(fc, g_hat / dphi ** (4 / 3))
-    return math.log(p_hat / dphi ** (2 / 3) / (lo if phi < phi_c else hi))
+    lo, hi = master_branches(fc, scaled[1])
+    return math.log(scaled[0] / (lo if phi < phi_c else hi))
 
 
 # A phase's offset from NV's needs at least this many depth bins paired with NV's
