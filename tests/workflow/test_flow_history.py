@@ -11,7 +11,7 @@ import os
 import tempfile
 import unittest
 
-import flow_history as FH
+from vibrochute import flow_history as FH
 from vibrochute.thermo import stage_thermo
 
 HEADER = "Step time ke_pp vx_mean ovmax atoms\n"

@@ -9,7 +9,7 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-import pack_state
+from vibrochute import state_pack as pack_state
 from vibrochute import stagedir as stage
 
 
