@@ -25,6 +25,7 @@ The study's analysis
     profiles         reading and comparing profiles.csv (compare_profiles.py)
     casedata         a stage folder's outputs as values with SEs, and the comparisons findings use
     findings         the study's findings as tests of a sweep (findings.py)
+    master_law       SPEC.md 7's scaling and master curve, for floats and arrays
     master_fit       the master curve's constants fitted (master_curve.py)
     master_report    the master-curve campaign's reports
     shear_point      one point of the master-curve campaign

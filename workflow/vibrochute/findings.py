@@ -23,6 +23,7 @@ from .casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Repo
                        both, cell, exceeds, extreme_near, fitted, fundamental, in_se,
                        mean_of_correlated, near, peak_of, phase_distance, phase_resolved, ratio,
                        read_rows, unresolved_text, value_of)
+from . import master_law
 from .layout import case_dir, flow_dir
 from .files import write_atomic
 
@@ -330,16 +331,15 @@ def usable_number(x):
 def master_branches(fc, g):
     """The master curves at g* with the constants chutepost scaled by (flowcurve.json:
     b_used, a_QS, a_int): (the inertial one, below phi_c; the quasi-static one, above),
-    SPEC.md 7, as postproc/src/cg/flowcurve.cpp MasterCurve."""
+    SPEC.md 7 (vibrochute.master_law)."""
     b, a_qs, a_int = fc["b_used"], fc["master"]["a_QS"], fc["master"]["a_int"]
-    return 1 / (1 / (b * b * g * g) + 1 / (a_int * math.sqrt(g))), a_qs + a_int * math.sqrt(g)
+    return master_law.inertial(g, a_int, b), master_law.quasi_static(g, a_qs, a_int)
 
 
 def star(phi, p_hat, g_hat, phi_c):
     """(P*, g*) of a bin scaled at phi_c (SPEC.md 7), None at phi = phi_c: the one place
     the findings rescale chutepost's P^ and g^ (to ask what phi_c +/- 0.005 would say)."""
-    dphi = abs(phi - phi_c)
-    return None if dphi == 0 else (p_hat / dphi ** (2 / 3), g_hat / dphi ** (4 / 3))
+    return None if phi == phi_c else master_law.scaled(phi, p_hat, g_hat, phi_c)
 
 
 def share_between(fc, bins, phi_c):

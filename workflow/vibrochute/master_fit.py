@@ -4,18 +4,19 @@ Levenberg-Marquardt on ln P*, the scan of phi_c and bootstrap standard errors. U
 workflow/master_curve.py; no LAMMPS here."""
 import numpy as np
 
+from vibrochute import master_law
+
 START = {"a_qs": 0.06, "a_int": 0.4, "b": 0.1}
 
 
 def scaled(phi, P_hat, g_hat, phi_c):
-    """P*, g* of SPEC.md 7 and whether each point lies above phi_c."""
-    dphi = np.abs(phi - phi_c)
-    return P_hat / dphi ** (2 / 3), g_hat / dphi ** (4 / 3), phi > phi_c
+    """P*, g* of SPEC.md 7 (vibrochute.master_law) and whether each point lies above phi_c."""
+    return (*master_law.scaled(phi, P_hat, g_hat, phi_c), phi > phi_c)
 
 
 def master(g_star, above, a_qs, a_int, b):
-    below = 1.0 / (1.0 / (b * b * g_star ** 2) + 1.0 / (a_int * np.sqrt(g_star)))
-    return np.where(above, a_qs + a_int * np.sqrt(g_star), below)
+    """P* of the master curve at g*: the quasi-static branch above phi_c, else the inertial."""
+    return np.where(above, master_law.quasi_static(g_star, a_qs, a_int), master_law.inertial(g_star, a_int, b))
 
 
 def residuals(pts, phi_c, logc):
