@@ -81,7 +81,8 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
     if nphase > 1:
         write_csv(os.path.join(path, "network.csv"), [
             {"phase_bin": k, "phase": p, "cluster_spans": spans, "cluster_spans_se": 0,
-             "binary_fraction": binary, "binary_fraction_se": 0.01} for k, p in enumerate(phases)])
+             "binary_fraction": binary(p) if callable(binary) else binary, "binary_fraction_se": 0.01}
+            for k, p in enumerate(phases)])
 
 
 MASTER = {"b": 0.172, "a_QS": 0.172, "a_int": 0.064, "phi_c": 0.59, "constants_source": "test"}
@@ -303,7 +304,7 @@ class Findings(unittest.TestCase):
             stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57,
                   lambda p: 4.0, ux=bagnold)
             stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
-                  lambda p: 10.0, lambda p: 0.56 + 0.02 * (p == 0.75), lambda p: 4.4, binary=0.6)
+                  lambda p: 10.0, lambda p: 0.56 + 0.02 * (p == 0.75), lambda p: 4.6, binary=0.6)
             rows = {r["finding"]: r for r in run(scene, "24", "0.1")}
             self.assertEqual(rows["NV: Bagnold profile u_x ~ H^3/2 - (H - z)^3/2"]["verdict"], "consistent")
             self.assertIn("exponent 1.5 ", rows["NV: Bagnold profile u_x ~ H^3/2 - (H - z)^3/2"]["measured"])
@@ -526,12 +527,14 @@ class Findings(unittest.TestCase):
         # for one phase (k = 3 of 8) at 1.2 x 1.8 (log 1.8 = 0.59 beyond 0.4, a factor 1.5,
         # depth by depth against NV): they deviate; at 1.2 x 1.3 (0.26) they do not, though
         # 1.56 times the curve; at 1.2 x 1.45 (0.37) with a scatter over depth (x 1.1, x 0.9)
-        # within 2 SE of 0.4: undecided; two of the phase's five depths at 1.8 (mean 0.24
-        # +/- 0.14): undecided too
+        # within 2 SE of 0.4: undecided; at 1.2 x 1.53 with that scatter (0.44 +/- 0.049)
+        # beyond 0.4, but not by the 1.42 SE of picking the farthest of 8 phases: undecided;
+        # two of the phase's five depths at 1.8 (mean 0.24 +/- 0.14): undecided too
         name = "f = 0.1: flow-curve data deviate from the master curve"
         on = lambda g, k: 1.2 * master_branches(FLOWCURVE, g)[0]  # noqa: E731
         cases = ((1.8, 1.0, 40, "consistent"), (1.3, 1.0, 40, "not consistent"),
                  (1.45, 1.1, 40, "undecided (missed by less than 2 SE)"),
+                 (1.53, 1.1, 40, "undecided (missed by less than 2 SE)"),
                  (1.8, 1.0, 16, "undecided (missed by less than 2 SE)"))
         for factor, spread, bins, verdict in cases:
             shifted = (lambda g, k, x=factor, w=spread, n=bins: on(g, k) * (
@@ -545,6 +548,35 @@ class Findings(unittest.TestCase):
                 flowcurve(d, shifted)
                 row = {r["finding"]: r for r in run(scene, "24", "0.1")}[name]
             self.assertEqual(row["verdict"], verdict, (factor, bins, row["measured"]))
+
+    def test_a_claim_at_some_phase_is_not_made_by_picking_the_highest(self):
+        from vibrochute.casedata import selection_bias
+        self.assertEqual(selection_bias(1), 0.0)
+        self.assertAlmostEqual(selection_bias(2), 1 / math.sqrt(math.pi), places=9)
+        self.assertAlmostEqual(selection_bias(8), 1.42360, places=4)  # E[max of 8 standard normals]
+        # 24 degrees, f = 0.1: a surface velocity 9 % above NV's at every phase but one at
+        # 10.05 % (the blocks' SE 0.005 / 4: 0.00125 of the ratio): in the band by the
+        # highest as measured, out of it by 0.0013 less its 1.42 SE of picking: undecided;
+        # 10.5 %: consistent. The binary fraction 0.4 but at one phase 0.51 (SE 0.01):
+        # above 0.5 only before the 0.014 of picking it: undecided; 0.53: consistent.
+        def rows(rise, binary):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                      lambda p: 10.0, lambda p: 0.56, lambda p: 4.0 * (1.09 + (rise - 0.09) * (p == 0.5)),
+                      binary=lambda p: binary if p == 0.25 else 0.4)
+                return {r["finding"]: r for r in run(scene, "24", "0.1")}
+        undecided = "undecided (missed by less than 2 SE)"
+        got = rows(0.1005, 0.51)
+        self.assertEqual(got["f = 0.1: surface velocity rises (by up to about 15 %)"]["verdict"], undecided,
+                         got["f = 0.1: surface velocity rises (by up to about 15 %)"]["measured"])
+        self.assertIn("picking the highest of 8 (1.42 own SE)",
+                      got["f = 0.1: surface velocity rises (by up to about 15 %)"]["measured"])
+        self.assertEqual(got["f = 0.1: binary collisions dominate"]["verdict"], undecided)
+        got = rows(0.105, 0.53)
+        self.assertEqual(got["f = 0.1: surface velocity rises (by up to about 15 %)"]["verdict"], "consistent")
+        self.assertEqual(got["f = 0.1: binary collisions dominate"]["verdict"], "consistent")
+        self.assertEqual(rows(0.105, 0.45)["f = 0.1: binary collisions dominate"]["verdict"], "not consistent")
 
     def test_a_phase_of_too_few_paired_depths_is_left_out(self):
         from vibrochute.findings import MIN_PAIRED_BINS, paired_offsets

@@ -4,9 +4,11 @@ stage folder's bulk, profiles, balance, network and flow-curve outputs), a Repor
 verdicts, and the comparisons (near, extreme_near, fundamental, both) that treat a miss by
 less than 2 SE as undecided rather than as a verdict."""
 import csv
+import functools
 import json
 import math
 import os
+from statistics import NormalDist
 
 from .window_scatter import widened
 
@@ -193,6 +195,45 @@ def extreme_near(values, phases, target, tol, lowest=False):
     if any(top.v - v.v <= 2 * math.hypot(top.se, v.se) for v in rivals):
         return WITHIN_SE, text + "; a bin near the target as high within 2 SE"
     return False, text
+
+
+@functools.lru_cache(maxsize=None)
+def selection_bias(n):
+    """E[max of n independent standard normals] (0 for one, 1/sqrt(pi) for two, 1.42 for
+    eight): how many of its SEs the highest of n estimates sits, on average, above its true
+    value when all n are alike. Where they are unlike (one phase far above the rest), or
+    correlated as neighbouring phases are, the bias is smaller: taking this one off is the
+    cautious side of a claim "at some phase"."""
+    if n <= 1:
+        return 0.0
+    unit, h = NormalDist(), 1e-3
+    return h * sum(x * n * unit.pdf(x) * unit.cdf(x) ** (n - 1) for x in (-9 + h * i for i in range(18001)))
+
+
+def highest_of(values, own_se=None):
+    """(index of the highest Value, that Value less the bias of picking it among
+    len(values)): what a claim "at some phase" is judged on, so that the scatter of n
+    phases alone does not make it true (the multiple looks of taking a maximum). The bias
+    is in units of each value's own SE (own_se, default its SE): the part of its error
+    the other phases do not share. An error all phases share (the window's wander, the NV
+    value a ratio divides by) moves them together and does not pick the highest."""
+    k = max(range(len(values)), key=lambda i: values[i].v)
+    top, se = values[k], (own_se[k] if own_se else values[k].se)
+    return k, Value(top.v - selection_bias(len(values)) * se, top.se, top.lower_bound)
+
+
+def at_some_phase(values, test, own_se=None):
+    """(index of the highest Value, it less the bias of picking it, the verdict) of a claim
+    "at some phase" that test (a Value -> True, WITHIN_SE or False) makes of the highest:
+    true only when the highest less its bias passes (highest_of), so that the scatter of
+    the phases alone does not make it true; excluded only when the highest as measured
+    is (each phase's own test excludes it); undecided between. own_se: as highest_of."""
+    k, corrected = highest_of(values, own_se)
+    verdict = test(corrected)
+    if verdict is not True:
+        raw = test(values[k])
+        verdict = WITHIN_SE if (raw is True or WITHIN_SE in (raw, verdict)) else False
+    return k, corrected, verdict
 
 
 def near(value, target, tol):

@@ -20,9 +20,9 @@ import math
 import os
 
 from .casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
-                       both, cell, exceeds, extreme_near, fitted, fundamental, in_se,
+                       both, cell, exceeds, extreme_near, fitted, fundamental, at_some_phase, in_se,
                        mean_of_correlated, near, peak_of, phase_distance, phase_resolved, ratio,
-                       read_rows, unresolved_text, value_of)
+                       read_rows, selection_bias, unresolved_text, value_of)
 from . import master_law
 from .layout import case_dir, flow_dir
 from .files import write_atomic
@@ -304,15 +304,17 @@ def case_24(rep, f, c, nv):
         rep.missing(a, f"f = {f:g}: binary collisions dominate", os.path.join(c.path, "network.csv"))
     else:
         binary = [value_of(r, "binary_fraction") for r in c.network]
-        top = max(range(len(binary)), key=lambda k: binary[k].v)
+        top, highest, dominate = at_some_phase(binary, lambda x: x.v > 0.5)
         low = min(range(len(binary)), key=lambda k: binary[k].v)
         rep.add(a, f"f = {f:g}: binary collisions dominate",
                 f"binary fraction of contacts: cycle mean {mean_of_correlated(binary)}, "
-                f"highest {binary[top]} at phase {c.network[top]['phase']:g}, "
+                f"highest {binary[top]} at phase {c.network[top]['phase']:g} "
+                f"({less_picking(highest, len(binary))}), "
                 f"lowest {binary[low]} at phase {c.network[low]['phase']:g}",
-                "the highest phase's binary fraction > 0.5: most contacts isolated pairs (our reading of "
-                "the study's \"dominated by binary collisions\", which it shows in pictures of the network, "
-                "binary bonds \"clearly visible especially at T/4 and T/2\")", binary[top].v > 0.5)
+                "the highest phase's binary fraction, less the bias of picking it, > 0.5: most contacts "
+                "isolated pairs (our reading of the study's \"dominated by binary collisions\", which it "
+                "shows in pictures of the network, binary bonds \"clearly visible especially at T/4 and "
+                "T/2\"; above 0.5 as measured only: undecided)", dominate)
     out_of_phase(rep, a, f, c, nv)
     off_master_curve(rep, a, f, c, nv)
 
@@ -459,9 +461,8 @@ def off_master_curve(rep, a, f, c, nv):
     deviate from the master curve the NV data follow. Deviating: at some phase the data's
     log offset from the curve, depth by depth against the NV data's at the same depth,
     averages more than a factor 1.5 (ON_CURVE_LOG); short of it by less than 2 SE, or a
-    verdict that phi_c +/- 0.005 turns: undecided. The largest of the phases sits about
-    1.4 of their SEs above its true value (as the surface-rise finding says of its
-    highest bin)."""
+    verdict that phi_c +/- 0.005 turns: undecided. The farthest phase is taken less the
+    bias of picking it (casedata.highest_of)."""
     name = f"f = {f:g}: flow-curve data deviate from the master curve"
     bins, nv_bins = (usable_bins(read_rows(os.path.join(x.path, "flowcurve.csv"))) for x in (c, nv))
     if c.flowcurve is None or None in (bins, nv_bins):
@@ -474,21 +475,30 @@ def off_master_curve(rep, a, f, c, nv):
         if not shifts:
             verdicts.append(None)
             continue
-        far = max(shifts, key=lambda p: abs(shifts[p].v))
-        verdicts.append(beyond(abs(shifts[far].v), shifts[far].se, ON_CURVE_LOG))
+        phases = sorted(shifts)
+        k, farthest, at_dp = at_some_phase([Value(abs(shifts[p].v), shifts[p].se, shifts[p].lower_bound)
+                                              for p in phases], lambda x: beyond(x.v, x.se, ON_CURVE_LOG))
+        far = phases[k]
+        verdicts.append(at_dp)
         if dp == 0.0:
             text = (f"log offset from the master curve against NV's at the same depth, per phase "
                     f"{min(v.v for v in shifts.values()):+.3g} to {max(v.v for v in shifts.values()):+.3g}; "
-                    f"farthest at phase {far:g}: {shifts[far]:+.3g} (phi_c {phi_c:.3g})")
+                    f"farthest at phase {far:g}: {shifts[far]:+.3g}, |offset| "
+                    f"{less_picking(farthest, len(phases))} (phi_c {phi_c:.3g})")
         else:
-            text += f"; at phi_c {phi_c + dp:.3g}: {shifts[far]:+.3g}"
+            text += f"; at phi_c {phi_c + dp:.3g}: {shifts[far]:+.3g}, {farthest.v:.3g} less the bias"
     if verdicts[0] is None:
         rep.add(a, name, f"no phase with {MIN_PAIRED_BINS} usable bins paired with the NV data's", "", None)
         return
     verdict = verdicts[0] if all(v == verdicts[0] for v in verdicts) else WITHIN_SE
     rep.add(a, name, text,
-            f"at some phase the depth-paired offset beyond {ON_CURVE_LOG:g} (a factor 1.5, the bound of the NV data "
-            "on the inertial branch); short by less than 2 SE, or turned by phi_c +/- 0.005: undecided", verdict)
+            f"at some phase the depth-paired offset, less the bias of picking the farthest, beyond {ON_CURVE_LOG:g} "
+            "(a factor 1.5, the bound of the NV data on the inertial branch); short by less than 2 SE, or turned by phi_c +/- 0.005: undecided", verdict)
+
+
+def less_picking(value, n):
+    """A highest-of-n value after highest_of, as the report writes it."""
+    return f"{value.v:.4g} less the bias of picking the highest of {n} ({selection_bias(n):.2f} own SE)"
 
 
 def beyond(x, se, bound):
@@ -545,20 +555,23 @@ def compression(rep, a, f, c, bvf_nv):
 def surface_rise(rep, a, f, c, u_nv, gain):
     """The study's "increased by up to 15 %" of a bed vibration makes more mobile: the
     highest phase bin's surface velocity over NV's rises by about 15 % and the cycle mean
-    is above NV's (a bed slower on average with one fast phase is not). The highest of 8
-    bins sits about 1.4 of their SEs above its true value: small beside the 0.05 band."""
+    is above NV's (a bed slower on average with one fast phase is not). The highest bin is
+    taken less the bias of picking it (casedata.highest_of)."""
     name = f"f = {f:g}: surface velocity rises (by up to about 15 %)"
     per_phase = [ratio(c.widened(v), u_nv) for v in c.series("u_surface")]
     if not all(math.isfinite(g.se) for g in per_phase + [gain]):
         rep.add(a, name, unresolved(c, "u_surface"), "", None)
         return
-    k = max(range(len(per_phase)), key=lambda i: per_phase[i].v)
-    rise = Value(per_phase[k].v - 1, per_phase[k].se, per_phase[k].lower_bound)
+    own = [v.se / u_nv.v for v in c.series("u_surface")]  # the blocks' error, not the shared ones
+    k, top, rises = at_some_phase(per_phase, lambda g: near(Value(g.v - 1, g.se), SURFACE_RISE, SURFACE_RISE_TOL),
+                                  own)
     faster = True if gain.v - 1 > 2 * gain.se else WITHIN_SE if gain.v - 1 >= -2 * gain.se else False
-    rep.add(a, name, f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}; cycle mean {gain}",
-            f"the highest phase's rise within {SURFACE_RISE_TOL:g} of {SURFACE_RISE:g} (the study: up to 15 %) "
-            "and the cycle mean above NV by 2 SE (missed by less than 2 SE: undecided)",
-            both(near(rise, SURFACE_RISE, SURFACE_RISE_TOL), faster))
+    rep.add(a, name, f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}, "
+            f"{less_picking(top, len(per_phase))}; cycle mean {gain}",
+            f"the highest phase's rise, less the bias of picking it, within {SURFACE_RISE_TOL:g} of "
+            f"{SURFACE_RISE:g} (the study: up to 15 %) and the cycle mean above NV by 2 SE (within only as "
+            "measured, or missed by less than 2 SE: undecided)",
+            both(rises, faster))
 
 
 def out_of_phase(rep, a, f, c, nv):
