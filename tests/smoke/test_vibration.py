@@ -12,6 +12,7 @@ preset at f = 0.2 (the flow's and the vibration's time steps differ: a fraction 
 period, and a jump at the first step)."""
 import math
 import os
+import subprocess
 import unittest
 
 import smokelib as S
@@ -153,6 +154,31 @@ class NeighbourStart(unittest.TestCase):
                       "--var", "freq=5", "--var", "cycles=3", "--var", "vib_from=nv", *S.TEXT_DUMPS)
         self.assertEqual(res.returncode, 2, res.stderr)
         self.assertIn("was run with vib_from=4, now asked for vib_from=nv", res.stderr)
+
+    def test_the_same_case_at_another_phase_resolution(self):
+        """NPHASE=4 VIB_FROM=4-n8: the f = 4 case binned in 4 phases continues the 8-phase
+        case's final state (as NPHASE=40 VIB_FROM=0.1-n8 does at paper scale), its base on
+        its own sine from its own step 0; a VIB_FROM case not yet run is refused by name."""
+        S.make("simulate", extra=["THETA=24", "FREQ=4", "CYCLES=2"])
+        S.make("simulate", extra=["THETA=24", "FREQ=4", "CYCLES=2", "NPHASE=4", "VIB_FROM=4-n8"])
+        scene = os.path.join(S.scene_dir(), "theta24")
+        first, d = (os.path.join(scene, f"f4-G0.5-n{n}", "vibrate") for n in (8, 4))
+        meta, vib = S.load_meta(d), S.load_meta(d)["vibration"]
+        self.assertEqual(meta["upstream"], first)
+        self.assertEqual(meta["params"]["vib_from"], "4-n8")
+        self.assertEqual(meta["params"]["nphase"], "4")
+        rest = base_heights(first, S.dump_steps(first)[-1], S.load_meta(first))
+        for step in S.dump_steps(d):
+            want = vib["amplitude"] * math.sin(2 * math.pi * 4 * step * vib["dt"])
+            worst = max(abs(z - rest[i] - want) for i, z in base_heights(d, step, meta).items())
+            self.assertLess(worst, 1e-9, f"step {step}: base off z_rest + A sin by {worst:.3g} d")
+        res = subprocess.run(["make", "-C", S.REPO, "--no-print-directory", f"RUNS={S.RUNS}", "SCENE=smoke",
+                              "NP=1", "THETA=24", "FREQ=4", "CYCLES=2", "NPHASE=4", "VIB_FROM=3-n2", "simulate"],
+                             capture_output=True, text=True)
+        self.assertNotEqual(res.returncode, 0)
+        self.assertIn("VIB_FROM=3-n2: no finished case", res.stderr)
+        self.assertIn("f3-G0.5-n2/vibrate", res.stderr)
+        self.assertIn("run it first, with NPHASE=2 FREQ=3", res.stderr)
 
 
 if __name__ == "__main__":

@@ -100,14 +100,16 @@ class PackWindow(unittest.TestCase):
 
 class Upstream(unittest.TestCase):
     """pack_state's upstream of a vibrated case: the NV flow, or the neighbouring case it
-    started from (vib_from), by the layout."""
+    started from (vib_from: a frequency, or a frequency and its phase bins), by the layout."""
 
     def test_the_nv_flow_or_the_neighbour(self):
         upstream_of = pack_state.upstream_of
         with tempfile.TemporaryDirectory() as tmp:
             dirs = {}
             for name, params in (("flow", {}), ("f0.2-G0.5-n8/vibrate", {"vib_from": "nv"}),
-                                 ("f0.1-G0.5-n8/vibrate", {"vib_from": "0.2"}), ("f1-G0.5-n8/vibrate", {})):
+                                 ("f0.1-G0.5-n8/vibrate", {"vib_from": "0.2"}), ("f1-G0.5-n8/vibrate", {}),
+                                 ("f0.1-G0.5-n40/vibrate", {"vib_from": "0.1-n8"}),
+                                 ("f0.2-G0.5-n40/vibrate", {"vib_from": "0.1"})):
                 d = dirs[name] = os.path.join(tmp, "theta24", name)
                 os.makedirs(d)
                 stage = "flow" if name == "flow" else "vibrate"
@@ -116,6 +118,9 @@ class Upstream(unittest.TestCase):
             self.assertEqual(upstream_of(dirs["f0.2-G0.5-n8/vibrate"]), dirs["flow"])
             self.assertEqual(upstream_of(dirs["f1-G0.5-n8/vibrate"]), dirs["flow"])
             self.assertEqual(upstream_of(dirs["f0.1-G0.5-n8/vibrate"]), dirs["f0.2-G0.5-n8/vibrate"])
+            # VIB_FROM=0.1-n8: the same frequency at 8 phase bins; 0.1: at the case's own 40
+            self.assertEqual(upstream_of(dirs["f0.1-G0.5-n40/vibrate"]), dirs["f0.1-G0.5-n8/vibrate"])
+            self.assertEqual(upstream_of(dirs["f0.2-G0.5-n40/vibrate"]), dirs["f0.1-G0.5-n40/vibrate"])
 
 
 if __name__ == "__main__":

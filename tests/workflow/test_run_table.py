@@ -51,6 +51,11 @@ class RunTable(unittest.TestCase):
         for name, vib_from in (("unset", None), ("nv", "nv")):
             self.assertIn("| vibrate | NV, 3 cycles | 15 | steady from 4 t0 |", self.row(vibrate(self.root, name, vib_from)))
 
+    def test_a_case_from_a_neighbour_names_it(self):
+        self.assertIn("| vibrate | f = 0.1, 3 cycles |", self.row(vibrate(self.root, "f", "0.1")))
+        # VIB_FROM=0.2-n8 (the same case at 8 phase bins, say)
+        self.assertIn("| vibrate | f = 0.2, 8 phases, 3 cycles |", self.row(vibrate(self.root, "fn", "0.2-n8")))
+
     def test_a_case_judged_by_the_earlier_steady_test_says_so(self):
         # its tests without se_inflation: the slope test before the equivalence test
         d = vibrate(self.root, "earlier")

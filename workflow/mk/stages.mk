@@ -14,7 +14,7 @@ BED_UPSTREAM = $(if $(filter mesh,$(MODE)),,$(SCENE_DIR)/base/done)
 SWEEP_GOALS  = sweep campaign findings reproduction replicas flow flow-check
 VIB_GOALS    = simulate run plots sweep campaign findings reproduction replicas
 CHECK_THETAS = $(sort $(THETA) $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(THETAS)))
-CHECK_FREQS  = $(if $(filter $(VIB_GOALS),$(MAKECMDGOALS)),$(sort $(FREQ) $(VIB_FROM) \
+CHECK_FREQS  = $(if $(filter $(VIB_GOALS),$(MAKECMDGOALS)),$(sort $(FREQ) $(vib_from_f) \
                  $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(FREQS))))
 CHECK_ARGS = $(if $(wildcard $(SCENE_DIR)/base/done)$(filter mesh,$(MODE)),,--stage base) \
   $(if $(wildcard $(SCENE_DIR)/bed/done),,--stage bed) \
@@ -98,12 +98,17 @@ VIB_CYCLES = $(if $(filter auto,$(CYCLES)),,--var cycles=$(CYCLES))
 
 # VIB_FROM=F: the cases of other frequencies start from the final state of the case at
 # frequency F (same angle, same CYCLES) instead of the NV flow, for a shorter transient
-# where no hysteresis is expected (docs/pipeline.md "Warm starts"); part of a case's
-# identity (vib_from; nv when it starts from the NV flow).
+# where no hysteresis is expected (docs/pipeline.md "Warm starts"); VIB_FROM=F-nN: from
+# the case at F binned in N phases, e.g. NPHASE=40 VIB_FROM=0.1-n8 continues the 8-phase
+# case's steady state at f = 0.1 (a case at another phase resolution: run that case
+# first, with NPHASE=N). Part of a case's identity (vib_from; nv from the NV flow).
 VIB_FROM ?=
-from_neighbour = $(and $(VIB_FROM),$(filter-out $(VIB_FROM),$(2)))
-vib_upstream   = $(if $(call from_neighbour,$(1),$(2)),$(call case_dir,$(1),$(VIB_FROM))/vibrate,$(call flow_dir,$(1)))
-vib_upstream_done = $(if $(call from_neighbour,$(1),$(2)),$(call vib_stamp,$(1),$(VIB_FROM)),$(call flow_dir,$(1))/done)
+vib_from_f     = $(firstword $(subst -n, ,$(VIB_FROM)))
+vib_from_n     = $(or $(word 2,$(subst -n, ,$(VIB_FROM))),$(NPHASE))
+from_neighbour = $(and $(VIB_FROM),$(filter-out $(vib_from_f)-n$(vib_from_n),$(2)-n$(NPHASE)))
+neighbour_dir  = $(SCENE_DIR)/theta$(1)/f$(vib_from_f)-G$(GAMMA)-n$(vib_from_n)/vibrate
+vib_upstream   = $(if $(call from_neighbour,$(1),$(2)),$(call neighbour_dir,$(1)),$(call flow_dir,$(1)))
+vib_upstream_done = $(if $(call from_neighbour,$(1),$(2)),$(call neighbour_dir,$(1))/done.c$(CYCLES),$(call flow_dir,$(1))/done)
 
 auto_tool = $(if $(filter auto,$(CYCLES)),$(call judged_by_tool,$(1)))
 
@@ -114,7 +119,14 @@ $(call vib_stamp,$(1),$(2)): $(call vib_upstream_done,$(1),$(2)) $(call auto_too
 	  --var vib_from=$(if $(call from_neighbour,$(1),$(2)),$(VIB_FROM),nv) $$(VIB_CYCLES) --stamp $$@
 endef
 
+# the case VIB_FROM names at another phase resolution has no rule here (NPHASE is one per
+# make call): missing, it is an error that says how to make it
+ifneq ($(vib_from_n),$(NPHASE))
+$(foreach t,$(sort $(THETA) $(THETAS)),$(call neighbour_dir,$(t))/done.c$(CYCLES)):
+	@echo "VIB_FROM=$(VIB_FROM): no finished case $(@D) (CYCLES=$(CYCLES)): run it first, with NPHASE=$(vib_from_n) FREQ=$(vib_from_f)" >&2; exit 2
+endif
+
 ALL_THETAS := $(sort $(THETA) $(THETAS) $(CAL_THETAS))
-ALL_FREQS  := $(sort $(FREQ) $(FREQS) $(VIB_FROM))
+ALL_FREQS  := $(sort $(FREQ) $(FREQS) $(vib_from_f))
 $(foreach t,$(ALL_THETAS),$(eval $(call flow_rule,$(t))))
 $(foreach t,$(ALL_THETAS),$(foreach f,$(ALL_FREQS),$(eval $(call vibrate_rule,$(t),$(f)))))

@@ -12,6 +12,16 @@ from .flow_criterion import STATIC_KE, STATIC_U, at_rest_since
 from .thermo import loop_totals, stage_thermo
 
 
+def start_of(vib_from):
+    """A vibrated case's start as the run table writes it: NV, f = F (the neighbouring
+    frequency's final state) or f = F, N phases (the same or another f at another phase
+    resolution: VIB_FROM=F-nN)."""
+    if vib_from in ("nv", None, ""):
+        return "NV"
+    freq, _, nphase = str(vib_from).partition("-n")
+    return f"f = {freq}" + (f", {nphase} phases" if nphase else "")
+
+
 def stage_summary(stage_dir):
     """One run-table row's facts of a stage folder (None when it has not finished:
     vibrochute.stagedir.stage_finished). t0_run is its final step times dt; t0_integrated
@@ -30,7 +40,7 @@ def stage_summary(stage_dir):
         out["steady"] = flow_state(check, short=True) if check else "not checked"
     else:
         vib_from = meta.get("params", {}).get("vib_from", "nv")
-        out["start"] = "NV" if vib_from in ("nv", None, "") else f"f = {vib_from}"
+        out["start"] = start_of(vib_from)
         steady = load_json(os.path.join(stage_dir, "steady.json"))
         if steady and steady.get("steady"):
             # judged before the steady test became an equivalence test (its tests have no

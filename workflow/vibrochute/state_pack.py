@@ -19,6 +19,14 @@ from vibrochute.stagedir import (BULK_SERIES, auto_in_progress, dump_frames, own
 SETTLE_SECONDS = 10
 
 
+def neighbour_case(case, vib_from):
+    """The folder name of the case a case (fF-GG-nN) started from: vib_from F' (the
+    neighbouring frequency, the same phase bins) or F'-nN' (workflow/mk/stages.mk VIB_FROM)."""
+    gamma, nphase = case.split("-")[1:3]
+    freq, _, other_n = vib_from.partition("-n")
+    return f"f{freq}-{gamma}-" + (f"n{other_n}" if other_n else nphase)
+
+
 def upstream_of(stage_dir):
     """The previous stage's directory: by the layout of workflow/mk/config.mk (thetaT/flow
     <- bed <- base, case/vibrate <- thetaT/flow, or <- the neighbouring case's vibrate
@@ -30,9 +38,7 @@ def upstream_of(stage_dir):
     case_parent = os.path.dirname(parent)
     vib_from = meta.get("params", {}).get("vib_from", "nv")
     if stage == "vibrate" and vib_from != "nv":
-        # the neighbour's folder: this case's name with the neighbour's frequency
-        rest = os.path.basename(parent).split("-", 1)[1]
-        vib_upstream = os.path.join(case_parent, f"f{vib_from}-{rest}", "vibrate")
+        vib_upstream = os.path.join(case_parent, neighbour_case(os.path.basename(parent), vib_from), "vibrate")
     else:
         vib_upstream = os.path.join(case_parent, "flow")
     layout = {"vibrate": vib_upstream,
