@@ -7,8 +7,8 @@
 
 --window-scatter: the scene's window-to-window scatter of the velocity that widens the
 velocities' SEs (default: docs/measured/window-scatter-SCENE.json when it exists; none:
-the blocks' SEs only; vibrochute/window_scatter.py). The findings it includes were
-written by workflow/findings.py with their own --window-scatter (make passes both the same).
+the blocks' SEs only; vibrochute/window_scatter.py), for the headline numbers, the presets
+and the findings alike (the findings computed here as workflow/findings.py computes them).
 
 --other-start SCENE_DIR [--other-start-label TEXT]: the same stages run from another start
 (laid out as SCENE_DIR), their starts and cycle means beside the campaign's.

@@ -2,6 +2,7 @@
 study calls static that creeps here is said to be where its vibrated cases start from;
 a bed found static is not."""
 import argparse
+import os
 import shutil
 import tempfile
 import unittest
@@ -31,6 +32,18 @@ class Statements(unittest.TestCase):
 
     def test_a_static_bed_needs_no_such_note(self):
         self.assertNotIn("did not come to rest", self.text("consistent"))
+
+    def test_the_findings_are_the_runs_not_an_older_findings_csv(self):
+        # a findings.csv that says the 19 degree bed is static, written before its runs
+        # went (here: before they were removed): the report computes the findings itself
+        with open(os.path.join(self.a.scene_dir, "findings.csv"), "w") as fh:
+            fh.write("angle,finding,measured,criterion,verdict\n"
+                     "19,NV: the bed is static,u_surface = 0.001,< 0.05,consistent\n")
+        a = argparse.Namespace(scene_dir=self.a.scene_dir, thetas="19", freqs="0.1", gamma="0.5", nphase="8")
+        rows = reproduction.campaign_findings(a, None)
+        static = [r for r in rows if r["finding"] == "NV: the bed is static"]
+        self.assertEqual([r["verdict"] for r in static], ["not measured"])
+        self.assertEqual(set(rows[0]), {"angle", "finding", "measured", "criterion", "verdict"})
 
 
 if __name__ == "__main__":

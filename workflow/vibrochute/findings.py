@@ -53,7 +53,7 @@ def bagnold_fit(nv):
 def findings_19(rep, nv, cases, gamma):
     """19 degrees: static without vibration, mobilised by slow vibration (SPEC.md 8)."""
     if not nv.present:
-        rep.missing("19", "NV static", nv.path)
+        rep.missing("19", "NV: the bed is static", nv.path)
         return
     u_nv = nv.cycle_mean("u_surface")
     rep.add("19", "NV: the bed is static", f"u_surface = {u_nv}", f"|u_surface| < {STATIC_SPEED:g} (g d)^1/2",
