@@ -32,7 +32,6 @@ from vibrochute.accuracy_report import report
 from vibrochute.layout import ROOT
 
 
-# ---------------------------------------------------------------------- reporting
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--runs", default=os.path.join("runs", "bench-accuracy"))

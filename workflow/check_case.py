@@ -7,11 +7,28 @@ in seconds, not after hours of base, bed and flow. make runs it before any stage
 
     check_case.py [stage.py options ...] [--stage base] [--stage bed] [--flow THETA ...]
                   [--vibrate FREQ ...] [--theta THETA] [--gamma G] [--nphase N] [--cycles C]
+                  [--vib-from VIB_FROM] [--neighbour THETA=STAMP ...]
+
+--vib-from: make's VIB_FROM, refused unless F or F-nN; --neighbour: the stamp of the case
+a VIB_FROM=F-nN start needs at angle THETA (make has no rule for a case at another
+NPHASE), refused with the command that makes it when it is missing.
 """
 import argparse
+import os
 import sys
 
-from vibrochute.params import BadParameter, stage_params, validate
+from vibrochute.params import BadParameter, neighbour_of, stage_params, validate
+
+
+def neighbour_missing(vib_from, theta, stamp):
+    """The refusal of a VIB_FROM=F-nN start whose case has not finished, or None."""
+    if os.path.exists(stamp):
+        return None
+    freq, nphase = neighbour_of(vib_from)
+    cycles = os.path.basename(stamp)[len("done.c"):]
+    return (f"VIB_FROM={vib_from}: no finished case {os.path.dirname(stamp)} (no {os.path.basename(stamp)}): "
+            f"run it first, e.g. make run THETA={theta} FREQ={freq} NPHASE={nphase} CYCLES={cycles} "
+            "with this call's SCENE, ACCURACY and VARS")
 
 
 def checks(a):
@@ -37,7 +54,19 @@ def main(argv=None):
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")
     p.add_argument("--cycles", default="")
+    p.add_argument("--vib-from", default="")
+    p.add_argument("--neighbour", action="append", default=[], metavar="THETA=STAMP")
     a = p.parse_args(argv)
+    try:
+        neighbour_of(a.vib_from)
+        for item in a.neighbour:
+            refusal = neighbour_missing(a.vib_from, *item.split("=", 1))
+            if refusal:
+                print(f"check_case: error: {refusal}\n  nothing was run", file=sys.stderr)
+                return 2
+    except BadParameter as exc:
+        print(f"check_case: error: {exc}\n  nothing was run", file=sys.stderr)
+        return 2
     for label, stage, extra in checks(a):
         try:
             validate(stage, stage_params(stage, a.scene, a.accuracy, a.var + extra))

@@ -32,7 +32,7 @@ import os
 import sys
 
 from vibrochute.files import write_atomic
-from vibrochute.flow_history import report
+from vibrochute.flow_history import figure, report
 from vibrochute.layout import ROOT
 from vibrochute.thermo import stage_thermo
 
@@ -56,7 +56,10 @@ def main():
     if not rows:
         sys.exit(f"flow_history: no thermo rows in {a.stage_dir}"
                  + (f" up to {a.until:g} t0" if a.until is not None else ""))
-    lines = report(a, rows)
+    lines, shown = report(a, rows)
+    if shown:
+        table, constants = shown
+        figure(table, a.name, constants, a.fit_from)
     out = os.path.join(ROOT, "docs", "measured", f"flow-history-{a.name}.md")
     write_atomic(out, "\n".join(lines) + "\n")
     print("\n".join(lines))

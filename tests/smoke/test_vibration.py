@@ -172,13 +172,14 @@ class NeighbourStart(unittest.TestCase):
             want = vib["amplitude"] * math.sin(2 * math.pi * 4 * step * vib["dt"])
             worst = max(abs(z - rest[i] - want) for i, z in base_heights(d, step, meta).items())
             self.assertLess(worst, 1e-9, f"step {step}: base off z_rest + A sin by {worst:.3g} d")
+        # refused by case-check, before any stage: the f = 5 case's folder is not made
         res = subprocess.run(["make", "-C", S.REPO, "--no-print-directory", f"RUNS={S.RUNS}", "SCENE=smoke",
-                              "NP=1", "THETA=24", "FREQ=4", "CYCLES=2", "NPHASE=4", "VIB_FROM=3-n2", "simulate"],
+                              "NP=1", "THETA=24", "FREQ=5", "CYCLES=2", "NPHASE=4", "VIB_FROM=3-n2", "simulate"],
                              capture_output=True, text=True)
         self.assertNotEqual(res.returncode, 0)
-        self.assertIn("VIB_FROM=3-n2: no finished case", res.stderr)
-        self.assertIn("f3-G0.5-n2/vibrate", res.stderr)
-        self.assertIn("run it first, with NPHASE=2 FREQ=3", res.stderr)
+        self.assertIn(f"VIB_FROM=3-n2: no finished case {os.path.join(scene, 'f3-G0.5-n2', 'vibrate')}", res.stderr)
+        self.assertIn("make run THETA=24 FREQ=3 NPHASE=2 CYCLES=2", res.stderr)
+        self.assertFalse(os.path.exists(os.path.join(scene, "f5-G0.5-n4")))
 
 
 if __name__ == "__main__":

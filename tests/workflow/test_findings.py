@@ -353,6 +353,14 @@ class Findings(unittest.TestCase):
         name = "f = 0.1: stress response periodic but not sinusoidal"
         self.assertEqual(self.verdicts_24(sine, bvf)[name], "not consistent")
         self.assertEqual(self.verdicts_24(skewed, bvf)[name], "consistent")
+        # with 8 phase bins two harmonics (2, 3) are looked at: each held to 3.2 SE (Sidak),
+        # so a second harmonic of 3.1 SE (SE 0.005) is not significant, one of 3.5 SE is
+        from vibrochute.casedata import sidak_z
+        self.assertAlmostEqual(sidak_z(3.0, 1), 3.0, places=9)
+        self.assertAlmostEqual(sidak_z(3.0, 2), 3.2051, places=4)
+        for amplitude, verdict in ((0.0155, "not consistent"), (0.0175, "consistent")):
+            weak = lambda p, x=amplitude: 10.0 + 0.1 * math.sin(2 * math.pi * p) + x * math.cos(4 * math.pi * p)  # noqa: E731
+            self.assertEqual(self.verdicts_24(weak, bvf)[name], verdict, amplitude)
 
     def test_a_bed_slower_on_average_with_one_fast_phase_does_not_rise(self):
         # highest phase 1.15 x NV, yet the cycle mean 0.90 x NV: not the study's more mobile bed
@@ -577,6 +585,12 @@ class Findings(unittest.TestCase):
         self.assertEqual(got["f = 0.1: surface velocity rises (by up to about 15 %)"]["verdict"], "consistent")
         self.assertEqual(got["f = 0.1: binary collisions dominate"]["verdict"], "consistent")
         self.assertEqual(rows(0.105, 0.45)["f = 0.1: binary collisions dominate"]["verdict"], "not consistent")
+        # at the band's upper edge the bias is not taken off: 20.05 % is above the band as
+        # measured (19.87 % less the bias, within 2 SE of 20 %): undecided, never consistent;
+        # 21 % (20.82 % less the bias, beyond 20 % by more than 2 SE): not consistent
+        rise = "f = 0.1: surface velocity rises (by up to about 15 %)"
+        self.assertEqual(rows(0.2005, 0.53)[rise]["verdict"], undecided)
+        self.assertEqual(rows(0.21, 0.53)[rise]["verdict"], "not consistent")
 
     def test_a_phase_of_too_few_paired_depths_is_left_out(self):
         from vibrochute.findings import MIN_PAIRED_BINS, paired_offsets

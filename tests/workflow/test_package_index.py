@@ -9,9 +9,9 @@ import vibrochute
 PACKAGE = os.path.dirname(vibrochute.__file__)
 
 
-def indexed():
+def indexed(doc=None):
     """Module names at the start of an indented index line ("    name   what it does")."""
-    return set(re.findall(r"^ {4}([a-z_]+)\s{2,}", vibrochute.__doc__, re.M))
+    return set(re.findall(r"^ {4}([a-z_]+)\s{2,}", vibrochute.__doc__ if doc is None else doc, re.M))
 
 
 def modules():
@@ -25,9 +25,10 @@ class PackageIndex(unittest.TestCase):
     def test_every_indexed_name_is_a_module(self):
         self.assertEqual(sorted(indexed() - modules()), [])
 
-    def test_a_missing_line_would_be_seen(self):
-        self.assertIn("casedata", indexed())
-        self.assertNotIn("no_such_module", indexed())
+    def test_the_index_is_read_as_written(self):
+        doc = ("Title\n\nGroup\n    casedata         values with SEs\n    files  atomic writes\n"
+               "    prose that wraps\n        deeper indented text\n")
+        self.assertEqual(indexed(doc), {"casedata", "files"})
 
 
 if __name__ == "__main__":

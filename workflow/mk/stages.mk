@@ -14,12 +14,15 @@ BED_UPSTREAM = $(if $(filter mesh,$(MODE)),,$(SCENE_DIR)/base/done)
 SWEEP_GOALS  = sweep campaign findings reproduction replicas flow flow-check
 VIB_GOALS    = simulate run plots sweep campaign findings reproduction replicas
 CHECK_THETAS = $(sort $(THETA) $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(THETAS)))
-CHECK_FREQS  = $(if $(filter $(VIB_GOALS),$(MAKECMDGOALS)),$(sort $(FREQ) $(vib_from_f) \
+CHECK_FREQS  = $(if $(filter $(VIB_GOALS),$(MAKECMDGOALS)),$(sort $(FREQ) $(if $(vib_from_other_n),,$(vib_from_f)) \
                  $(if $(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),$(FREQS))))
 CHECK_ARGS = $(if $(wildcard $(SCENE_DIR)/base/done)$(filter mesh,$(MODE)),,--stage base) \
   $(if $(wildcard $(SCENE_DIR)/bed/done),,--stage bed) \
   $(foreach t,$(CHECK_THETAS),$(if $(wildcard $(call flow_dir,$(t))/done),,--flow $(t))) \
-  $(foreach f,$(CHECK_FREQS),$(if $(wildcard $(call vib_stamp,$(THETA),$(f))),,--vibrate $(f)))
+  $(foreach f,$(CHECK_FREQS),$(if $(wildcard $(call vib_stamp,$(THETA),$(f))),,--vibrate $(f))) \
+  $(if $(VIB_FROM),--vib-from $(VIB_FROM)) \
+  $(if $(and $(vib_from_other_n),$(filter $(VIB_GOALS),$(MAKECMDGOALS))),$(foreach t,$(CHECK_THETAS),\
+    $(if $(wildcard $(call vib_stamp,$(t),$(FREQ))),,--neighbour $(t)=$(call neighbour_stamp,$(t)))))
 .PHONY: case-check
 case-check: | deps
 	@$(PYTHON) workflow/check_case.py $(STAGE_ARGS) $(CHECK_ARGS) --theta $(THETA) --gamma $(GAMMA) \
@@ -103,12 +106,17 @@ VIB_CYCLES = $(if $(filter auto,$(CYCLES)),,--var cycles=$(CYCLES))
 # case's steady state at f = 0.1 (a case at another phase resolution: run that case
 # first, with NPHASE=N). Part of a case's identity (vib_from; nv from the NV flow).
 VIB_FROM ?=
+# (check_case.py refuses a VIB_FROM of another form, and a neighbour at another NPHASE
+# not yet run, before any stage; vib_from_id: F where N is this call's NPHASE)
 vib_from_f     = $(firstword $(subst -n, ,$(VIB_FROM)))
 vib_from_n     = $(or $(word 2,$(subst -n, ,$(VIB_FROM))),$(NPHASE))
+vib_from_other_n = $(and $(VIB_FROM),$(filter-out $(NPHASE),$(vib_from_n)))
+vib_from_id    = $(vib_from_f)$(if $(vib_from_other_n),-n$(vib_from_n))
 from_neighbour = $(and $(VIB_FROM),$(filter-out $(vib_from_f)-n$(vib_from_n),$(2)-n$(NPHASE)))
 neighbour_dir  = $(SCENE_DIR)/theta$(1)/f$(vib_from_f)-G$(GAMMA)-n$(vib_from_n)/vibrate
+neighbour_stamp = $(call neighbour_dir,$(1))/done.c$(CYCLES)
 vib_upstream   = $(if $(call from_neighbour,$(1),$(2)),$(call neighbour_dir,$(1)),$(call flow_dir,$(1)))
-vib_upstream_done = $(if $(call from_neighbour,$(1),$(2)),$(call neighbour_dir,$(1))/done.c$(CYCLES),$(call flow_dir,$(1))/done)
+vib_upstream_done = $(if $(call from_neighbour,$(1),$(2)),$(call neighbour_stamp,$(1)),$(call flow_dir,$(1))/done)
 
 auto_tool = $(if $(filter auto,$(CYCLES)),$(call judged_by_tool,$(1)))
 
@@ -116,14 +124,18 @@ define vibrate_rule
 $(call vib_stamp,$(1),$(2)): $(call vib_upstream_done,$(1),$(2)) $(call auto_tool,$(call case_dir,$(1),$(2))/vibrate) | deps case-check
 	$$(VIB_RUNNER) --dir $$(@D) --upstream $(call vib_upstream,$(1),$(2)) $$(STAGE_ARGS) \
 	  --var theta=$(1) --var freq=$(2) --var Gamma=$(GAMMA) --var nphase=$(NPHASE) \
-	  --var vib_from=$(if $(call from_neighbour,$(1),$(2)),$(VIB_FROM),nv) $$(VIB_CYCLES) --stamp $$@
+	  --var vib_from=$(if $(call from_neighbour,$(1),$(2)),$(vib_from_id),nv) $$(VIB_CYCLES) --stamp $$@
 endef
 
 # the case VIB_FROM names at another phase resolution has no rule here (NPHASE is one per
-# make call): missing, it is an error that says how to make it
-ifneq ($(vib_from_n),$(NPHASE))
-$(foreach t,$(sort $(THETA) $(THETAS)),$(call neighbour_dir,$(t))/done.c$(CYCLES)):
-	@echo "VIB_FROM=$(VIB_FROM): no finished case $(@D) (CYCLES=$(CYCLES)): run it first, with NPHASE=$(vib_from_n) FREQ=$(vib_from_f)" >&2; exit 2
+# make call): missing, it is an error that says how to make it (check_case.py's, which
+# case-check gives before any stage for THETA; this one for the other angles of a sweep)
+define neighbour_missing_rule
+$(call neighbour_stamp,$(1)):
+	@$$(PYTHON) workflow/check_case.py --vib-from $$(VIB_FROM) --neighbour $(1)=$$@
+endef
+ifneq ($(vib_from_other_n),)
+$(foreach t,$(sort $(THETA) $(THETAS)),$(eval $(call neighbour_missing_rule,$(t))))
 endif
 
 ALL_THETAS := $(sort $(THETA) $(THETAS) $(CAL_THETAS))

@@ -210,6 +210,14 @@ def selection_bias(n):
     return h * sum(x * n * unit.pdf(x) * unit.cdf(x) ** (n - 1) for x in (-9 + h * i for i in range(18001)))
 
 
+def sidak_z(z_one, looks):
+    """The threshold, in SEs, at which `looks` independent one-sided tests have together
+    the false-alarm rate one test has at z_one (Sidak): 3 SE at one look, 3.20 at two,
+    3.79 at eighteen. For "some harmonic is significant" over several harmonics."""
+    unit = NormalDist()
+    return unit.inv_cdf(unit.cdf(z_one) ** (1.0 / max(1, looks)))
+
+
 def highest_of(values, own_se=None):
     """(index of the highest Value, that Value less the bias of picking it among
     len(values)): what a claim "at some phase" is judged on, so that the scatter of n
@@ -224,16 +232,34 @@ def highest_of(values, own_se=None):
 
 def at_some_phase(values, test, own_se=None):
     """(index of the highest Value, it less the bias of picking it, the verdict) of a claim
-    "at some phase" that test (a Value -> True, WITHIN_SE or False) makes of the highest:
-    true only when the highest less its bias passes (highest_of), so that the scatter of
-    the phases alone does not make it true; excluded only when the highest as measured
-    is (each phase's own test excludes it); undecided between. own_se: as highest_of."""
+    "at some phase" that a one-sided test (a Value -> True, WITHIN_SE or False, passing
+    above a bound) makes of the highest: true only when the highest less its bias passes
+    (highest_of), so that the scatter of the phases alone does not make it true more often
+    than one look would; excluded only when the highest as measured fails (then every
+    phase, lower still, fails too); undecided between. own_se: as highest_of."""
     k, corrected = highest_of(values, own_se)
     verdict = test(corrected)
     if verdict is not True:
         raw = test(values[k])
         verdict = WITHIN_SE if (raw is True or WITHIN_SE in (raw, verdict)) else False
     return k, corrected, verdict
+
+
+def highest_in_band(values, target, tol, own_se=None):
+    """(index of the highest Value, it less the bias of picking it, the verdict) of "the
+    highest phase is within tol of target" (near's rule, cautious at both edges): the
+    measured highest and the one less its bias (highest_of) bracket the true highest, so
+    within only when the corrected one is above the band's lower edge and the measured one
+    below its upper edge; excluded only when the measured one is below the band by 2 SE or
+    the corrected one above it by 2 SE; undecided between."""
+    k, corrected = highest_of(values, own_se)
+    top, se = values[k], values[k].se
+    low, high = target - tol, target + tol
+    if corrected.v > low and top.v < high:
+        return k, corrected, True
+    if not math.isfinite(se) or top.v <= low - 2 * se or corrected.v >= high + 2 * se:
+        return k, corrected, False
+    return k, corrected, WITHIN_SE
 
 
 def near(value, target, tol):

@@ -20,9 +20,9 @@ import math
 import os
 
 from .casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
-                       both, cell, exceeds, extreme_near, fitted, fundamental, at_some_phase, in_se,
+                       both, cell, exceeds, extreme_near, fitted, fundamental, at_some_phase, highest_in_band, in_se,
                        mean_of_correlated, near, peak_of, phase_distance, phase_resolved, ratio,
-                       read_rows, selection_bias, unresolved_text, value_of)
+                       read_rows, selection_bias, sidak_z, unresolved_text, value_of)
 from . import master_law
 from .layout import case_dir, flow_dir
 from .files import write_atomic
@@ -486,7 +486,7 @@ def off_master_curve(rep, a, f, c, nv):
                     f"farthest at phase {far:g}: {shifts[far]:+.3g}, |offset| "
                     f"{less_picking(farthest, len(phases))} (phi_c {phi_c:.3g})")
         else:
-            text += f"; at phi_c {phi_c + dp:.3g}: {shifts[far]:+.3g}, {farthest.v:.3g} less the bias"
+            text += f"; at phi_c {phi_c + dp:.3g}: farthest at phase {far:g}, {shifts[far]:+.3g}, {farthest.v:.3g} less the bias"
     if verdicts[0] is None:
         rep.add(a, name, f"no phase with {MIN_PAIRED_BINS} usable bins paired with the NV data's", "", None)
         return
@@ -563,14 +563,13 @@ def surface_rise(rep, a, f, c, u_nv, gain):
         rep.add(a, name, unresolved(c, "u_surface"), "", None)
         return
     own = [v.se / u_nv.v for v in c.series("u_surface")]  # the blocks' error, not the shared ones
-    k, top, rises = at_some_phase(per_phase, lambda g: near(Value(g.v - 1, g.se), SURFACE_RISE, SURFACE_RISE_TOL),
-                                  own)
+    k, top, rises = highest_in_band(per_phase, 1 + SURFACE_RISE, SURFACE_RISE_TOL, own)
     faster = True if gain.v - 1 > 2 * gain.se else WITHIN_SE if gain.v - 1 >= -2 * gain.se else False
     rep.add(a, name, f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}, "
             f"{less_picking(top, len(per_phase))}; cycle mean {gain}",
-            f"the highest phase's rise, less the bias of picking it, within {SURFACE_RISE_TOL:g} of "
-            f"{SURFACE_RISE:g} (the study: up to 15 %) and the cycle mean above NV by 2 SE (within only as "
-            "measured, or missed by less than 2 SE: undecided)",
+            f"the highest phase's rise within {SURFACE_RISE_TOL:g} of {SURFACE_RISE:g} (the study: up to "
+            "15 %), above the band's lower edge less the bias of picking it and below its upper edge as "
+            "measured, and the cycle mean above NV by 2 SE (missed by less than 2 SE: undecided)",
             both(rises, faster))
 
 
@@ -605,10 +604,13 @@ def out_of_phase(rep, a, f, c, nv):
     if not upper:
         rep.add(a, names[1], f"{len(bns)} phase bins: no harmonic above the first below Nyquist", "", None)
         return
-    passing = [k for k, (R_k, se_k) in upper.items() if R_k > 3 * se_k and R_k > 0.1 * R]
+    z = sidak_z(3.0, len(upper))  # any of several harmonics: each held to more than 3 SE
+    passing = [k for k, (R_k, se_k) in upper.items() if R_k > z * se_k and R_k > 0.1 * R]
     k = passing[0] if passing else max(upper, key=lambda j: upper[j][0])
     rep.add(a, names[1], f"BNS harmonic {k}: amplitude {fitted(*upper[k], bns):.3g}, against the "
-            f"fundamental's {R:.3g}", "a harmonic above the first > 3 SE and > 0.1 x the fundamental", bool(passing))
+            f"fundamental's {R:.3g}",
+            f"a harmonic above the first > {z:.3g} SE (3 SE for one look, Sidak over the {len(upper)} harmonics "
+            "below Nyquist) and > 0.1 x the fundamental", bool(passing))
 
 
 def without_blocks_note(stages):

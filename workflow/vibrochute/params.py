@@ -2,6 +2,7 @@
 of the decks (vibrochute.decks), the few checks only the workflow can make, and what is
 derived from the parameters (contact time, phase locking, softening)."""
 import math
+import re
 import os
 
 from . import decks
@@ -111,10 +112,28 @@ def validate(stage, params, liggghts=None):
                                "(LIGGGHTS insert/pack) other than the particle-template seeds "
                                f"{', '.join(map(str, TEMPLATE_SEEDS))}; e.g. 15485863, 67867967, "
                                "104395301")
+    if stage == "vibrate":
+        neighbour_of(params.get("vib_from"))
     for name, value in params.items():
         if is_number(DEFAULTS.get(name)) and not is_number(value):
             raise BadParameter(f"parameter {name}={value!r} is not a number")
     decks.check(stage, deck_vars(params), liggghts or os.environ.get("LIGGGHTS", "liggghts"))
+
+
+VIB_FROM_FORMAT = re.compile(r"(?P<freq>(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)(?:-n(?P<nphase>[1-9]\d*))?")
+
+
+def neighbour_of(vib_from):
+    """Where a vibrated case starts (vib_from, make's VIB_FROM): None from the NV flow
+    (nv, or unset), else (F, N): the case at frequency F binned in N phases, N None for the
+    case's own phase bins. BadParameter for anything else, saying what was expected."""
+    if vib_from in (None, "", "nv"):
+        return None
+    m = VIB_FROM_FORMAT.fullmatch(str(vib_from))
+    if not m:
+        raise BadParameter(f"vib_from (VIB_FROM) {vib_from!r}: expected nv, a frequency F, or F-nN "
+                           "(F binned in N phases), e.g. 0.2 or 0.1-n8")
+    return m.group("freq"), m.group("nphase")
 
 
 def is_number(text):

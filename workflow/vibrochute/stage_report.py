@@ -5,7 +5,7 @@ import math
 import os
 
 from .files import load_json
-from .params import BadParameter, number, phase_locking
+from .params import BadParameter, neighbour_of, number, phase_locking
 from .profiles import phase_rows, read_csv
 from .stagedir import held_steps, stage_finished
 from .flow_criterion import STATIC_KE, STATIC_U, at_rest_since
@@ -16,9 +16,13 @@ def start_of(vib_from):
     """A vibrated case's start as the run table writes it: NV, f = F (the neighbouring
     frequency's final state) or f = F, N phases (the same or another f at another phase
     resolution: VIB_FROM=F-nN)."""
-    if vib_from in ("nv", None, ""):
+    try:
+        neighbour = neighbour_of(vib_from)
+    except BadParameter:
+        return f"vib_from {vib_from} (not understood)"
+    if neighbour is None:
         return "NV"
-    freq, _, nphase = str(vib_from).partition("-n")
+    freq, nphase = neighbour
     return f"f = {freq}" + (f", {nphase} phases" if nphase else "")
 
 

@@ -12,6 +12,7 @@ import tempfile
 import time
 
 from vibrochute.files import load_json
+from vibrochute.params import neighbour_of
 from vibrochute.stagedir import (BULK_SERIES, auto_in_progress, dump_frames, own_restarts, stage_finished,
                                  window_start)
 
@@ -21,9 +22,9 @@ SETTLE_SECONDS = 10
 
 def neighbour_case(case, vib_from):
     """The folder name of the case a case (fF-GG-nN) started from: vib_from F' (the
-    neighbouring frequency, the same phase bins) or F'-nN' (workflow/mk/stages.mk VIB_FROM)."""
+    neighbouring frequency, the same phase bins) or F'-nN' (params.neighbour_of)."""
     gamma, nphase = case.split("-")[1:3]
-    freq, _, other_n = vib_from.partition("-n")
+    freq, other_n = neighbour_of(vib_from)
     return f"f{freq}-{gamma}-" + (f"n{other_n}" if other_n else nphase)
 
 
