@@ -20,7 +20,7 @@ import sys
 from vibrochute.params import BadParameter, neighbour_of, stage_params, validate
 
 
-def neighbour_missing(vib_from, theta, stamp):
+def neighbour_missing(vib_from, gamma, theta, stamp):
     """The refusal of a VIB_FROM=F-nN start whose case has not finished, or None."""
     if os.path.exists(stamp):
         return None
@@ -28,7 +28,7 @@ def neighbour_missing(vib_from, theta, stamp):
     cycles = os.path.basename(stamp)[len("done.c"):]
     return (f"VIB_FROM={vib_from}: no finished case {os.path.dirname(stamp)} (no {os.path.basename(stamp)}): "
             f"run it first, e.g. make run THETA={theta} FREQ={freq} NPHASE={nphase} CYCLES={cycles} "
-            "with this call's SCENE, ACCURACY and VARS")
+            f"GAMMA={gamma} with this call's SCENE, MODE, ACCURACY, SEED and VARS")
 
 
 def checks(a):
@@ -60,7 +60,7 @@ def main(argv=None):
     try:
         neighbour_of(a.vib_from)
         for item in a.neighbour:
-            refusal = neighbour_missing(a.vib_from, *item.split("=", 1))
+            refusal = neighbour_missing(a.vib_from, a.gamma, *item.split("=", 1))
             if refusal:
                 print(f"check_case: error: {refusal}\n  nothing was run", file=sys.stderr)
                 return 2

@@ -353,11 +353,15 @@ class Findings(unittest.TestCase):
         name = "f = 0.1: stress response periodic but not sinusoidal"
         self.assertEqual(self.verdicts_24(sine, bvf)[name], "not consistent")
         self.assertEqual(self.verdicts_24(skewed, bvf)[name], "consistent")
-        # with 8 phase bins two harmonics (2, 3) are looked at: each held to 3.2 SE (Sidak),
-        # so a second harmonic of 3.1 SE (SE 0.005) is not significant, one of 3.5 SE is
-        from vibrochute.casedata import sidak_z
-        self.assertAlmostEqual(sidak_z(3.0, 1), 3.0, places=9)
-        self.assertAlmostEqual(sidak_z(3.0, 2), 3.2051, places=4)
+        # with 8 phase bins two harmonics (2, 3) are looked at: each held to 3.22 SE (Sidak
+        # for Rayleigh amplitudes), so a second harmonic of 3.1 SE (SE 0.005) is not
+        # significant, one of 3.5 SE is
+        from vibrochute.casedata import amplitude_threshold
+        self.assertAlmostEqual(amplitude_threshold(3.0, 1), 3.0, places=9)
+        # two looks at z: 1 - (1 - exp(-z^2/2))^2 = exp(-4.5), the rate of one at 3 SE
+        z = amplitude_threshold(3.0, 2)
+        self.assertAlmostEqual(1 - (1 - math.exp(-z * z / 2)) ** 2, math.exp(-4.5), places=12)
+        self.assertAlmostEqual(z, 3.2219, places=3)
         for amplitude, verdict in ((0.0155, "not consistent"), (0.0175, "consistent")):
             weak = lambda p, x=amplitude: 10.0 + 0.1 * math.sin(2 * math.pi * p) + x * math.cos(4 * math.pi * p)  # noqa: E731
             self.assertEqual(self.verdicts_24(weak, bvf)[name], verdict, amplitude)

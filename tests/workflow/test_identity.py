@@ -36,6 +36,18 @@ class Identity(unittest.TestCase):
             with self.assertRaisesRegex(BadParameter, "was run with vib_from=nv, now asked for vib_from=0.2"):
                 check_identity("vibrate", tmp, {"theta": "24", "freq": "0.1", "vib_from": "0.2"})
 
+    def test_one_start_however_written(self):
+        # 0.1-n8 at nphase 8 is the f = 0.1 case of the same bins: the start 0.1
+        with tempfile.TemporaryDirectory() as tmp:
+            recorded(tmp, {"theta": "24", "freq": "0.2", "nphase": "8", "vib_from": "0.1-n8"})
+            check_identity("vibrate", tmp, {"theta": "24", "freq": "0.2", "nphase": "8", "vib_from": "0.1"})
+            with self.assertRaisesRegex(BadParameter, "was run with vib_from=0.1-n8, now asked for vib_from=0.1-n4"):
+                check_identity("vibrate", tmp, {"theta": "24", "freq": "0.2", "nphase": "8", "vib_from": "0.1-n4"})
+        with tempfile.TemporaryDirectory() as tmp:
+            recorded(tmp, {"theta": "24", "freq": "0.1", "nphase": "40", "vib_from": "0.1-n8"})
+            with self.assertRaisesRegex(BadParameter, "was run with vib_from=0.1-n8, now asked for vib_from=0.1"):
+                check_identity("vibrate", tmp, {"theta": "24", "freq": "0.1", "nphase": "40", "vib_from": "0.1"})
+
     def test_another_value_is_refused(self):
         with tempfile.TemporaryDirectory() as tmp:
             recorded(tmp, {"theta": "24", "freq": "0.1", "vib_from": "0.2"})

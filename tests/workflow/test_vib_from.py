@@ -48,7 +48,7 @@ class CheckCase(unittest.TestCase):
             res = check_case("--vib-from", "0.1-n8", "--neighbour", f"19={stamp}")
             self.assertEqual(res.returncode, 2, res.stderr)
             self.assertIn(f"VIB_FROM=0.1-n8: no finished case {case} (no done.cauto)", res.stderr)
-            self.assertIn("make run THETA=19 FREQ=0.1 NPHASE=8 CYCLES=auto", res.stderr)
+            self.assertIn("make run THETA=19 FREQ=0.1 NPHASE=8 CYCLES=auto GAMMA=0.5", res.stderr)
             os.makedirs(case)
             open(stamp, "w").close()
             res = check_case("--vib-from", "0.1-n8", "--neighbour", f"19={stamp}")

@@ -20,9 +20,17 @@ CHECK_ARGS = $(if $(wildcard $(SCENE_DIR)/base/done)$(filter mesh,$(MODE)),,--st
   $(if $(wildcard $(SCENE_DIR)/bed/done),,--stage bed) \
   $(foreach t,$(CHECK_THETAS),$(if $(wildcard $(call flow_dir,$(t))/done),,--flow $(t))) \
   $(foreach f,$(CHECK_FREQS),$(if $(wildcard $(call vib_stamp,$(THETA),$(f))),,--vibrate $(f))) \
-  $(if $(VIB_FROM),--vib-from $(VIB_FROM)) \
-  $(if $(and $(vib_from_other_n),$(filter $(VIB_GOALS),$(MAKECMDGOALS))),$(foreach t,$(CHECK_THETAS),\
-    $(if $(wildcard $(call vib_stamp,$(t),$(FREQ))),,--neighbour $(t)=$(call neighbour_stamp,$(t)))))
+  $(if $(VIB_FROM),--vib-from '$(VIB_FROM)') \
+  $(if $(vib_from_other_n),$(foreach t,$(VIB_THETAS),$(if $(strip $(foreach f,$(VIB_FREQS),\
+    $(if $(wildcard $(call vib_stamp,$(t),$(f))),,$(f)))),--neighbour $(t)=$(call neighbour_stamp,$(t)))))
+# the cases the goals vibrate: THETA x FREQ for one case (simulate, run, plots), THETAS x
+# FREQS for a sweep; a VIB_FROM=F-nN start needs its neighbour at each angle with a case
+# still to run
+ONE_CASE_GOALS = $(filter-out $(SWEEP_GOALS),$(VIB_GOALS))
+VIB_THETAS = $(sort $(if $(filter $(ONE_CASE_GOALS),$(MAKECMDGOALS)),$(THETA)) \
+               $(if $(filter $(VIB_GOALS),$(filter $(SWEEP_GOALS),$(MAKECMDGOALS))),$(THETAS)))
+VIB_FREQS  = $(sort $(if $(filter $(ONE_CASE_GOALS),$(MAKECMDGOALS)),$(FREQ)) \
+               $(if $(filter $(VIB_GOALS),$(filter $(SWEEP_GOALS),$(MAKECMDGOALS))),$(FREQS)))
 .PHONY: case-check
 case-check: | deps
 	@$(PYTHON) workflow/check_case.py $(STAGE_ARGS) $(CHECK_ARGS) --theta $(THETA) --gamma $(GAMMA) \
@@ -132,7 +140,7 @@ endef
 # case-check gives before any stage for THETA; this one for the other angles of a sweep)
 define neighbour_missing_rule
 $(call neighbour_stamp,$(1)):
-	@$$(PYTHON) workflow/check_case.py --vib-from $$(VIB_FROM) --neighbour $(1)=$$@
+	@$$(PYTHON) workflow/check_case.py --vib-from '$$(VIB_FROM)' --gamma $$(GAMMA) --neighbour $(1)=$$@
 endef
 ifneq ($(vib_from_other_n),)
 $(foreach t,$(sort $(THETA) $(THETAS)),$(eval $(call neighbour_missing_rule,$(t))))

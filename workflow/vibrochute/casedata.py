@@ -210,12 +210,15 @@ def selection_bias(n):
     return h * sum(x * n * unit.pdf(x) * unit.cdf(x) ** (n - 1) for x in (-9 + h * i for i in range(18001)))
 
 
-def sidak_z(z_one, looks):
-    """The threshold, in SEs, at which `looks` independent one-sided tests have together
-    the false-alarm rate one test has at z_one (Sidak): 3 SE at one look, 3.20 at two,
-    3.79 at eighteen. For "some harmonic is significant" over several harmonics."""
-    unit = NormalDist()
-    return unit.inv_cdf(unit.cdf(z_one) ** (1.0 / max(1, looks)))
+def amplitude_threshold(z_one, looks):
+    """The threshold, in SEs, at which any of `looks` independent Fourier amplitudes is
+    significant as often by chance as one amplitude is at z_one (Sidak): without a signal
+    an amplitude over the SE of its components is Rayleigh, above z with probability
+    exp(-z^2 / 2) (1.1 % at 3 SE). 3 SE at one look, 3.22 at two, 3.84 at eighteen: for
+    "some harmonic is significant" over several harmonics."""
+    one = math.exp(-z_one ** 2 / 2)
+    each = 1.0 - (1.0 - one) ** (1.0 / max(1, looks))
+    return math.sqrt(-2.0 * math.log(each))
 
 
 def highest_of(values, own_se=None):

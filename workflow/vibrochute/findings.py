@@ -22,7 +22,7 @@ import os
 from .casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Report, Run, Value,
                        both, cell, exceeds, extreme_near, fitted, fundamental, at_some_phase, highest_in_band, in_se,
                        mean_of_correlated, near, peak_of, phase_distance, phase_resolved, ratio,
-                       read_rows, selection_bias, sidak_z, unresolved_text, value_of)
+                       read_rows, selection_bias, amplitude_threshold, unresolved_text, value_of)
 from . import master_law
 from .layout import case_dir, flow_dir
 from .files import write_atomic
@@ -604,12 +604,12 @@ def out_of_phase(rep, a, f, c, nv):
     if not upper:
         rep.add(a, names[1], f"{len(bns)} phase bins: no harmonic above the first below Nyquist", "", None)
         return
-    z = sidak_z(3.0, len(upper))  # any of several harmonics: each held to more than 3 SE
+    z = amplitude_threshold(3.0, len(upper))  # any of several harmonics: each held to more than 3 SE
     passing = [k for k, (R_k, se_k) in upper.items() if R_k > z * se_k and R_k > 0.1 * R]
     k = passing[0] if passing else max(upper, key=lambda j: upper[j][0])
     rep.add(a, names[1], f"BNS harmonic {k}: amplitude {fitted(*upper[k], bns):.3g}, against the "
             f"fundamental's {R:.3g}",
-            f"a harmonic above the first > {z:.3g} SE (3 SE for one look, Sidak over the {len(upper)} harmonics "
+            f"a harmonic above the first > {z:.3g} SE (3 SE for one look, Sidak over the {len(upper)} Rayleigh amplitudes "
             "below Nyquist) and > 0.1 x the fundamental", bool(passing))
 
 

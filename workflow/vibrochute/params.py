@@ -136,6 +136,17 @@ def neighbour_of(vib_from):
     return m.group("freq"), m.group("nphase")
 
 
+def start_identity(vib_from, nphase):
+    """vib_from as a case's identity compares it: nv for the NV flow, F for the case at F
+    with the same phase bins however written (F, or F-nN with N the case's nphase), else
+    F-nN."""
+    neighbour = neighbour_of(vib_from)
+    if neighbour is None:
+        return "nv"
+    freq, other_n = neighbour
+    return freq if other_n in (None, str(nphase)) else f"{freq}-n{other_n}"
+
+
 def is_number(text):
     try:
         return text is not None and math.isfinite(float(text))

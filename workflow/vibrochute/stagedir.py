@@ -7,7 +7,7 @@ import os
 import re
 
 from .files import load_json
-from .params import IDENTITY, IDENTITY_UNSET, BadParameter, number, phase_locking
+from .params import IDENTITY, IDENTITY_UNSET, BadParameter, number, phase_locking, start_identity
 from .warm_start import start_kind
 
 def held_steps(stage_dir):
@@ -71,7 +71,11 @@ def check_identity(stage, stage_dir, params, extend=False):
             check_flow_start(stage_dir, old, params)
             continue
         a, b = old.get(name, IDENTITY_UNSET.get(name)), params.get(name)
-        if a is not None and b is not None and a != b:
+        if name == "vib_from" and a is not None and b is not None:
+            same = start_identity(a, old.get("nphase")) == start_identity(b, params.get("nphase"))
+        else:
+            same = a == b
+        if a is not None and b is not None and not same:
             raise BadParameter(f"{stage_dir} was run with {name}={a}, now asked for {name}={b}; "
                                "use another RUNS directory or remove that one")
     if (stage == "flow" and old.get("flow_time") is not None and "flow_time" in params

@@ -38,7 +38,7 @@ def upstream_of(stage_dir):
     parent = os.path.dirname(stage_dir)
     case_parent = os.path.dirname(parent)
     vib_from = meta.get("params", {}).get("vib_from", "nv")
-    if stage == "vibrate" and vib_from != "nv":
+    if stage == "vibrate" and neighbour_of(vib_from) is not None:
         vib_upstream = os.path.join(case_parent, neighbour_case(os.path.basename(parent), vib_from), "vibrate")
     else:
         vib_upstream = os.path.join(case_parent, "flow")
