@@ -76,6 +76,18 @@ class PackWindow(unittest.TestCase):
         self.assertIn("--with-dumps", str(ctx.exception))
         self.assertIn("step 300", str(ctx.exception))
 
+    def test_a_finished_stage_packs_its_final_state(self):
+        # not its newest periodic restart (an earlier step): the next stages start from
+        # final.restart, which stage.py checks (a fast 19 degree flow packed without it
+        # could not start its cases on the machine it went to)
+        st = StageDir(self.tmp, [600, 700], [300, 400], status="done")
+        with self.assertRaises(SystemExit) as ctx:
+            pack_state.restart_and_frames(st.path, False)
+        self.assertIn("final.restart: expected the finished stage's final state", str(ctx.exception))
+        with open(os.path.join(st.path, "final.restart"), "w") as fh:
+            fh.write("x")
+        self.assertEqual(self.packed(st), ("final.restart", []))
+
     def test_a_restart_being_written_is_not_packed(self):
         st = StageDir(self.tmp, [100, 200], [])
         st.touch("restart", "state.300.restart")  # just written

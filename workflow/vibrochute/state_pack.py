@@ -91,19 +91,31 @@ def settled_restarts(stage_dir):
     return settled or restarts
 
 
+def finished_state(stage_dir):
+    """A finished stage's final.restart: the state the next stages start from (stage.py
+    checks it) and a flow extension continues; its periodic restarts are of earlier steps."""
+    final = os.path.join(stage_dir, "final.restart")
+    if not os.path.exists(final):
+        raise SystemExit(f"pack_state: {final}: expected the finished stage's final state (what the "
+                         "next stages start from), not found; the stage must be run again to have it")
+    frames = dump_frames(stage_dir)
+    if frames:
+        print(f"pack_state: {stage_dir} is finished: packing its final state and results "
+              f"without its {len(frames)} dumped frames (--with-dumps packs them)", file=sys.stderr)
+    return final
+
+
 def restart_and_frames(stage_dir, with_dumps):
     """The restart to pack and the dump frames to pack with it (see the module doc)."""
+    finished = (load_json(os.path.join(stage_dir, "meta.json")) or {}).get("status") == "done"
+    if finished and not with_dumps:
+        return finished_state(stage_dir), []
     settled = settled_restarts(stage_dir)
     if not settled:
         return None, []
     frames = dump_frames(stage_dir)
     step, path = settled[-1]
     before = sorted(f for f in frames if f < step)
-    finished = (load_json(os.path.join(stage_dir, "meta.json")) or {}).get("status") == "done"
-    if finished and before and not with_dumps:
-        print(f"pack_state: {stage_dir} is finished: packing its final state and results "
-              f"without its {len(before)} dumped frames (--with-dumps packs them)",
-              file=sys.stderr)
     if with_dumps or finished or not before:
         return path, [p for f in before for p in frames[f]] if with_dumps else []
     start = window_start([s for s, _ in settled], min(frames))
