@@ -92,9 +92,13 @@ class FastPath(unittest.TestCase):
         spent = {"base": (0.1 * h, 0.1 * h), "bed": (0.4 * h, 0.4 * h), "nv": (2 * h, 2 * h),
                  "f1": (1 * h, 1 * h), "f10": (0.5 * h, 0.5 * h)}
         self.assertIn("at least 3.5 h of wall time: NOT met", fast_path.target_line(chains, c(spent, ["f10"]), 2))
+        self.assertIn("(loop time x ranks; every stage on 1 rank)", fast_path.target_line(chains, c(spent), 2))
         # shorter chains (2.1 h), but 6.4 h of core time (runs on several ranks) over 2 cores
         spent = {k: (v[0] * 0.6, v[1] * 1.6) for k, v in spent.items()}
         line = fast_path.target_line(chains, c(spent), 2)
+        self.assertIn("(loop time x ranks; every stage on 3 ranks)", line)  # 1.6 / 0.6 rounds to 3
+        mixed = dict(spent, base=(0.1 * h, 0.1 * h))
+        self.assertIn("(loop time x ranks)", fast_path.target_line(chains, c(mixed), 2))
         self.assertIn("at least 3.2 h", line)
         self.assertIn("NOT met", line)
         # within both bounds: undecided while a stage runs or a cost is unknown, never "met"
@@ -103,6 +107,14 @@ class FastPath(unittest.TestCase):
         self.assertIn("their cost is unknown", fast_path.target_line(chains, c(small, unknown=["base"]), 2))
         self.assertIn("not excluded by these bounds", fast_path.target_line(chains, c(small), 2))
         self.assertNotIn(": met", fast_path.target_line(chains, c(small), 2))
+
+    def test_a_case_not_finished_is_told_from_one_not_run(self):
+        import os
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            self.assertEqual(fast_path.versus("fast", None, None, d), "not run yet (planned)")
+            open(os.path.join(d, "meta.json"), "w").close()
+            self.assertEqual(fast_path.versus("fast", None, None, d), "not finished yet")
 
     def test_where_the_time_goes(self):
         # the three stages of most core time, largest first, with how long each ran

@@ -27,7 +27,7 @@ def write_csv(path, rows):
 
 def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_se=0.01, binary=0.1,
           spans=1.0, window=200, balance_b=lambda k, j: 1.0, b_force=None, cycle_se=None, bulk_ab=None,
-          bulk_mu=None, dz=1.0, ab_z=lambda z: 1.0, plateau=None):
+          bulk_mu=None, dz=1.0, ab_z=lambda z: 1.0, plateau=None, cd=lambda k: 1.0):
     """A post-processed stage: functions of the phase (and depth) give every column; its
     profiles average over `window` t0. balance_b(phase bin, depth bin): B of the momentum
     balance (A = ab x B, plus 0.05 where B < 0.01: a bin of a bed in free flight); ab a
@@ -38,7 +38,7 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
     balance from its blocks (None: bulk.csv without it, as before); bulk_mu(phase): the
     bulk stress ratio in bulk.csv (None: none, the profiles' depth mean is taken); dz: the
     depth bins' thickness, d (the surface at H d whatever it is); ab_z(z): a factor on A at
-    depth z (d); plateau: the NAME_plateau of every value of bulk.csv and bulk-cycle.csv
+    depth z (d); cd(phase bin): C/D of the tangential balance (D = 1 +/- 0.01); plateau: the NAME_plateau of every value of bulk.csv and bulk-cycle.csv
     (0: their blocking analysis found none, the SE a lower bound; None: no such columns,
     as older outputs)."""
     ab_of = ab if callable(ab) else (lambda k: ab)
@@ -68,7 +68,8 @@ def stage(path, nphase, bns, bvf, u_surf, ux=lambda z: 0.0, mu=0.34, ab=1.0, ab_
             b = balance_b(k, j)
             a = ab_of(k) * ab_z(z) * b + (0.05 if b < 0.01 else 0.0)
             bal.append({"phase_bin": k, "phase": p, "z_mid": z, "A": a, "A_se": ab_se * b, "B": b, "B_se": 0.0,
-                        "A_over_B": a / b, "A_over_B_se": ab_se})
+                        "A_over_B": a / b, "A_over_B_se": ab_se, "C": cd(k), "C_se": 0.01, "D": 1.0,
+                        "D_se": 0.01})
             if b_force is not None:
                 bal[-1].update({"B_force": b * b_force(k), "B_force_se": 0.0})
     write_csv(os.path.join(path, "profiles.csv"), prof)
@@ -121,7 +122,8 @@ def study_like_19(scene, break_stress=False):
         bns = (lambda p: 10.0) if break_stress else (
             lambda p: 10.0 * (1 - GAMMA * math.sin(2 * math.pi * p) / math.cos(math.radians(19))))
         d = os.path.join(scene, "theta19", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate")
-        stage(d, NPHASE, bns, lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))))
+        stage(d, NPHASE, bns, lambda p: 0.592, lambda p, s=speed: s * (1 + 0.5 * math.sin(2 * math.pi * (p - 0.25))),
+              cd=lambda k: 1 - GAMMA * math.sin(2 * math.pi * k / NPHASE) / math.cos(math.radians(19)))
         flowcurve(d, geometric_middle)  # between the quasi-static and inertial curves (Fig. 8)
 
 
@@ -177,7 +179,7 @@ class Findings(unittest.TestCase):
         # A/B = 0.85 misses the 0.1 band; each phase's sums over 11 bins of SE s have SE s,
         # their errors taken as moving together (the centred gradients of a depth sum
         # telescope to its end stresses): s / sqrt(11) as independent would decide s = 0.05
-        for se, verdict in ((0.05, "undecided (missed by less than 2 SE)"), (0.01, "not consistent")):
+        for se, verdict in ((0.05, "undecided"), (0.01, "not consistent")):
             with tempfile.TemporaryDirectory() as scene:
                 balance_case_19(scene, ab=0.85, ab_se=se)
                 verdicts = {r["finding"]: r["verdict"] for r in run(scene, "19", "0.1")}
@@ -205,6 +207,46 @@ class Findings(unittest.TestCase):
         self.assertEqual(row(None)["verdict"], "consistent")
         self.assertEqual(row(lambda p: 0.45 if p == 0.25 else 0.34)["verdict"], "not consistent")
         self.assertEqual(row(lambda p: math.nan if p == 0.25 else 0.34)["verdict"], "not measured")
+
+    def test_the_tangential_balance_follows_the_normal_one(self):
+        # the study's Fig. 7: C/D about 0.5 at T/4 and 1.5 at 3T/4 (a rigid bed's 0.471,
+        # 1.529); a bed in balance at every phase (C/D = 1), or one in anti-phase (as the
+        # reference f = 1 case: 1.64 at T/4, 0.70 at 3T/4), is not the study's; a
+        # balance.csv without C and D leaves it not measured
+        name = "f = 0.1: tangential balance C/D about 0.5 at T/4, 1.5 at 3T/4"
+        rigid = lambda k: 1 - GAMMA * math.sin(2 * math.pi * k / NPHASE) / math.cos(math.radians(19))  # noqa: E731
+        anti = lambda k: 2 - rigid(k)  # noqa: E731
+        for cd, verdict in ((rigid, "consistent"), (lambda k: 1.0, "not consistent"), (anti, "not consistent")):
+            with tempfile.TemporaryDirectory() as scene:
+                balance_case_19(scene, cd=cd)
+                row = {r["finding"]: r for r in run(scene, "19", "0.1")}[name]
+            self.assertEqual(row["verdict"], verdict, row["measured"])
+        with tempfile.TemporaryDirectory() as scene:
+            balance_case_19(scene)
+            path = os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate", "balance.csv")
+            with open(path) as fh:
+                rows = [{k: v for k, v in r.items() if k not in ("C", "C_se", "D", "D_se")} for r in csv.DictReader(fh)]
+            write_csv(path, rows)
+            row = {r["finding"]: r for r in run(scene, "19", "0.1")}[name]
+        self.assertEqual(row["verdict"], "not measured")
+
+    def test_a_lower_frequency_has_the_greater_effect_at_24_degrees(self):
+        # the abstract's statement: cycle-mean u_surface / NV falling from f = 0.1 to 0.2 to
+        # 1 by more than 2 SE each; the reference campaign's order (0.2 above 0.1) is not it;
+        # with f = 1 missing an order that holds so far is not measured, a broken one is not
+        # consistent
+        name = "the vibration's effect grows as f falls (f = 0.1, 0.2, 1)"
+        def verdict(gains):
+            with tempfile.TemporaryDirectory() as scene:
+                stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                for f, g in gains.items():
+                    stage(os.path.join(scene, "theta24", f"f{f}-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
+                          lambda p: 10.0, lambda p: 0.56, lambda p, g=g: 4.0 * g)
+                return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1 0.2 1 10")}[name]
+        self.assertEqual(verdict({0.1: 1.15, 0.2: 1.08, 1: 1.0, 10: 1.0}), "consistent")
+        self.assertEqual(verdict({0.1: 1.10, 0.2: 1.19, 1: 1.0, 10: 1.0}), "not consistent")
+        self.assertEqual(verdict({0.1: 1.15, 0.2: 1.08}), "not measured")
+        self.assertEqual(verdict({0.1: 1.10, 0.2: 1.19}), "not consistent")
 
     def test_a_balance_broken_at_two_phases_is_not_consistent(self):
         # A/B = 1.3 at T/4 and 0.75 at 3T/4 (1 elsewhere): the mean over the cycle is 1.006, the
@@ -413,7 +455,7 @@ class Findings(unittest.TestCase):
         # (undecided), above an NV of 0.5655
         measured = (0.56592, 0.56299, 0.55692, 0.55026, 0.54964, 0.56181, 0.57129, 0.56761)
         late = lambda p: 10.0 * (1 - 0.5 * math.sin(2 * math.pi * (p - 0.2)))  # noqa: E731
-        for nv, lower in ((0.57, "consistent"), (0.5661, "undecided (missed by less than 2 SE)"),
+        for nv, lower in ((0.57, "consistent"), (0.5661, "undecided"),
                           (0.5655, "not consistent")):
             with tempfile.TemporaryDirectory() as scene:
                 stage(os.path.join(scene, "theta24", "flow"), 1, lambda p: 10.0, lambda p, x=nv: x, lambda p: 4.0)
@@ -460,7 +502,7 @@ class Findings(unittest.TestCase):
             stage(os.path.join(scene, "theta24", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE,
                   lambda p: 10.0, lambda p: 0.5695, lambda p: 4.6, cycle_se=0.001)
             rows = {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1")}
-        self.assertEqual(rows["f = 0.1: phi lower than NV over the cycle"], "undecided (missed by less than 2 SE)")
+        self.assertEqual(rows["f = 0.1: phi lower than NV over the cycle"], "undecided")
 
     def test_two_peaks_as_high_leave_where_it_peaks_undecided(self):
         from vibrochute.casedata import Value, exceeds, extreme_near
@@ -545,9 +587,9 @@ class Findings(unittest.TestCase):
         name = "f = 0.1: flow-curve data deviate from the master curve"
         on = lambda g, k: 1.2 * master_branches(FLOWCURVE, g)[0]  # noqa: E731
         cases = ((1.8, 1.0, 40, "consistent"), (1.3, 1.0, 40, "not consistent"),
-                 (1.45, 1.1, 40, "undecided (missed by less than 2 SE)"),
-                 (1.53, 1.1, 40, "undecided (missed by less than 2 SE)"),
-                 (1.8, 1.0, 16, "undecided (missed by less than 2 SE)"))
+                 (1.45, 1.1, 40, "undecided"),
+                 (1.53, 1.1, 40, "undecided"),
+                 (1.8, 1.0, 16, "undecided"))
         for factor, spread, bins, verdict in cases:
             shifted = (lambda g, k, x=factor, w=spread, n=bins: on(g, k) * (
                 x * (w if k % 16 < 8 else 2 - w) if k % NPHASE == 3 and k < n else 1.0))
@@ -578,11 +620,11 @@ class Findings(unittest.TestCase):
                       lambda p: 10.0, lambda p: 0.56, lambda p: 4.0 * (1.09 + (rise - 0.09) * (p == 0.5)),
                       binary=lambda p: binary if p == 0.25 else 0.4)
                 return {r["finding"]: r for r in run(scene, "24", "0.1")}
-        undecided = "undecided (missed by less than 2 SE)"
+        undecided = "undecided"
         got = rows(0.1005, 0.51)
         self.assertEqual(got["f = 0.1: surface velocity rises (by up to about 15 %)"]["verdict"], undecided,
                          got["f = 0.1: surface velocity rises (by up to about 15 %)"]["measured"])
-        self.assertIn("picking the highest of 8 (1.42 own SE)",
+        self.assertIn("the highest of 8 less 1.42 x its own SE 0.0013",
                       got["f = 0.1: surface velocity rises (by up to about 15 %)"]["measured"])
         self.assertEqual(got["f = 0.1: binary collisions dominate"]["verdict"], undecided)
         got = rows(0.105, 0.53)
@@ -670,7 +712,7 @@ class Findings(unittest.TestCase):
                 return {r["finding"]: r["verdict"] for r in rows}["faster as f falls"]
         self.assertEqual(verdict({0.1: 3.0, 0.2: 2.0}), "consistent")
         # 0.003 apart with SE 0.005 each (bulk.csv's u_surface_se) over 8 phases
-        self.assertEqual(verdict({0.1: 2.003, 0.2: 2.0}), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict({0.1: 2.003, 0.2: 2.0}), "undecided")
         self.assertEqual(verdict({0.1: 2.0, 0.2: 3.0}), "not consistent")
         # 3 % apart: far beyond the blocks' SEs (0.0018 each), not beyond a 1 % scatter
         # of 200 t0 window means (SE 0.021 and 0.020: 0.06 > 2 x 0.029) ...
@@ -678,8 +720,8 @@ class Findings(unittest.TestCase):
         self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 200)), "consistent")
         # ... nor within a 2 % one (0.06 < 2 x 0.058); nor a 1 % one measured on 800 t0
         # windows, which scatters twice as much over the stages' 200 t0
-        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.02, 200)), "undecided (missed by less than 2 SE)")
-        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 800)), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.02, 200)), "undecided")
+        self.assertEqual(verdict({0.1: 2.06, 0.2: 2.0}, (0.01, 800)), "undecided")
 
     def test_cycle_means_take_their_errors_from_the_cycles(self):
         # 0.003 apart: undecided with the phases' SEs (0.005 each, taken as independent:
@@ -695,7 +737,7 @@ class Findings(unittest.TestCase):
                     note = f.read().split("Stages without bulk-cycle.csv")[-1].split("\n")[0]
                 return {r["finding"]: r for r in rows}["faster as f falls"], note
         row, note = verdict(None)
-        self.assertEqual(row["verdict"], "undecided (missed by less than 2 SE)")
+        self.assertEqual(row["verdict"], "undecided")
         self.assertIn("theta19/f0.1-G0.5-n8/vibrate", note)  # the report says whose errors
         row, note = verdict(0.0005)
         self.assertEqual(row["verdict"], "consistent")
@@ -794,7 +836,7 @@ class Findings(unittest.TestCase):
                 return {r["finding"]: r["verdict"] for r in run(scene, "24", "0.1", *extra)}[
                     "f = 0.1: surface velocity rises (by up to about 15 %)"]
         self.assertEqual(verdict(1.02), "not consistent")
-        self.assertEqual(verdict(1.02, (0.02, 200)), "undecided (missed by less than 2 SE)")
+        self.assertEqual(verdict(1.02, (0.02, 200)), "undecided")
         self.assertEqual(verdict(1.15), "consistent")
         self.assertEqual(verdict(1.15, (0.02, 200)), "consistent")
         # the highest phase counts, not the cycle mean: a mean rise of 5 % peaking at 15 %

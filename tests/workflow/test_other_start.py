@@ -84,7 +84,7 @@ class VerdictsByStart(unittest.TestCase):
         # both starts' findings computed alike (stubbed here): a consistent / not consistent
         # pair is listed; a pair with an undecided side is counted apart; a finding not
         # measured from one start, or alike from both, is not a difference
-        u = "undecided (missed by less than 2 SE)"
+        u = "undecided"
         rows = {"campaign": [("19", "NV: the bed is static", "", "", "consistent"),
                              ("19", "at f = 10 nearly static", "", "", "consistent"),
                              ("19", "f = 1: A/B close to 1", "", "", u),

@@ -3,6 +3,7 @@ chutepost steady's equivalence test at the scene's tolerance, both for a steady.
 the equivalence test wrote (its own per-series verdicts) and for one the earlier test
 wrote (slope within 2.5 SE or change below the tolerance), judged on its numbers: the
 change's SE is relative_drift / t, a kinetic energy's tolerance twice the velocities'."""
+import os
 import unittest
 
 from vibrochute import reproduction
@@ -77,7 +78,34 @@ class ApproachCells(unittest.TestCase):
     def test_both_velocities_signed_or_at_rest(self):
         got = {"drifts": {"u_mean": (-0.0309, 0.0773), "u_surface": "at rest"}, "window_from": 240.0}
         self.assertEqual(reproduction.drift_cell(got), "u_mean -3.09% +/- 7.73%; u_surface at rest "
-                                                       "(window from 240 t0 to the last block tested)")
+                                                       "(window from 240 t0)")
+        # the window's end, blocks and halves' means: what the drift sums up
+        got.update(window_end=489.4, window_blocks=13, block_time=20.0, halves={"u_mean": (0.355, 0.3352)})
+        self.assertEqual(reproduction.drift_cell(got), "u_mean -3.09% +/- 7.73%; u_surface at rest "
+                                                       "(window 240-489.4 t0, 13 blocks of 20 t0; means of "
+                                                       "its halves: u_mean 0.355 then 0.3352)")
+
+    def test_the_window_is_read_from_the_block_series(self):
+        # steady.csv's blocks (every 20 t0) and a verdict whose window starts at block 3:
+        # the blocks shown every 100 t0 and the last; the window 60-180 t0, 7 blocks, and
+        # its halves (3 and 4 blocks) as the drift sees them
+        import json
+        import tempfile
+        from vibrochute.stage_report import approach
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "steady.csv"), "w") as fh:
+                fh.write("cycle,time,u_surface,u_mean,bvf,ke\n")
+                for k in range(10):
+                    fh.write(f"{k},{20.0 * k},{1.0 + 0.1 * k},{0.5 + 0.01 * k},0.6,0.1\n")
+            with open(os.path.join(d, "steady.json"), "w") as fh:
+                json.dump({"steady": True, "from_index": 3, "from_first_time": 60.0, "block_time": 20.0,
+                           "tests": {"u_mean": {"slope": 0.01, "relative_drift": 0.1, "relative_drift_se": 0.02}}}, fh)
+            got = approach(d)
+        self.assertEqual([t for t, _, _ in got["series"]], [0.0, 100.0, 180.0])
+        self.assertEqual((got["window_from"], got["window_end"], got["window_blocks"]), (60.0, 180.0, 7))
+        lo, hi = got["halves"]["u_surface"]
+        self.assertAlmostEqual(lo, 1.4)   # blocks 3-5
+        self.assertAlmostEqual(hi, 1.75)  # blocks 6-9
 
     def test_a_failure_says_what_is_above_the_tolerance(self):
         self.assertEqual(reproduction.failure("u_mean", 0.0984, 0.1458, 0.1),

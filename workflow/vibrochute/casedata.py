@@ -106,9 +106,10 @@ def mean_of_correlated(values):
 
 
 WITHIN_SE = "within 2 SE"
-# The verdict of a finding missed by less than 2 SE: the data neither show nor exclude it.
-# Its own verdict; never counted as holding.
-UNDECIDED = "undecided (missed by less than 2 SE)"
+# The verdict of a finding the data neither show nor exclude (missed by less than 2 SE, or
+# turned by phi_c's uncertainty: the criterion beside it says which). Its own verdict;
+# never counted as holding.
+UNDECIDED = "undecided"
 
 
 def fundamental(values, phases, harmonic=1):
@@ -285,9 +286,14 @@ def exceeds(gaps):
     return WITHIN_SE if all(d > 0 for d, _ in gaps) else False
 
 
-def in_se(d, se):
-    """d in units of se for a report ("n/a" where se is 0 or not a number)."""
-    return f"{d / se:.3g}" if math.isfinite(se) and se > 0 else "n/a"
+def in_se(d, se, lower_bound=False):
+    """d in units of se for a report ("n/a" where se is 0 or not a number); "at most z"
+    where se is a lower bound (the count of SEs is then an upper bound)."""
+    if not (math.isfinite(se) and se > 0):
+        return "n/a"
+    if not lower_bound:
+        return f"{d / se:.3g}"
+    return f"at most {d / se:.3g}" if d >= 0 else f"{d / se:.3g} (at most that far)"
 
 
 def both(*oks):

@@ -111,8 +111,17 @@ def target_line(chains, c, cores):
     return (f"Target: the whole reproduction at the fast path in at most {TARGET_WALL_H:g} h of wall time "
             f"on a {cores}-core machine. Its stages have spent so far {chain_s / 3600:.3g} h of loop time in "
             f"the longest chain that runs one stage after another (base, bed, NV flow, case) and "
-            f"{core_s / 3600:.3g} h of core time in all (loop time x ranks), so at least {least:.3g} h of "
+            f"{core_s / 3600:.3g} h of core time in all (loop time x ranks{ranks_note(c)}), so at least {least:.3g} h of "
             f"wall time: {verdict}.")
+
+
+def ranks_note(c):
+    """How many ranks the stages ran on, when one number: core time is then loop time x it."""
+    ranks = {round(core / loop) for loop, core in c["spent"].values() if loop > 0}
+    if len(ranks) != 1:
+        return ""
+    n = ranks.pop()
+    return f"; every stage on {n} rank" + ("" if n == 1 else "s")
 
 
 def largest_stages(c, runs, n=3):
@@ -128,9 +137,10 @@ def largest_stages(c, runs, n=3):
     return "Most of that core time: " + "; ".join(parts) + "."
 
 
-def versus(preset, m, ref):
+def versus(preset, m, ref, stage_dir=None):
     if m is None:
-        return "not run yet (planned)"
+        started = stage_dir is not None and os.path.exists(os.path.join(stage_dir, "meta.json"))
+        return "not finished yet" if started else "not run yet (planned)"
     if preset == "reference":
         return "is the reference"
     if ref is None:
@@ -171,12 +181,13 @@ def lines(a, scatter):
         chains.append(needed_stages(a, preset, theta, freq))
         stages.update(chains[-1])
         spent = f"{m['wall_s'] / 3600:.3g} | {m['atom_steps']:.3g}" if m else " | "
-        out.append(f"| {label} | {preset} | {why} | {versus(preset, m, ref)} | {spent} |")
+        out.append(f"| {label} | {preset} | {why} | {versus(preset, m, ref, chains[-1][-1])} | {spent} |")
     c = cost(stages)
     missing = c["missing"]
     out += ["", f"The fast path's stages (each case with its NV control, and each preset tree's base and bed, "
             f"each once): {len(stages) - len(missing)} of {len(stages)} finished, {c['wall_s'] / 3600:.3g} h of "
-            f"LIGGGHTS loop time (summed over stages, whichever ran in parallel), {c['atom_steps']:.3g} atom-steps"
+            f"LIGGGHTS loop time (summed over the finished stages, whichever ran in parallel), "
+            f"{c['atom_steps']:.3g} atom-steps"
             + (f"; not finished: {len(missing)}." if missing else "."),
             "", target_line(chains, c, a.cores) + " " + largest_stages(c, a.runs)]
     starts = warm_starts(a, stages)

@@ -64,7 +64,7 @@ def findings_19(rep, nv, cases, gamma):
         if c.present:
             case_19(rep, f, c, nv, gamma)
         else:
-            rep.missing("19", f"f = {f:g}", c.path)
+            case_missing(rep, "19", f, c)
 
 
 def speeds_19(rep, u_nv, speeds, absent=()):
@@ -139,7 +139,7 @@ def case_19(rep, f, c, nv, gamma):
     else:
         dev = max(abs(m.v / mu_nv.v - 1) for m in mus)
         rep.add(a, f"f = {f:g}: stress ratio about the same",
-                f"tau/s_zz NV {mu_nv}; max relative change {dev:.3g}", "< 0.2 at every phase", dev < 0.2)
+                f"tau/s_zz NV {mu_nv}; max relative change {dev:.4g}", "< 0.2 at every phase", dev < 0.2)
     # the study's Fig. 7 shows the balance at the phases of the cycle: a balance broken at
     # T/4 and at 3T/4 in opposite senses has a cycle mean of 1, so each phase is held to it
     abs_ = [balance_ratio(c, k) for k in range(len(c.bulk))]
@@ -156,6 +156,8 @@ def case_19(rep, f, c, nv, gamma):
                 f"{max(x.v for x in abs_):.3g}, farthest at phase {c.phases()[worst]:g}: {abs_[worst]}; "
                 f"mean over phases {mean_of_correlated(abs_)}{beside}",
                 "|A/B - 1| < 0.1 at every phase", both(*(near(x, 1.0, 0.1) for x in abs_)))
+    if f <= 1:
+        tangential_balance(rep, a, f, c, gamma)
 
 
 def balance_ratio(c, k, b="B"):
@@ -177,6 +179,36 @@ def balance_ratio(c, k, b="B"):
         return None
     total = {x: sum(r[x] for r in sel) for x in ("A", "A_se", b, b + "_se")}
     return ratio(Value(total["A"], total["A_se"]), Value(total[b], total[b + "_se"]))
+
+
+def tangential_ratio(c, k):
+    """C/D of phase bin k: sum C / sum D over its bulk bins, the tangential momentum
+    balance over the bulk (balance.csv; the bins' errors taken as moving together, an
+    upper bound; None without C and D)."""
+    if not c.balance or "C" not in c.balance[0]:
+        return None
+    sel = c.bulk_rows(c.balance, k, ("C", "D"), derivative=True)
+    if not sel:
+        return None
+    total = {x: sum(r[x] for r in sel) for x in ("C", "C_se", "D", "D_se")}
+    return ratio(Value(total["C"], total["C_se"]), Value(total["D"], total["D_se"]))
+
+
+def tangential_balance(rep, a, f, c, gamma):
+    """The study's Fig. 7 (its text, not SPEC 8): the stress ratio unchanged, the shear
+    stress gradient follows the normal one, so C/D is about 0.5 at T/4 and 1.5 at 3T/4:
+    the bed accelerates downslope over the first half cycle and decelerates over the
+    second. Held, as the stresses are, to a rigid bed's 1 -+ Gamma / cos theta within 0.15."""
+    name = f"f = {f:g}: tangential balance C/D about 0.5 at T/4, 1.5 at 3T/4"
+    phases = c.phases()
+    q = [tangential_ratio(c, phases.index(p)) if p in phases else None for p in (0.25, 0.75)]
+    if None in q:
+        rep.missing(a, name, os.path.join(c.path, "balance.csv") + " with C and D at phases 0.25 and 0.75")
+        return
+    lo, hi = rigid_bed_scaling(gamma, float(a))
+    rep.add(a, name, f"C/D (sums over the bulk bins): T/4 {q[0]}, 3T/4 {q[1]}",
+            f"within 0.15 of a rigid bed's {lo:.3f} and {hi:.3f} (1 -+ Gamma / cos theta, as the stresses)",
+            both(near(q[0], lo, 0.15), near(q[1], hi, 0.15)))
 
 
 def rigid_bed_scaling(gamma, theta):
@@ -209,7 +241,37 @@ def findings_24(rep, nv, cases, gamma):
         if c.present:
             case_24(rep, f, c, nv)
         else:
-            rep.missing("24", f"f = {f:g}", c.path)
+            case_missing(rep, "24", f, c)
+    effect_by_frequency_24(rep, nv, cases)
+
+
+def case_missing(rep, a, f, c):
+    """The row of a case whose outputs are not there: running (its meta.json written, not
+    finished) or not run."""
+    started = os.path.exists(os.path.join(c.path, "meta.json"))
+    rep.add(a, f"f = {f:g}", f"not finished yet: {c.path}" if started else f"missing: {c.path}", "", None)
+
+
+def effect_by_frequency_24(rep, nv, cases):
+    """The abstract's "a lower frequency has a greater effect", at 24 degrees: the cycle-mean
+    surface velocity over NV's falls by more than 2 SE from each of f = 0.1, 0.2, 1 to the
+    next (f = 1 and 10 both change little: their order is not a statement). Decided while a
+    case is missing only by present cases that break it, as the 19 degree ordering."""
+    name = "the vibration's effect grows as f falls (f = 0.1, 0.2, 1)"
+    u_nv = nv.cycle_mean("u_surface")
+    wanted = [f for f in sorted(cases) if f <= 1]
+    gains = {f: ratio(cases[f].cycle_mean("u_surface"), u_nv) for f in wanted if cases[f].present}
+    gaps = [f for f in wanted if f not in gains]
+    if len(gains) < 2:
+        rep.missing("24", name, "two or more of the cases at f = 0.1, 0.2, 1")
+        return
+    low = sorted(gains)
+    steps = [(gains[lo].v - gains[hi].v, math.hypot(gains[lo].se, gains[hi].se)) for lo, hi in zip(low, low[1:])]
+    verdict = exceeds(steps)
+    pending = f"; not measured yet: {', '.join(f'f={f:g}' for f in gaps)}" if gaps else ""
+    rep.add("24", name, "cycle-mean u_surface / NV: " + ", ".join(f"f={f:g}: {gains[f]}" for f in low) + pending,
+            "falls by more than 2 SE from each f to the next higher one",
+            None if gaps and verdict is not False else verdict)
 
 
 def nv_24(rep, nv):
@@ -309,7 +371,7 @@ def case_24(rep, f, c, nv):
         rep.add(a, f"f = {f:g}: binary collisions dominate",
                 f"binary fraction of contacts: cycle mean {mean_of_correlated(binary)}, "
                 f"highest {binary[top]} at phase {c.network[top]['phase']:g} "
-                f"({less_picking(highest, len(binary))}), "
+                f"({less_picking(binary[top].v, highest, len(binary))}), "
                 f"lowest {binary[low]} at phase {c.network[low]['phase']:g}",
                 "the highest phase's binary fraction, less the bias of picking it, > 0.5: most contacts "
                 "isolated pairs (our reading of the study's \"dominated by binary collisions\", which it "
@@ -484,9 +546,10 @@ def off_master_curve(rep, a, f, c, nv):
             text = (f"log offset from the master curve against NV's at the same depth, per phase "
                     f"{min(v.v for v in shifts.values()):+.3g} to {max(v.v for v in shifts.values()):+.3g}; "
                     f"farthest at phase {far:g}: {shifts[far]:+.3g}, |offset| "
-                    f"{less_picking(farthest, len(phases))} (phi_c {phi_c:.3g})")
+                    f"{less_picking(abs(shifts[far].v), farthest, len(phases))} (phi_c {phi_c:.3g})")
         else:
-            text += f"; at phi_c {phi_c + dp:.3g}: farthest at phase {far:g}, {shifts[far]:+.3g}, {farthest.v:.3g} less the bias"
+            text += (f"; at phi_c {phi_c + dp:.3g}: farthest at phase {far:g}, {shifts[far]:+.3g}, "
+                     f"bias-corrected {farthest.v:.3g}")
     if verdicts[0] is None:
         rep.add(a, name, f"no phase with {MIN_PAIRED_BINS} usable bins paired with the NV data's", "", None)
         return
@@ -496,9 +559,19 @@ def off_master_curve(rep, a, f, c, nv):
             "(a factor 1.5, the bound of the NV data on the inertial branch); short by less than 2 SE, or turned by phi_c +/- 0.005: undecided", verdict)
 
 
-def less_picking(value, n):
-    """A highest-of-n value after highest_of, as the report writes it."""
-    return f"{value.v:.4g} less the bias of picking the highest of {n} ({selection_bias(n):.2f} own SE)"
+def less_picking(raw, corrected, n):
+    """A highest-of-n value before (raw, a number) and after highest_of, as the report
+    writes it: the corrected value and what was taken off (the bias in its own SE)."""
+    bias = selection_bias(n)
+    own = (raw - corrected.v) / bias if bias > 0 else 0.0
+    return (f"bias-corrected {corrected.v:.4g} (the highest of {n} less {bias:.2f} x its own SE "
+            f"{own:.2g})")
+
+
+def above_band(top):
+    """What the rise's verdict cannot say: a highest phase above the study's band as measured."""
+    return (f" (above the study's band as measured: a rise larger than its up to {SURFACE_RISE:.0%})"
+            if top.v - 1 > SURFACE_RISE + SURFACE_RISE_TOL else "")
 
 
 def beyond(x, se, bound):
@@ -522,7 +595,7 @@ def compression(rep, a, f, c, bvf_nv):
     mean = c.cycle_mean("BVF")
     gap, gap_se = bvf_nv.v - mean.v, math.hypot(mean.se, bvf_nv.se)
     rep.add(a, f"f = {f:g}: phi lower than NV over the cycle",
-            f"cycle mean {mean}, NV {bvf_nv}: below by {in_se(gap, gap_se)} SE",
+            f"cycle mean {mean}, NV {bvf_nv}: below by {in_se(gap, gap_se, mean.lower_bound or bvf_nv.lower_bound)} SE",
             "cycle-mean BVF below NV by more than 2 SE (below by less: undecided)", exceeds([(gap, gap_se)]))
     bvf = c.series("BVF")
     peak_name, lower_name = (f"f = {f:g}: the bed compresses and dilates, phi peaks near 3T/4",
@@ -542,9 +615,10 @@ def compression(rep, a, f, c, bvf_nv):
     # a vertex on a bin is near)
     top = peak_of(bvf, c.phases())[0]
     others = [v for p, v in zip(c.phases(), bvf) if not peaked or phase_distance(p, top) > PHASE_TOL + 1e-9]
-    gaps = [(bvf_nv.v - v.v, math.hypot(v.se, bvf_nv.se)) for v in others]
+    gaps = [(bvf_nv.v - v.v, math.hypot(v.se, bvf_nv.se), v.lower_bound or bvf_nv.lower_bound) for v in others]
     where = f"more than 1/8 from the peak ({top:.3g})" if peaked else "at every phase (no significant peak)"
     least = min(gaps, key=lambda g: g[0] / g[1] if g[1] > 0 else (math.inf if g[0] > 0 else -math.inf))
+    gaps = [g[:2] for g in gaps]
     rep.add(a, lower_name,
             f"cycle mean {c.cycle_mean('BVF')}, NV {bvf_nv}; {where} at most {max(v.v for v in others):.4g}, "
             f"the least below NV by {in_se(*least)} SE",
@@ -566,7 +640,7 @@ def surface_rise(rep, a, f, c, u_nv, gain):
     k, top, rises = highest_in_band(per_phase, 1 + SURFACE_RISE, SURFACE_RISE_TOL, own)
     faster = True if gain.v - 1 > 2 * gain.se else WITHIN_SE if gain.v - 1 >= -2 * gain.se else False
     rep.add(a, name, f"highest phase ({c.phases()[k]:g}): u_surface / NV = {per_phase[k]}, "
-            f"{less_picking(top, len(per_phase))}; cycle mean {gain}",
+            f"{less_picking(per_phase[k].v, top, len(per_phase))}{above_band(per_phase[k])}; cycle mean {gain}",
             f"the highest phase's rise within {SURFACE_RISE_TOL:g} of {SURFACE_RISE:g} (the study: up to "
             "15 %), above the band's lower edge less the bias of picking it and below its upper edge as "
             "measured, and the cycle mean above NV by 2 SE (missed by less than 2 SE: undecided)",

@@ -44,8 +44,8 @@ FIGURES = [
      "19 deg, f = 0.1: stresses 0.5x at T/4 and 1.5x at 3T/4 of static; stress ratio unchanged",
      ["f = 0.1: stresses scale", "f = 0.1: stress ratio"]),
     ("7", "19", "0.1", "plots/balance.png",
-     "19 deg, f = 0.1: the normal momentum balance A/B is close to 1",
-     ["f = 0.1: A/B"]),
+     "19 deg, f = 0.1: the normal momentum balance A/B is close to 1; C/D about 0.5 at T/4, 1.5 at 3T/4",
+     ["f = 0.1: A/B", "f = 0.1: tangential balance"]),
     ("8", "19", "0.1", "plots/flowcurve.png",
      "19 deg, f = 0.1: P*-g* data between the quasi-static and inertial master curves",
      ["f = 0.1: flow-curve data between"]),
@@ -184,8 +184,19 @@ def drift_cell(got):
             parts.append(f"{name} {d}")
         elif d is not None:
             parts.append(f"{name} {d[0]:+.2%}" + (f" +/- {d[1]:.2%}" if d[1] is not None else ""))
-    start = got["window_from"]
-    return "; ".join(parts) + (f" (window from {start:.4g} t0 to the last block tested)" if start is not None else "")
+    return "; ".join(parts) + window_text(got)
+
+
+def window_text(got):
+    """Where the tested window lies, how many blocks it holds, and its halves' means (what
+    a drift sums up: the blocks shown beside it are single blocks about every 100 t0)."""
+    start, end, n = got["window_from"], got.get("window_end"), got.get("window_blocks")
+    if start is None:
+        return ""
+    span = f"{start:.4g}-{end:.4g} t0" if end is not None else f"from {start:.4g} t0"
+    blocks = f", {n} blocks of {got['block_time']:g} t0" if n and got.get("block_time") else ""
+    halves = "; ".join(f"{name} {lo:.4g} then {hi:.4g}" for name, (lo, hi) in got.get("halves", {}).items())
+    return f" (window {span}{blocks}" + (f"; means of its halves: {halves}" if halves else "") + ")"
 
 
 def approach_section(a):
@@ -301,7 +312,34 @@ HEADLINES = [
      "f = 1: surface velocity"),
     ("24 deg: only f = 0.2 and 0.1 change the mobility (Fig. 3b; SPEC 8: f = 1, 10 change little)", "24",
      "f = 10: surface velocity"),
+    ("24 deg: a lower frequency has a greater effect (abstract)", "24", "the vibration's effect grows"),
+    ("19 deg, f = 0.1: C/D about 0.5 at T/4 and 1.5 at 3T/4 (section 4.2, Fig. 7)", "19",
+     "f = 0.1: tangential balance"),
 ]
+
+
+# Statements of the study's section 4 and conclusions that no finding tests (the figures
+# beside which a reader can judge them, where we have one), so that the findings table is
+# not read as all the study says.
+UNTESTED = [
+    ("19 deg, f = 0.1: velocity profiles S-shaped at T/4 and T/2, roughly downward parabolic at 0 and 3T/4",
+     "Fig. 4a; ours: Figure 4 below"),
+    ("19 deg: sections of negative slope in the flow curves, suggesting flow instability", "Fig. 8; ours: Figure 8"),
+    ("19 deg: the stress ratio is kept by a microstructure whose anisotropy stays close to quasi-static flow's",
+     "conclusions; no fabric tensor is computed here"),
+    ("24 deg: the stresses keep the 2nd-power scaling with the shear rate though off the master curve",
+     "Fig. 8; ours: Figure 8 (24 deg)"),
+    ("24 deg, f = 0.1: the volume fraction decreases with height at T/2", "Fig. 9b; ours: Figure 9"),
+    ("24 deg: the stress profiles stay largely linear (constant accelerations)", "Fig. 11; ours: Figure 11"),
+    ("the study ran more than 6 x 10^7 steps to a dynamic steady state",
+     "ours: each case's run and steady test in the runs table above"),
+]
+
+
+def untested_section():
+    return (["## The study's statements not tested here", "",
+             "What the study says in its section 4 and conclusions that no finding below turns into a test:", ""]
+            + [f"- {statement} ({where})." for statement, where in UNTESTED] + [""])
 
 
 def statements_section(a, findings):
@@ -562,6 +600,7 @@ def write(a):
     lines += runs_section(a, a.scene_dir, "Runs and their cost (reference preset)")
     lines += approach_section(a)
     lines += statements_section(a, findings)
+    lines += untested_section()
     lines += headline_section(a, scatter)
     lines += presets_section(a, scatter)
     figure_lines, figures_written = figure_section(a, findings, figdir, rel_figdir)

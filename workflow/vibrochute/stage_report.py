@@ -50,7 +50,9 @@ def stage_summary(stage_dir):
             # judged before the steady test became an equivalence test (its tests have no
             # se_inflation): docs/reproduction.md's approach table checks it by the test in force
             earlier = steady.get("tests") and not any("se_inflation" in t for t in steady["tests"].values())
-            out["steady"] = f"steady from {steady['from_first_time']:.4g} t0" + (" (earlier test)" if earlier else "")
+            start = steady["from_first_time"]
+            out["steady"] = (f"steady from {start:.4g} t0, sampled {start:.4g}-{out['ran_t0']:.4g} t0"
+                             + (" (earlier test)" if earlier else ""))
         else:
             out["steady"] = "not steady" if steady else "not checked"
     return out
@@ -156,7 +158,8 @@ def approach(stage_dir, every=100.0):
     [(block time, u_mean, u_surface)] about every `every` t0 and the last block; per
     velocity (u_mean, u_surface) the tested window's relative drift (signed: a falling
     mean drifts by a negative amount) and its SE (None where not known), or "at rest";
-    the verdict and the steady.json; None without them."""
+    the verdict and the steady.json; the window's last block time, its block count and the
+    means of its first and second halves; None without them."""
     path, verdict = os.path.join(stage_dir, "steady.csv"), load_json(os.path.join(stage_dir, "steady.json"))
     if not os.path.exists(path) or not verdict:
         return None
@@ -175,8 +178,14 @@ def approach(stage_dir, every=100.0):
             drifts[name] = "at rest"
         elif test.get("slope") is not None and signed(test) is not None:
             drifts[name] = (signed(test), test.get("relative_drift_se", earlier_se(test)))
+    window = rows[verdict["from_index"]:] if isinstance(verdict.get("from_index"), int) else []
+    half = len(window) // 2
+    halves = ({name: (sum(r[name] for r in window[:half]) / half, sum(r[name] for r in window[half:]) /
+                      (len(window) - half)) for name in ("u_mean", "u_surface")} if half else {})
     return {"series": picked, "drifts": drifts, "steady": bool(verdict.get("steady")),
-            "window_from": verdict.get("from_first_time"), "verdict": verdict}
+            "window_from": verdict.get("from_first_time"), "verdict": verdict,
+            "window_end": rows[-1]["time"] if rows else None, "window_blocks": len(window),
+            "halves": halves, "block_time": verdict.get("block_time")}
 
 
 def bulk_at(stage_dir, phase_bin):
