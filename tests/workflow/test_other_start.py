@@ -51,10 +51,10 @@ class OtherStart(unittest.TestCase):
         lines = reproduction.other_start_section(self.a, None)
         text = "\n".join(lines)
         self.assertIn("from the creeping bed", lines[0])
-        self.assertIn("| 19 deg, NV control | rest, 600 / rest, 300 | 0 +/- 0.01 / 0.17 +/- 0.01 (-12.0 SE) |",
+        self.assertIn("| 19 deg, NV control | from rest, 600 t0 run / from rest, 300 t0 run | 0 +/- 0.01 / 0.17 +/- 0.01 (-12.0 SE) |",
                       text)
-        self.assertIn("| 19 deg, f = 0.1 | NV, 300 / NV, 300 | 0.62 +/- 0.01 / 0.62 +/- 0.01 (+0.0 SE) |", text)
-        self.assertIn("| 19 deg, f = 10 | NV, 200 / NV, 200 | 0.05 +/- 0.01 / 0.2 +/- 0.01 (-10.6 SE) |", text)
+        self.assertIn("| 19 deg, f = 0.1 | from NV, 300 t0 run / from NV, 300 t0 run | 0.62 +/- 0.01 / 0.62 +/- 0.01 (+0.0 SE) |", text)
+        self.assertIn("| 19 deg, f = 10 | from NV, 200 t0 run / from NV, 200 t0 run | 0.05 +/- 0.01 / 0.2 +/- 0.01 (-10.6 SE) |", text)
 
     def test_a_stage_of_one_side_only(self):
         # the other's f = 10 before the campaign's has run: shown alone, the campaign's said
@@ -71,8 +71,8 @@ class OtherStart(unittest.TestCase):
                          ["| 19 deg, NV control", "| 19 deg, f = 0.1", "| 19 deg, f = 10"])
         self.assertIn("not post-processed (the other's)", rows[1])
         rows = [rows[0], rows[2]]
-        self.assertIn("| 19 deg, f = 10 | not run / NV, 200 |", rows[1])
-        self.assertIn("/ NV, 200 | / 0.2 +/- 0.01 | / 0.1 +/- 0.01 | / 0.596 +/- 0.001 |", rows[1])
+        self.assertIn("| 19 deg, f = 10 | not run / from NV, 200 t0 run |", rows[1])
+        self.assertIn("/ from NV, 200 t0 run | / 0.2 +/- 0.01 | / 0.1 +/- 0.01 | / 0.596 +/- 0.001 |", rows[1])
 
     def test_no_other_start_no_section(self):
         self.a.other_start = None
@@ -101,7 +101,9 @@ class VerdictsByStart(unittest.TestCase):
         self.assertEqual([x for x in lines if x.startswith("| 19 |")],
                          ["| 19 | NV: the bed is static | consistent | not consistent |",
                           "| 19 | at f = 10 nearly static | consistent | not consistent |"])
-        self.assertIn("1 more differ only by an undecided verdict", "\n".join(lines))
+        self.assertIn("1 more differ only by an undecided verdict on one side (the data of one start neither "
+                      "show nor exclude the finding): 19 deg f = 1: A/B close to 1 (undecided / consistent).",
+                      "\n".join(lines))
         rows["other"] = rows["campaign"]
         with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=rows[d])):
             self.assertIn("No finding measured from both starts", reproduction.verdicts_by_start(a, None)[0])

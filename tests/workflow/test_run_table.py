@@ -49,12 +49,12 @@ class RunTable(unittest.TestCase):
 
     def test_a_case_from_its_nv_flow(self):
         for name, vib_from in (("unset", None), ("nv", "nv")):
-            self.assertIn("| vibrate | NV, 3 cycles | 15 | steady from 4 t0, sampled 4-15 t0 |", self.row(vibrate(self.root, name, vib_from)))
+            self.assertIn("| vibrate | from NV; 3 cycles run | 15 | steady from 4 t0, sampled 4-15 t0 |", self.row(vibrate(self.root, name, vib_from)))
 
     def test_a_case_from_a_neighbour_names_it(self):
-        self.assertIn("| vibrate | f = 0.1, 3 cycles |", self.row(vibrate(self.root, "f", "0.1")))
+        self.assertIn("| vibrate | from f = 0.1; 3 cycles run |", self.row(vibrate(self.root, "f", "0.1")))
         # VIB_FROM=0.2-n8 (the same case at 8 phase bins, say)
-        self.assertIn("| vibrate | f = 0.2, 8 phases, 3 cycles |", self.row(vibrate(self.root, "fn", "0.2-n8")))
+        self.assertIn("| vibrate | from f = 0.2, 8 phases; 3 cycles run |", self.row(vibrate(self.root, "fn", "0.2-n8")))
 
     def test_a_case_judged_by_the_earlier_steady_test_says_so(self):
         # its tests without se_inflation: the slope test before the equivalence test
@@ -69,7 +69,7 @@ class RunTable(unittest.TestCase):
         self.assertIn("| steady from 4 t0, sampled 4-15 t0 |", self.row(d))
 
     def test_a_case_from_a_neighbouring_frequency(self):
-        self.assertIn("| vibrate | f = 0.1, 3 cycles |", self.row(vibrate(self.root, "from01", "0.1")))
+        self.assertIn("| vibrate | from f = 0.1; 3 cycles run |", self.row(vibrate(self.root, "from01", "0.1")))
 
     def test_a_flow_from_a_warm_start(self):
         d = stage_dir(self.root, "flow", {"stage": "flow", "final_step": 1000, "dt": 1e-4, "params": {"dt_max": "1e-4"},

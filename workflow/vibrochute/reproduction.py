@@ -245,7 +245,7 @@ def runs_section(a, scene_dir, title):
     lines = [f"## {title}", "",
              "Wall time and atom-steps are LIGGGHTS' loop times and step counts summed over "
              "every log of the stage (all attempts); t0 run is the stage's final step times dt.",
-             "", "| case | stage | start, cycles | t0 run | steady | wall time (h) | atom-steps |",
+             "", "| case | stage | start (vibrated: the state it started from; the cycles it ran) | t0 run | steady | wall time (h) | atom-steps |",
              "|---|---|---|---|---|---|---|"]
     stages = [("base", os.path.join(scene_dir, "base")), ("bed", os.path.join(scene_dir, "bed"))]
     for theta in a.thetas.split():
@@ -278,7 +278,7 @@ def run_row(label, d):
                 + (f"{spent['wall_s'] / 3600:.3g} so far | {spent['atom_steps']:.3g} so far |" if spent else " | |"))
         return line, (spent or {}).get("wall_s", 0.0), (spent or {}).get("atom_steps", 0.0), False
     meta = s["meta"]
-    start = (f"{s['start']}, {meta['final_step'] // meta['vibration']['period_steps']} cycles"
+    start = (f"from {s['start']}; {meta['final_step'] // meta['vibration']['period_steps']} cycles run"
              if meta["stage"] == "vibrate" else s["start"])
     ran = f"{s['ran_t0']:.4g}" if s["ran_t0"] else ""
     wall = f"{s['wall_s'] / 3600:.3g}" if s["wall_s"] else "no logs"
@@ -525,7 +525,7 @@ def other_start_section(a, scatter):
              "how each started and how long it ran, and the cycle means of bulk-cycle.csv (velocities' "
              "SEs widened by the window scatter as above); in brackets the difference, the campaign's "
              "minus the other's, in combined SEs. " + LOWER_BOUND_NOTE, "",
-             "| stage | start, t0 run: campaign / other | u_surface: campaign / other | "
+             "| stage | start and run: campaign / other | u_surface: campaign / other | "
              "u_mean: campaign / other | BVF: campaign / other |", "|---|---|---|---|---|"]
     for theta in a.thetas.split():
         pairs = [(f"{theta} deg, NV control", flow_dir(a.scene_dir, theta), flow_dir(a.other_start, theta))]
@@ -541,17 +541,22 @@ def other_start_section(a, scatter):
                 lines.append(f"| {name} | {not_finished(other)} (the other's) | | | |")
                 continue
             if runs[0] is None or not posted[0]:  # the campaign's still to come
-                lines.append(f"| {name} | {not_finished(ours)} / {runs[1]['start']}, {runs[1]['ran_t0']:.4g} | "
+                lines.append(f"| {name} | {not_finished(ours)} / {start_and_run(runs[1])} | "
                              + " | ".join(f"/ {means[1].cycle_mean(q)}" for q in ("u_surface", "u_mean", "BVF"))
                              + " |")
                 continue
-            cells = [" / ".join(f"{s['start']}, {s['ran_t0']:.4g}" for s in runs)]
+            cells = [" / ".join(start_and_run(s) for s in runs)]
             for q in ("u_surface", "u_mean", "BVF"):
                 cells.append(compared_cell(*(m.cycle_mean(q) for m in means)))
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
     if not any(line.startswith("| ") and "deg" in line for line in lines):
         lines.append(f"(no finished stage of `{a.other_start}` at these angles and frequencies)")
     return lines + [""] + verdicts_by_start(a, scatter)
+
+
+def start_and_run(s):
+    """'from rest, 300 t0 run' of a stage summary (a flow's start is rest or its warm start)."""
+    return f"from {s['start']}, {s['ran_t0']:.4g} t0 run"
 
 
 def verdicts_by_start(a, scatter):
@@ -564,9 +569,11 @@ def verdicts_by_start(a, scatter):
                      if key in verdicts[1] and "not measured" not in (verdicts[0][key], verdicts[1][key])
                      and verdicts[0][key] != verdicts[1][key]]
     decided = [x for x in both_measured if UNDECIDED not in x[1:]]
-    undecided = len(both_measured) - len(decided)
-    tail = ([f"{undecided} more differ only by an undecided verdict on one side (the data of one start "
-             "neither show nor exclude the finding).", ""] if undecided else [])
+    undecided = [x for x in both_measured if UNDECIDED in x[1:]]
+    tail = ([f"{len(undecided)} more differ only by an undecided verdict on one side (the data of one start "
+             "neither show nor exclude the finding): "
+             + "; ".join(f"{t} deg {name} ({ours} / {other})" for (t, name), ours, other in undecided) + ".", ""]
+            if undecided else [])
     if not decided:
         return ["No finding measured from both starts is consistent from one and not from the other.", ""] + tail
     return (["Findings whose verdict depends on the start (consistent from one, not consistent from the other):",
