@@ -72,6 +72,10 @@ class PresetCompare(unittest.TestCase):
         self.assertRegex(r[6], r"^[-+0-9.]+ \+/- [0-9.]+ / [-+0-9.]+ \+/- >=[0-9.]+$")
         self.assertNotIn("at most", r[2])  # u_surface's SE is the blocks' own
         self.assertNotIn(">=", self.row("24 deg, NV")[2])
+        # the dilation differs (the preset's 0.002 against 0.012) on that lower-bound SE:
+        # said so beside the verdict; u_surface, on the blocks' own SE, is not so marked
+        self.assertIn("BVF change (on a lower-bound SE)", r[13])
+        self.assertIn("u_surface effect,", r[13])
 
     def test_two_beds_at_rest_are_shown_not_divided(self):
         # two static NV beds (u_surface 4e-6 and -2e-6): a relative difference would be

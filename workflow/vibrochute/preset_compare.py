@@ -156,11 +156,19 @@ def agreement(m, ref):
     return not off, off
 
 
+def soft_note(m, ref, label):
+    """A quantity that differs, marked where its SE (either side's) is a lower bound: by 2
+    SE it may still be within the error its blocks did not resolve."""
+    key = dict((lab, k) for k, lab in EFFECTS).get(label, label)
+    bound = key in m.get("lower_bound", ()) or key in ref.get("lower_bound", ())
+    return f"{label} (on a lower-bound SE)" if bound else label
+
+
 def rule_cells(preset, m, ref, freq):
     """Markdown cells: the rule's verdict and the measurement's (NV: no rule)."""
     valid = preset_rule.valid(preset, ref, freq, m)[0]
     agrees, off = agreement(m, ref)
-    measured = "agrees" if agrees else "differs: " + ", ".join(off)
+    measured = "agrees" if agrees else "differs: " + ", ".join(soft_note(m, ref, label) for label in off)
     if valid is None:
         return f"n/a (NV) | {measured}"
     check = "confirmed" if valid == agrees else "CONTRADICTED"
