@@ -213,7 +213,10 @@ def approach_section(a):
              "kinetic energy below 1e-5 m g d, or its change over the window and that change's SE, "
              "widened for the blocks' autocorrelation, within the scene's tolerance, twice that for the "
              "kinetic energy, at most 0.5 % for BVF; a case judged by the earlier test, a slope within "
-             "2.5 SE or a change below the tolerance, is checked on its steady.json's numbers).", "",
+             "2.5 SE or a change below the tolerance, is checked on its steady.json's numbers). A drift's SE is "
+             "that of the straight line's change over the whole window, about sqrt(12) times the SE of the "
+             "window's mean for independent blocks: a window can be too short to resolve a 10 % change while "
+             "its mean is known to a few per cent.", "",
              "| case | NV u_mean | u_mean at t (t0) | u_surface at t | drift over the tested window | verdict "
              "| the window by the test in force |",
              "|---|---|---|---|---|---|---|"]
