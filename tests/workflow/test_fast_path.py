@@ -96,7 +96,9 @@ class FastPath(unittest.TestCase):
         # shorter chains (2.1 h), but 6.4 h of core time (runs on several ranks) over 2 cores
         spent = {k: (v[0] * 0.6, v[1] * 1.6) for k, v in spent.items()}
         line = fast_path.target_line(chains, c(spent), 2)
-        self.assertIn("(loop time x ranks; every stage on 3 ranks)", line)  # 1.6 / 0.6 rounds to 3
+        self.assertIn("(loop time x ranks)", line)  # 1.6 / 0.6 = 2.67: runs on different counts, no one number
+        self.assertIn("every stage on 3 ranks", fast_path.target_line(
+            chains, c({k: (v[0], 3 * v[0]) for k, v in spent.items()}), 2))
         mixed = dict(spent, base=(0.1 * h, 0.1 * h))
         self.assertIn("(loop time x ranks)", fast_path.target_line(chains, c(mixed), 2))
         self.assertIn("at least 3.2 h", line)

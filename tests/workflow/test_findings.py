@@ -229,6 +229,15 @@ class Findings(unittest.TestCase):
             write_csv(path, rows)
             row = {r["finding"]: r for r in run(scene, "19", "0.1")}[name]
         self.assertEqual(row["verdict"], "not measured")
+        # a bin whose d sigma_zx / dz reached no blocking plateau: the sum's SE a lower bound
+        with tempfile.TemporaryDirectory() as scene:
+            balance_case_19(scene, cd=rigid)
+            path = os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate", "profiles.csv")
+            with open(path) as fh:
+                rows = [dict(r, dszx_dz_plateau=0 if r["z_mid"] == "10.5" else 1) for r in csv.DictReader(fh)]
+            write_csv(path, rows)
+            row = {r["finding"]: r for r in run(scene, "19", "0.1")}[name]
+        self.assertIn("T/4 0.4712 +/- >=", row["measured"])
 
     def test_a_lower_frequency_has_the_greater_effect_at_24_degrees(self):
         # the abstract's statement: cycle-mean u_surface / NV falling from f = 0.1 to 0.2 to

@@ -102,7 +102,7 @@ class VerdictsByStart(unittest.TestCase):
                          ["| 19 | NV: the bed is static | consistent | not consistent |",
                           "| 19 | at f = 10 nearly static | consistent | not consistent |"])
         self.assertIn("1 more differ only by an undecided verdict on one side (the data of one start neither "
-                      "show nor exclude the finding): 19 deg f = 1: A/B close to 1 (undecided / consistent).",
+                      "show nor exclude the finding): 19 deg f = 1: A/B close to 1 (campaign undecided / other start consistent).",
                       "\n".join(lines))
         rows["other"] = rows["campaign"]
         with mock.patch.object(reproduction, "findings_of", lambda d, a, s: argparse.Namespace(rows=rows[d])):

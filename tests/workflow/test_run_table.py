@@ -33,6 +33,10 @@ def vibrate(root, name, vib_from=None):
                                "vibration": {"period_steps": 50000}})
     with open(os.path.join(d, "steady.json"), "w") as fh:
         json.dump({"steady": True, "from_first_time": 4.0}, fh)
+    # the profiles' frames (steps of 1e-4 t0): a sample begun at 5 t0, later than the
+    # steady start (a case resumed from a packed state samples from its first dump)
+    with open(os.path.join(d, "profiles.json"), "w") as fh:
+        json.dump({"first_step": 50000, "last_step": 150000}, fh)
     return d
 
 
@@ -49,7 +53,7 @@ class RunTable(unittest.TestCase):
 
     def test_a_case_from_its_nv_flow(self):
         for name, vib_from in (("unset", None), ("nv", "nv")):
-            self.assertIn("| vibrate | from NV; 3 cycles run | 15 | steady from 4 t0, sampled 4-15 t0 |", self.row(vibrate(self.root, name, vib_from)))
+            self.assertIn("| vibrate | from NV; 3 cycles run | 15 | steady from 4 t0, sampled 5-15 t0 |", self.row(vibrate(self.root, name, vib_from)))
 
     def test_a_case_from_a_neighbour_names_it(self):
         self.assertIn("| vibrate | from f = 0.1; 3 cycles run |", self.row(vibrate(self.root, "f", "0.1")))
@@ -62,11 +66,11 @@ class RunTable(unittest.TestCase):
         tests = {"u_mean": {"steady": True, "relative_drift": 0.002, "t": 1.0}}
         with open(os.path.join(d, "steady.json"), "w") as fh:
             json.dump({"steady": True, "from_first_time": 4.0, "tests": tests}, fh)
-        self.assertIn("| steady from 4 t0, sampled 4-15 t0 (earlier test) |", self.row(d))
+        self.assertIn("| steady from 4 t0, sampled 5-15 t0 (earlier test) |", self.row(d))
         tests["u_mean"]["se_inflation"] = 1.2
         with open(os.path.join(d, "steady.json"), "w") as fh:
             json.dump({"steady": True, "from_first_time": 4.0, "tests": tests}, fh)
-        self.assertIn("| steady from 4 t0, sampled 4-15 t0 |", self.row(d))
+        self.assertIn("| steady from 4 t0, sampled 5-15 t0 |", self.row(d))
 
     def test_a_case_from_a_neighbouring_frequency(self):
         self.assertIn("| vibrate | from f = 0.1; 3 cycles run |", self.row(vibrate(self.root, "from01", "0.1")))

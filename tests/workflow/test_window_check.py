@@ -82,8 +82,8 @@ class ApproachCells(unittest.TestCase):
         # the window's end, blocks and halves' means: what the drift sums up
         got.update(window_end=489.4, window_blocks=13, block_time=20.0, halves={"u_mean": (0.355, 0.3352)})
         self.assertEqual(reproduction.drift_cell(got), "u_mean -3.09% +/- 7.73%; u_surface at rest "
-                                                       "(window 240-489.4 t0, 13 blocks of 20 t0; means of "
-                                                       "its halves: u_mean 0.355 then 0.3352)")
+                                                       "(window from 240 t0, 13 blocks of 20 t0 (the last at "
+                                                       "489.4 t0); means of its halves: u_mean 0.355 then 0.3352)")
 
     def test_the_window_is_read_from_the_block_series(self):
         # steady.csv's blocks (every 20 t0) and a verdict whose window starts at block 3:

@@ -293,7 +293,7 @@ def in_se(d, se, lower_bound=False):
         return "n/a"
     if not lower_bound:
         return f"{d / se:.3g}"
-    return f"at most {d / se:.3g}" if d >= 0 else f"{d / se:.3g} (at most that far)"
+    return f"at most {d / se:.3g}" if d >= 0 else f"{d / se:.3g} (in size at most)"
 
 
 def both(*oks):
@@ -421,7 +421,10 @@ class Report:
         self.without_blocks = []  # stages read whose bulk series' errors are not the blocks'
 
     def add(self, angle, finding, measured, criterion, ok):
-        """ok: True, False, None (not measured) or WITHIN_SE."""
+        """ok: True, False, None (not measured) or WITHIN_SE. An undecided row whose
+        criterion does not say when it is undecided says it here: the band's 2 SE."""
+        if ok == WITHIN_SE and "undecided" not in criterion:
+            criterion += " (missed by less than 2 SE: undecided)"
         verdict = {None: "not measured", True: "consistent", False: "not consistent",
                    WITHIN_SE: UNDECIDED}[ok]
         self.rows.append((angle, finding, measured, criterion, verdict))

@@ -117,9 +117,10 @@ def target_line(chains, c, cores):
 
 def ranks_note(c):
     """How many ranks the stages ran on, when one number: core time is then loop time x it."""
-    ranks = {round(core / loop) for loop, core in c["spent"].values() if loop > 0}
-    if len(ranks) != 1:
-        return ""
+    per = [core / loop for loop, core in c["spent"].values() if loop > 0]
+    ranks = {round(x) for x in per}
+    if len(ranks) != 1 or any(abs(x - round(x)) > 1e-6 for x in per):
+        return ""  # mixed, or a stage whose runs used different counts
     n = ranks.pop()
     return f"; every stage on {n} rank" + ("" if n == 1 else "s")
 

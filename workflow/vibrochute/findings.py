@@ -25,6 +25,7 @@ from .casedata import (LOWER_BOUND_NOTE, STATIC_SPEED, VERDICTS, WITHIN_SE, Repo
                        read_rows, selection_bias, amplitude_threshold, unresolved_text, value_of)
 from . import master_law
 from .layout import case_dir, flow_dir
+from .stage_report import not_finished
 from .files import write_atomic
 
 
@@ -183,15 +184,20 @@ def balance_ratio(c, k, b="B"):
 
 def tangential_ratio(c, k):
     """C/D of phase bin k: sum C / sum D over its bulk bins, the tangential momentum
-    balance over the bulk (balance.csv; the bins' errors taken as moving together, an
-    upper bound; None without C and D)."""
+    balance over the bulk (balance.csv; the bins' errors summed, as moving together; a
+    lower bound where a bin's d sigma_zx / dz reached no blocking plateau, profiles.csv's
+    dszx_dz_plateau 0; None without C and D)."""
     if not c.balance or "C" not in c.balance[0]:
         return None
     sel = c.bulk_rows(c.balance, k, ("C", "D"), derivative=True)
     if not sel:
         return None
     total = {x: sum(r[x] for r in sel) for x in ("C", "C_se", "D", "D_se")}
-    return ratio(Value(total["C"], total["C_se"]), Value(total["D"], total["D_se"]))
+    q = ratio(Value(total["C"], total["C_se"]), Value(total["D"], total["D_se"]))
+    depths = {r["z_mid"] for r in sel}
+    unresolved = any(r.get("dszx_dz_plateau") == 0 for r in c.profiles or []
+                     if int(r["phase_bin"]) == k and r["z_mid"] in depths)
+    return Value(q.v, q.se, unresolved)
 
 
 def tangential_balance(rep, a, f, c, gamma):
@@ -206,8 +212,9 @@ def tangential_balance(rep, a, f, c, gamma):
         rep.missing(a, name, os.path.join(c.path, "balance.csv") + " with C and D at phases 0.25 and 0.75")
         return
     lo, hi = rigid_bed_scaling(gamma, float(a))
-    rep.add(a, name, f"C/D (sums over the bulk bins): T/4 {q[0]}, 3T/4 {q[1]}",
-            f"within 0.15 of a rigid bed's {lo:.3f} and {hi:.3f} (1 -+ Gamma / cos theta, as the stresses)",
+    rep.add(a, name, f"C/D (sums over the bulk bins, SE the bins' SEs summed): T/4 {q[0]}, 3T/4 {q[1]}",
+            f"within 0.15 of a rigid bed's {lo:.3f} and {hi:.3f} (1 -+ Gamma / cos theta, as the stresses; "
+            "the study states it at f = 0.1, other f are our extension)",
             both(near(q[0], lo, 0.15), near(q[1], hi, 0.15)))
 
 
@@ -246,32 +253,36 @@ def findings_24(rep, nv, cases, gamma):
 
 
 def case_missing(rep, a, f, c):
-    """The row of a case whose outputs are not there: running (its meta.json written, not
-    finished) or not run."""
-    started = os.path.exists(os.path.join(c.path, "meta.json"))
-    rep.add(a, f"f = {f:g}", f"not finished yet: {c.path}" if started else f"missing: {c.path}", "", None)
+    """The row of a case whose outputs are not there, saying how far it got (running,
+    given up, finished but not post-processed, or not run: stage_report.not_finished)."""
+    rep.add(a, f"f = {f:g}", f"{not_finished(c.path)}: {c.path}", "", None)
 
 
 def effect_by_frequency_24(rep, nv, cases):
-    """The abstract's "a lower frequency has a greater effect", at 24 degrees: the cycle-mean
-    surface velocity over NV's falls by more than 2 SE from each of f = 0.1, 0.2, 1 to the
-    next (f = 1 and 10 both change little: their order is not a statement). Decided while a
-    case is missing only by present cases that break it, as the 19 degree ordering."""
+    """The study's section 5 (and abstract: mobility "enhanced by low-frequency vibration")
+    at 24 degrees, as the 19 degree "faster as f falls" is at 19: our reading that the
+    cycle-mean surface velocity over NV's falls by more than 2 SE from each of f = 0.1,
+    0.2, 1 to the next (section 4.1 itself says only that f = 0.2 and 0.1 change the
+    mobility; f = 1 and 10 both change little: their order is not a statement). Decided
+    while a case is missing only by present cases that break it."""
     name = "the vibration's effect grows as f falls (f = 0.1, 0.2, 1)"
     u_nv = nv.cycle_mean("u_surface")
     wanted = [f for f in sorted(cases) if f <= 1]
-    gains = {f: ratio(cases[f].cycle_mean("u_surface"), u_nv) for f in wanted if cases[f].present}
+    speeds = {f: cases[f].cycle_mean("u_surface") for f in wanted if cases[f].present}
+    gains = {f: ratio(u, u_nv) for f, u in speeds.items()}
     gaps = [f for f in wanted if f not in gains]
     if len(gains) < 2:
         rep.missing("24", name, "two or more of the cases at f = 0.1, 0.2, 1")
         return
     low = sorted(gains)
-    steps = [(gains[lo].v - gains[hi].v, math.hypot(gains[lo].se, gains[hi].se)) for lo, hi in zip(low, low[1:])]
+    # each step over the one NV value: its error scales both sides alike, not their order
+    steps = [((speeds[lo].v - speeds[hi].v) / u_nv.v, math.hypot(speeds[lo].se, speeds[hi].se) / u_nv.v)
+             for lo, hi in zip(low, low[1:])]
     verdict = exceeds(steps)
     pending = f"; not measured yet: {', '.join(f'f={f:g}' for f in gaps)}" if gaps else ""
     rep.add("24", name, "cycle-mean u_surface / NV: " + ", ".join(f"f={f:g}: {gains[f]}" for f in low) + pending,
-            "falls by more than 2 SE from each f to the next higher one",
-            None if gaps and verdict is not False else verdict)
+            "falls by more than 2 SE from each f to the next higher one (our reading of the study's section 5; "
+            "at 19 degrees: faster as f falls)", None if gaps and verdict is not False else verdict)
 
 
 def nv_24(rep, nv):
@@ -564,8 +575,7 @@ def less_picking(raw, corrected, n):
     writes it: the corrected value and what was taken off (the bias in its own SE)."""
     bias = selection_bias(n)
     own = (raw - corrected.v) / bias if bias > 0 else 0.0
-    return (f"bias-corrected {corrected.v:.4g} (the highest of {n} less {bias:.2f} x its own SE "
-            f"{own:.2g})")
+    return f"bias-corrected {corrected.v:.4g}: the highest of {n} less {bias:.2f} x its own SE {own:.2g}"
 
 
 def above_band(top):

@@ -193,10 +193,10 @@ def window_text(got):
     start, end, n = got["window_from"], got.get("window_end"), got.get("window_blocks")
     if start is None:
         return ""
-    span = f"{start:.4g}-{end:.4g} t0" if end is not None else f"from {start:.4g} t0"
     blocks = f", {n} blocks of {got['block_time']:g} t0" if n and got.get("block_time") else ""
+    last = f" (the last at {end:.4g} t0)" if end is not None else ""
     halves = "; ".join(f"{name} {lo:.4g} then {hi:.4g}" for name, (lo, hi) in got.get("halves", {}).items())
-    return f" (window {span}{blocks}" + (f"; means of its halves: {halves}" if halves else "") + ")"
+    return f" (window from {start:.4g} t0{blocks}{last}" + (f"; means of its halves: {halves}" if halves else "") + ")"
 
 
 def approach_section(a):
@@ -327,21 +327,28 @@ HEADLINES = [
 UNTESTED = [
     ("19 deg, f = 0.1: velocity profiles S-shaped at T/4 and T/2, roughly downward parabolic at 0 and 3T/4",
      "Fig. 4a; ours: Figure 4 below"),
+    ("19 deg, f = 0.1: the normal stresses at T and T/2 about the static ones", "Fig. 6a; ours: Figure 6; "
+     "the stress finding tests T/4 and 3T/4 only"),
+    ("19 deg, f = 0.1: the strongest and weakest force networks where the stresses are largest and smallest "
+     "(3T/4, T/2)", "Figs 5, 6; ours: Figures 5, 6"),
     ("19 deg: sections of negative slope in the flow curves, suggesting flow instability", "Fig. 8; ours: Figure 8"),
-    ("19 deg: the stress ratio is kept by a microstructure whose anisotropy stays close to quasi-static flow's",
-     "conclusions; no fabric tensor is computed here"),
+    ("19 deg: the stress ratio kept by a microstructure whose anisotropy stays close to quasi-static flow's",
+     "conclusions; network.csv holds the fabric and its anisotropy per phase, untested"),
+    ("24 deg, f = 0.1: velocity profiles alike at every phase", "Fig. 9a; ours: Figure 9"),
+    ("24 deg, f = 0.1: phi about constant with height but near the base and the surface, decreasing with "
+     "height at T/2", "Fig. 9b; ours: Figure 9"),
     ("24 deg: the stresses keep the 2nd-power scaling with the shear rate though off the master curve",
      "Fig. 8; ours: Figure 8 (24 deg)"),
-    ("24 deg, f = 0.1: the volume fraction decreases with height at T/2", "Fig. 9b; ours: Figure 9"),
     ("24 deg: the stress profiles stay largely linear (constant accelerations)", "Fig. 11; ours: Figure 11"),
-    ("the study ran more than 6 x 10^7 steps to a dynamic steady state",
-     "ours: each case's run and steady test in the runs table above"),
+    ("the study ran more than 6 x 10^7 steps (6000 t0 at its dt of 1e-4 t0) to a dynamic steady state",
+     "section 3; ours ran until our steady test passed and sampled from there: the runs table above"),
 ]
 
 
 def untested_section():
     return (["## The study's statements not tested here", "",
-             "What the study says in its section 4 and conclusions that no finding below turns into a test:", ""]
+             "What the study says in its sections 3 to 5 that no finding below turns into a test (not a "
+             "complete list):", ""]
             + [f"- {statement} ({where})." for statement, where in UNTESTED] + [""])
 
 
@@ -575,7 +582,8 @@ def verdicts_by_start(a, scatter):
     undecided = [x for x in both_measured if UNDECIDED in x[1:]]
     tail = ([f"{len(undecided)} more differ only by an undecided verdict on one side (the data of one start "
              "neither show nor exclude the finding): "
-             + "; ".join(f"{t} deg {name} ({ours} / {other})" for (t, name), ours, other in undecided) + ".", ""]
+             + "; ".join(f"{t} deg {name} (campaign {ours} / other start {other})"
+                         for (t, name), ours, other in undecided) + ".", ""]
             if undecided else [])
     if not decided:
         return ["No finding measured from both starts is consistent from one and not from the other.", ""] + tail

@@ -50,12 +50,22 @@ def stage_summary(stage_dir):
             # judged before the steady test became an equivalence test (its tests have no
             # se_inflation): docs/reproduction.md's approach table checks it by the test in force
             earlier = steady.get("tests") and not any("se_inflation" in t for t in steady["tests"].values())
-            start = steady["from_first_time"]
-            out["steady"] = (f"steady from {start:.4g} t0, sampled {start:.4g}-{out['ran_t0']:.4g} t0"
+            out["steady"] = (f"steady from {steady['from_first_time']:.4g} t0" + sampled_window(stage_dir, meta)
                              + (" (earlier test)" if earlier else ""))
         else:
             out["steady"] = "not steady" if steady else "not checked"
     return out
+
+
+def sampled_window(stage_dir, meta):
+    """", sampled A-B t0": the frames the case's profiles averaged (profiles.json's first
+    and last step times dt; a case resumed from a packed state samples from its first
+    dump on), or "" where the profiles do not say."""
+    prof = load_json(os.path.join(stage_dir, "profiles.json")) or {}
+    dt = meta.get("dt")
+    if dt is None or prof.get("first_step") is None or prof.get("last_step") is None:
+        return ""
+    return f", sampled {prof['first_step'] * float(dt):.4g}-{prof['last_step'] * float(dt):.4g} t0"
 
 
 def stage_dt(meta):
