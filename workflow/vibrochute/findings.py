@@ -82,10 +82,10 @@ def speeds_19(rep, u_nv, speeds, absent=()):
         return None if gaps and ok is not False else ok
     if slow:
         text = ", ".join(f"f={f:g}: {speeds[f]}" for f in slow)
-        rep.add(a, "vibrated at f <= 1 the bed flows", text + pending,
-                f"u_surface > NV + 3 SE and > {STATIC_SPEED:g} at every f <= 1",
-                so_far(all(speeds[f].v > max(u_nv.v + 3 * math.hypot(u_nv.se, speeds[f].se), STATIC_SPEED)
-                           for f in slow)))
+        flows = all(speeds[f].v > max(u_nv.v + 3 * math.hypot(u_nv.se, speeds[f].se), STATIC_SPEED) for f in slow)
+        rep.add(a, "vibrated at f <= 1 the bed flows", text + ("; flowing at each f measured" if flows and gaps
+                                                               else "") + pending,
+                f"u_surface > NV + 3 SE and > {STATIC_SPEED:g} at every f <= 1", so_far(flows))
     else:
         rep.missing(a, "vibrated at f <= 1 the bed flows", "cases with f <= 1")
     if len(slow) >= 2:
