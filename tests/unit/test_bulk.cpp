@@ -2,8 +2,10 @@
 // the blocks, with the correlation of the bins and phases in them as it is.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "cg/block_stats.hpp"
 #include "cg/bulk.hpp"
@@ -123,8 +125,9 @@ TEST(Bulk, ProfilesCsvAloneGivesTheSameValues) {
   // a plateau is said of the blocks' errors only, and only of an SE they gave
   EXPECT_TRUE(std::isnan(csv.phases[0].plateau[1]));
   const BulkRow &r = blocks.phases[0];
-  const double se[] = {r.bns_se,    r.bvf_se,      r.u_surface_se,     r.mu_zz_se,
-                       r.u_mean_se, r.a_over_b_se, r.a_over_b_force_se};
+  const double se[] = {r.bns_se,    r.bvf_se,      r.u_surface_se,      r.mu_zz_se,
+                       r.u_mean_se, r.a_over_b_se, r.a_over_b_force_se, r.c_over_d_se};
+  static_assert(sizeof(se) / sizeof(se[0]) == std::tuple_size_v<decltype(r.plateau)>);
   int flagged = 0;
   for (std::size_t i = 0; i < r.plateau.size(); ++i) {
     const double flag = r.plateau[i];
@@ -149,8 +152,10 @@ const double kSpread[8] = {1.0, 1.2, 0.9, 1.1, 1.3, 0.8, 1.0, 1.05};
 // +-s_c 0.1 k in cycle c, in v_x by (0.5 + 0.1 k) times that about u_x = 0.1 k: a kinetic
 // stress, no contacts (an empty contact frame, so that stresses are defined), the same a_z
 // in every cycle, A scaling as s_c^2, the stress ratio -(0.5 + 0.1 k) in every cycle.
-BulkByPhase spread_bed(FieldTable &t) {
-  ProfileAccumulator acc(settings(), PhaseClock(1e-4, 10.0, kPhases, 0, kShortPeriod));
+BulkByPhase spread_bed(FieldTable &t, std::array<double, 3> gravity = {0, 0, -1}) {
+  ProfileSettings s = settings();
+  s.gravity = gravity;
+  ProfileAccumulator acc(s, PhaseClock(1e-4, 10.0, kPhases, 0, kShortPeriod));
   const ContactFrame none;
   for (int c = 0; c < 8; ++c) {
     for (int q = 0; q < kPhases; ++q) {
@@ -219,6 +224,37 @@ TEST(Bulk, MomentumBalanceOverTheBulkTakesItsErrorFromTheCycles) {
   }
   EXPECT_NEAR(b.phases[0].u_mean, momentum / mass, 1e-12);
   EXPECT_GT(b.phases[0].u_mean, 0.26); // 0.28; with bin 0's 4 particles at rest 0.24
+}
+
+// The tangential balance over the same bins, sum C / sum D (C = d sigma_zx / dz, D = rho_p
+// phi g sin theta: g_x = 0.5 here), with its error from the cycles as A/B's: sigma_zx
+// scales as s_c^2 as sigma_zz does.
+TEST(Bulk, TangentialBalanceOverTheBulkTakesItsErrorFromTheCycles) {
+  FieldTable t;
+  const BulkByPhase b = spread_bed(t, {0.5, 0, -0.8});
+  double mean_s2 = 0;
+  for (double s : kSpread) {
+    mean_s2 += s * s / 8;
+  }
+  for (int q = 0; q < kPhases; ++q) {
+    double c = 0, d = 0;
+    for (std::size_t k = 2; k <= 4; ++k) {
+      c += t.at(q, k, t.field("dszx_dz"));
+      d += t.at(q, k, t.field("phi")) * 0.5;
+    }
+    const BulkRow &r = b.phases[static_cast<std::size_t>(q)];
+    ASSERT_GT(std::fabs(c), 1e-3);
+    EXPECT_NEAR(r.c_over_d, c / d, 1e-12) << q;
+    std::vector<double> cycles;
+    for (double s : kSpread) {
+      cycles.push_back(c / d * s * s / mean_s2);
+    }
+    EXPECT_NEAR(r.c_over_d_se, blocking_se(cycles).se, 1e-9) << q;
+    EXPECT_TRUE(r.plateau[7] == 0.0 || r.plateau[7] == 1.0) << q;
+  }
+  // without a slope (g_x = 0) D is 0: no ratio, not a crash
+  FieldTable flat;
+  EXPECT_FALSE(std::isfinite(spread_bed(flat).phases[0].c_over_d));
 }
 
 // Unvibrated, blocks of 2 frames of 9 (the last block cut): the cycle mean is the one

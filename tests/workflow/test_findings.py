@@ -238,6 +238,17 @@ class Findings(unittest.TestCase):
             write_csv(path, rows)
             row = {r["finding"]: r for r in run(scene, "19", "0.1")}[name]
         self.assertIn("T/4 0.4712 +/- >=", row["measured"])
+        # bulk.csv's C/D (chutepost profiles, its error from blocks of cycles) where it has it
+        with tempfile.TemporaryDirectory() as scene:
+            balance_case_19(scene, cd=lambda k: 1.0)
+            path = os.path.join(scene, "theta19", f"f0.1-G{GAMMA}-n{NPHASE}", "vibrate", "bulk.csv")
+            with open(path) as fh:
+                rows = [dict(r, C_over_D=rigid(int(r["phase_bin"])), C_over_D_se=0.02, C_over_D_plateau=1)
+                        for r in csv.DictReader(fh)]
+            write_csv(path, rows)
+            row = {r["finding"]: r for r in run(scene, "19", "0.1")}[name]
+        self.assertEqual(row["verdict"], "consistent", row["measured"])
+        self.assertIn("SE from blocks of cycles): T/4 0.4712 +/- 0.02", row["measured"])
 
     def test_a_lower_frequency_has_the_greater_effect_at_24_degrees(self):
         # the abstract's statement: cycle-mean u_surface / NV falling from f = 0.1 to 0.2 to

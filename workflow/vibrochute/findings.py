@@ -184,9 +184,12 @@ def balance_ratio(c, k, b="B"):
 
 def tangential_ratio(c, k):
     """C/D of phase bin k: sum C / sum D over its bulk bins, the tangential momentum
-    balance over the bulk (balance.csv; the bins' errors summed, as moving together; a
-    lower bound where a bin's d sigma_zx / dz reached no blocking plateau, profiles.csv's
-    dszx_dz_plateau 0; None without C and D)."""
+    balance over the bulk: bulk.csv's (chutepost profiles: its error from blocks of whole
+    cycles, as A/B's) where the outputs have it; else from balance.csv, the bins' errors
+    summed, as moving together, a lower bound where a bin's d sigma_zx / dz reached no
+    blocking plateau (profiles.csv's dszx_dz_plateau 0); None without C and D."""
+    if c.bulk and "C_over_D" in c.bulk[k]:
+        return value_of(c.bulk[k], "C_over_D") if math.isfinite(c.bulk[k]["C_over_D"]) else None
     if not c.balance or "C" not in c.balance[0]:
         return None
     sel = c.bulk_rows(c.balance, k, ("C", "D"), derivative=True)
@@ -212,7 +215,8 @@ def tangential_balance(rep, a, f, c, gamma):
         rep.missing(a, name, os.path.join(c.path, "balance.csv") + " with C and D at phases 0.25 and 0.75")
         return
     lo, hi = rigid_bed_scaling(gamma, float(a))
-    rep.add(a, name, f"C/D (sums over the bulk bins, SE the bins' SEs summed): T/4 {q[0]}, 3T/4 {q[1]}",
+    how = "SE from blocks of cycles" if c.bulk and "C_over_D" in c.bulk[0] else "SE the bins' SEs summed"
+    rep.add(a, name, f"C/D (sums over the bulk bins, {how}): T/4 {q[0]}, 3T/4 {q[1]}",
             f"within 0.15 of a rigid bed's {lo:.3f} and {hi:.3f} (1 -+ Gamma / cos theta, as the stresses; "
             "the study states it at f = 0.1, other f are our extension)",
             both(near(q[0], lo, 0.15), near(q[1], hi, 0.15)))

@@ -4,7 +4,9 @@
 #include "cg/phase_derivative.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace chutepost {
@@ -69,6 +71,9 @@ BulkBins bulk_bins(const BulkColumns &at, const std::function<double(std::size_t
         b.with_force.push_back(k);
       }
     }
+    if (k >= 2 && k < b.top.last && finite(k, {BulkColumn::DszxDz, BulkColumn::Phi})) {
+      b.with_tangential.push_back(k);
+    }
   }
   return b;
 }
@@ -91,6 +96,22 @@ BalanceSums balance_sums(const BulkColumns &at, const std::vector<std::size_t> &
     const double az = force ? at(k, BulkColumn::AzForce) : vibrated ? at(k, BulkColumn::Az) : 0.0;
     s.a -= at(k, BulkColumn::DszzDz);
     s.b += rho_p * at(k, BulkColumn::Phi) * (g_n + az);
+  }
+  return s;
+}
+
+// The tangential momentum balance over a phase's bulk (SPEC.md 5; the study's C/D about
+// 0.5 and 1.5 at T/4 and 3T/4): sum C and sum D over `bins`, C = d sigma_zx / dz,
+// D = rho_p phi g_x, g_x = g sin theta (the bed's acceleration along the slope is C/D - 1).
+BalanceSums tangential_sums(const BulkColumns &at, const std::vector<std::size_t> &bins,
+                            double rho_p, double g_x) {
+  if (bins.empty()) {
+    return {};
+  }
+  BalanceSums s{0, 0};
+  for (std::size_t k : bins) {
+    s.a += at(k, BulkColumn::DszxDz);
+    s.b += rho_p * at(k, BulkColumn::Phi) * g_x;
   }
   return s;
 }
@@ -124,11 +145,21 @@ void mark_plateaus(const std::vector<BlockingResult> &err, BulkRow &r) {
   }
 }
 
+// The field of each BulkColumn, in its order: one list for the blocks' fields and the CSV's.
+constexpr const char *kColumnNames[] = {"phi",     "ux",      "mop_zz", "sk_zz",    "mu_zz",
+                                        "dszz_dz", "dszx_dz", "az",     "az_force", "rho"};
+static_assert(std::size(kColumnNames) == static_cast<std::size_t>(BulkColumn::Rho) + 1);
+
+const char *column_name(BulkColumn c) {
+  return kColumnNames[static_cast<std::size_t>(c)];
+}
+
 // The columns of a FieldTable's phase, or of fields laid out as pooled_fields'.
 BulkColumns field_columns(const FieldTable &t, const double *F) {
-  const std::size_t idx[] = {t.field("phi"),   t.field("ux"),       t.field("mop_zz"),
-                             t.field("sk_zz"), t.field("mu_zz"),    t.field("dszz_dz"),
-                             t.field("az"),    t.field("az_force"), t.field("rho")};
+  std::array<std::size_t, std::size(kColumnNames)> idx{};
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    idx[i] = t.field(kColumnNames[i]);
+  }
   return [=, n = t.nfields](std::size_t k, BulkColumn c) {
     return F[k * n + idx[static_cast<std::size_t>(c)]];
   };
@@ -180,7 +211,9 @@ void pooled_cycle_fields(const ProfileAccumulator &acc, const FieldTable &t,
 
 // What is blocked over whole cycles, from each phase's fields F: the cycle means of the
 // bulk values (out[0 .. kValues)) and per phase the sums of its normal balance, with a_z
-// from u_z (sums[2p]) and from the forces (sums[2p + 1]).
+// from u_z (sums[kSums p]) and from the forces (sums[kSums p + 1]), and of its tangential
+// balance (sums[kSums p + 2]).
+constexpr std::size_t kSums = 3;
 struct CycleValues {
   std::vector<double> mean;
   std::vector<BalanceSums> sums;
@@ -190,8 +223,8 @@ CycleValues cycle_values(const ProfileAccumulator &acc, const FieldTable &t,
                          const std::vector<std::vector<double>> &F) {
   const auto np = static_cast<std::size_t>(t.nphase);
   const bool vibrated = acc.clock().vibrated();
-  const double g_n = -acc.settings().gravity[2];
-  CycleValues c{std::vector<double>(kValues, 0.0), std::vector<BalanceSums>(2 * np)};
+  const double g_n = -acc.settings().gravity[2], g_x = acc.settings().gravity[0];
+  CycleValues c{std::vector<double>(kValues, 0.0), std::vector<BalanceSums>(kSums * np)};
   std::vector<double> one(kValues);
   for (std::size_t p = 0; p < np; ++p) {
     const BulkColumns at = field_columns(t, F[p].data());
@@ -199,8 +232,9 @@ CycleValues cycle_values(const ProfileAccumulator &acc, const FieldTable &t,
     for (std::size_t i = 0; i < kValues; ++i) {
       c.mean[i] += one[i] / static_cast<double>(np);
     }
-    c.sums[2 * p] = balance_sums(at, where[p].with_balance, rho_p, g_n, vibrated, false);
-    c.sums[2 * p + 1] = balance_sums(at, where[p].with_force, rho_p, g_n, vibrated, true);
+    c.sums[kSums * p] = balance_sums(at, where[p].with_balance, rho_p, g_n, vibrated, false);
+    c.sums[kSums * p + 1] = balance_sums(at, where[p].with_force, rho_p, g_n, vibrated, true);
+    c.sums[kSums * p + 2] = tangential_sums(at, where[p].with_tangential, rho_p, g_x);
   }
   return c;
 }
@@ -222,11 +256,11 @@ void over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
   const CycleValues whole = cycle_values(acc, t, where, rho_p, F);
   const auto cycles = whole_cycles(acc);
   const auto err = blocking_analysis(
-      cycles.size(), kValues + 2 * np, [&](std::size_t first, std::size_t len, double *v) {
+      cycles.size(), kValues + kSums * np, [&](std::size_t first, std::size_t len, double *v) {
         pooled_cycle_fields(acc, t, {cycles.data() + first, len}, rho_p, F);
         const CycleValues block = cycle_values(acc, t, where, rho_p, F);
         std::copy(block.mean.begin(), block.mean.end(), v);
-        for (std::size_t i = 0; i < 2 * np; ++i) {
+        for (std::size_t i = 0; i < kSums * np; ++i) {
           const double r = whole.sums[i].a / whole.sums[i].b;
           v[kValues + i] = (block.sums[i].a - r * block.sums[i].b) / whole.sums[i].b;
         }
@@ -243,14 +277,18 @@ void over_cycles(const ProfileAccumulator &acc, const FieldTable &t,
   mark_plateaus(err, out.cycle);
   out.cycles = cycles.size();
   for (std::size_t p = 0; p < np; ++p) {
-    const BlockingResult &a = err[kValues + 2 * p], &f = err[kValues + 2 * p + 1];
+    const BlockingResult &a = err[kValues + kSums * p], &f = err[kValues + kSums * p + 1],
+                         &c = err[kValues + kSums * p + 2];
     BulkRow &r = out.phases[p];
-    r.a_over_b = whole.sums[2 * p].a / whole.sums[2 * p].b;
+    r.a_over_b = whole.sums[kSums * p].a / whole.sums[kSums * p].b;
     r.a_over_b_se = a.se;
-    r.a_over_b_force = whole.sums[2 * p + 1].a / whole.sums[2 * p + 1].b;
+    r.a_over_b_force = whole.sums[kSums * p + 1].a / whole.sums[kSums * p + 1].b;
     r.a_over_b_force_se = f.se;
     r.plateau[kValues] = plateau_flag(a);
     r.plateau[kValues + 1] = plateau_flag(f);
+    r.c_over_d = whole.sums[kSums * p + 2].a / whole.sums[kSums * p + 2].b;
+    r.c_over_d_se = c.se;
+    r.plateau[kValues + 2] = plateau_flag(c);
   }
 }
 
@@ -301,19 +339,17 @@ void upper_bound_errors(const BulkColumns &at, const BulkColumns &err, const Bul
 } // namespace
 
 BulkByPhase bulk_from_table(const ProfileTable &t) {
-  static const char *const kNames[] = {"phi",     "ux", "mop_zz",   "sk_zz", "mu_zz",
-                                       "dszz_dz", "az", "az_force", "rho"};
   const int np = t.nphase();
   BulkByPhase out;
   std::vector<double> value(kValues), se(kValues), mean(kValues, 0.0), mean_se(kValues, 0.0);
   double surface = 0;
   for (int p = 0; p < np; ++p) {
     const BulkColumns at = [&](std::size_t k, BulkColumn c) {
-      const std::string name = kNames[static_cast<std::size_t>(c)];
+      const std::string name = column_name(c);
       return t.has(name) ? t.at(name, p, k) : kNaN; // a column of older profiles: none
     };
     const BulkColumns err = [&](std::size_t k, BulkColumn c) {
-      const std::string name = std::string(kNames[static_cast<std::size_t>(c)]) + "_se";
+      const std::string name = std::string(column_name(c)) + "_se";
       return !t.has(name) ? kNaN : t.at(name, p, k);
     };
     const BulkBins b = bulk_bins(

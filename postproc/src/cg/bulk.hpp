@@ -30,10 +30,13 @@ struct BulkRow {
   // sum A / sum B of the normal momentum balance over bins 2 .. last - 1 (SPEC.md 5), with
   // a_z from u_z and from the forces; from blocks only (not a number from a CSV alone)
   double a_over_b = NAN, a_over_b_se = NAN, a_over_b_force = NAN, a_over_b_force_se = NAN;
-  // per value (BNS, BVF, u_surface, mu_zz, u_mean, A/B, A/B_force): 1 where its blocking analysis
-  // reached a plateau, 0 where the series is short for its memory (the SE then a lower
-  // bound), not a number where the errors are not from blocks or it gave no SE
-  std::array<double, 7> plateau{NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+  // sum C / sum D of the tangential balance over the same bins (C = d sigma_zx / dz,
+  // D = rho_p phi g sin theta), from blocks only
+  double c_over_d = NAN, c_over_d_se = NAN;
+  // per value (BNS, BVF, u_surface, mu_zz, u_mean, A/B, A/B_force, C/D): 1 where its blocking
+  // analysis reached a plateau, 0 where the series is short for its memory (the SE then a
+  // lower bound), not a number where the errors are not from blocks or it gave no SE
+  std::array<double, 8> plateau{NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
 };
 
 struct BulkByPhase {
@@ -43,7 +46,7 @@ struct BulkByPhase {
 };
 
 // The columns a bulk value reads, at(bin, column), of one phase.
-enum class BulkColumn { Phi, Ux, MopZZ, SkZZ, MuZZ, DszzDz, Az, AzForce, Rho };
+enum class BulkColumn { Phi, Ux, MopZZ, SkZZ, MuZZ, DszzDz, DszxDz, Az, AzForce, Rho };
 using BulkColumns = std::function<double(std::size_t, BulkColumn)>;
 
 // Highest bin below the free surface (phi at least half the bulk value, the bulk value
@@ -59,11 +62,11 @@ FreeSurface free_surface(const BulkColumns &at, const std::function<double(std::
 // Where a phase's bulk is: its highest bulk bin, the bulk bins whose stress ratio the
 // all-block fields have, and the bins of its momentum balance (2 .. last - 1, whose
 // centred depth derivative stays in the bulk) with the balance's fields, a_z from u_z
-// or from the forces.
+// or from the forces, and of its tangential balance.
 struct BulkBins {
   FreeSurface top;
   std::size_t shown = 0; // the bins the profile shows
-  std::vector<std::size_t> with_mu, with_balance, with_force;
+  std::vector<std::size_t> with_mu, with_balance, with_force, with_tangential;
 };
 
 // From the profiles' blocks (chutepost profiles): shown, the bins the profile shows
