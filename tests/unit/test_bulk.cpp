@@ -178,6 +178,19 @@ BulkByPhase spread_bed(FieldTable &t, std::array<double, 3> gravity = {0, 0, -1}
   return bulk_by_phase(acc, t, shown_bins(t, acc.settings().bins, 1e9), 1.0);
 }
 
+// The blocking error of a ratio that scales as s_c^2 from cycle to cycle, r over the run.
+double cycle_scaled_se(double r) {
+  double mean_s2 = 0;
+  for (double s : kSpread) {
+    mean_s2 += s * s / 8;
+  }
+  std::vector<double> cycles;
+  for (double s : kSpread) {
+    cycles.push_back(r * s * s / mean_s2);
+  }
+  return blocking_se(cycles).se;
+}
+
 } // namespace
 
 // The normal balance over the bulk, sum A / sum B over bins 2-4, is the table's own
@@ -187,10 +200,6 @@ BulkByPhase spread_bed(FieldTable &t, std::array<double, 3> gravity = {0, 0, -1}
 TEST(Bulk, MomentumBalanceOverTheBulkTakesItsErrorFromTheCycles) {
   FieldTable t;
   const BulkByPhase b = spread_bed(t);
-  double mean_s2 = 0;
-  for (double s : kSpread) {
-    mean_s2 += s * s / 8;
-  }
   for (int q = 0; q < kPhases; ++q) {
     double a = 0, B = 0;
     for (std::size_t k = 2; k <= 4; ++k) {
@@ -200,11 +209,7 @@ TEST(Bulk, MomentumBalanceOverTheBulkTakesItsErrorFromTheCycles) {
     const BulkRow &r = b.phases[static_cast<std::size_t>(q)];
     ASSERT_GT(std::fabs(a), 1e-3);
     EXPECT_NEAR(r.a_over_b, a / B, 1e-12) << q;
-    std::vector<double> cycles;
-    for (double s : kSpread) {
-      cycles.push_back(a / B * s * s / mean_s2);
-    }
-    EXPECT_NEAR(r.a_over_b_se, blocking_se(cycles).se, 1e-9) << q;
+    EXPECT_NEAR(r.a_over_b_se, cycle_scaled_se(a / B), 1e-9) << q;
     EXPECT_GT(r.a_over_b_se, 1e-3) << q;
     // the highest bulk bin is 5: u_surface from bin 4, the stress ratio over bins 1-5
     EXPECT_NEAR(r.surface, 6.0, 1e-12);
@@ -232,10 +237,6 @@ TEST(Bulk, MomentumBalanceOverTheBulkTakesItsErrorFromTheCycles) {
 TEST(Bulk, TangentialBalanceOverTheBulkTakesItsErrorFromTheCycles) {
   FieldTable t;
   const BulkByPhase b = spread_bed(t, {0.5, 0, -0.8});
-  double mean_s2 = 0;
-  for (double s : kSpread) {
-    mean_s2 += s * s / 8;
-  }
   for (int q = 0; q < kPhases; ++q) {
     double c = 0, d = 0;
     for (std::size_t k = 2; k <= 4; ++k) {
@@ -245,11 +246,7 @@ TEST(Bulk, TangentialBalanceOverTheBulkTakesItsErrorFromTheCycles) {
     const BulkRow &r = b.phases[static_cast<std::size_t>(q)];
     ASSERT_GT(std::fabs(c), 1e-3);
     EXPECT_NEAR(r.c_over_d, c / d, 1e-12) << q;
-    std::vector<double> cycles;
-    for (double s : kSpread) {
-      cycles.push_back(c / d * s * s / mean_s2);
-    }
-    EXPECT_NEAR(r.c_over_d_se, blocking_se(cycles).se, 1e-9) << q;
+    EXPECT_NEAR(r.c_over_d_se, cycle_scaled_se(c / d), 1e-9) << q;
     EXPECT_TRUE(r.plateau[7] == 0.0 || r.plateau[7] == 1.0) << q;
   }
   // without a slope (g_x = 0) D is 0: no ratio, not a crash
