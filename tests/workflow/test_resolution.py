@@ -12,13 +12,16 @@ from vibrochute import reproduction
 from vibrochute.layout import case_dir
 
 
-def bulk(path, nphase, ab, ab_force=lambda p: 1.0):
+def bulk(path, nphase, ab, ab_force=lambda p: 1.0, cd=None):
+    """bulk.csv of a case; with cd(phase), its C_over_D too (older outputs have none)."""
     os.makedirs(path, exist_ok=True)
     with open(os.path.join(path, "bulk.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["phase_bin", "phase", "A_over_B", "A_over_B_se", "A_over_B_force", "A_over_B_force_se"])
+        w.writerow(["phase_bin", "phase", "A_over_B", "A_over_B_se", "A_over_B_force", "A_over_B_force_se"]
+                   + (["C_over_D", "C_over_D_se"] if cd else []))
         for k in range(nphase):
-            w.writerow([k, k / nphase, ab(k / nphase), 0.05, ab_force(k / nphase), 0.001])
+            w.writerow([k, k / nphase, ab(k / nphase), 0.05, ab_force(k / nphase), 0.001]
+                       + ([cd(k / nphase), 0.02] if cd else []))
 
 
 class Resolution(unittest.TestCase):
@@ -34,10 +37,20 @@ class Resolution(unittest.TestCase):
         bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "40"), 40,
              lambda p: {0.75: 0.98, 0.725: 0.6}.get(round(p, 3), 1.0))
         text = "\n".join(reproduction.resolution_section(self.a))
-        self.assertIn("| 0.75 | 0.5 +/- 0.05 | 0.98 +/- 0.05 | 1 +/- 0.001 |", text)
+        self.assertIn("| 0.75 | 0.5 +/- 0.05 | 0.98 +/- 0.05 | 1 +/- 0.001 |  |  |", text)  # no C/D written
         self.assertIn("0.6 (at 0.725) to 1 (at 0)", text)
         self.assertEqual(sum(line.startswith("| ") and "+/-" in line for line in text.splitlines()), 8)
         self.assertIn("8 phases: ? cycles; 40 phases: ? cycles", text)  # no bulk-cycle.csv here
+
+    def test_the_tangential_balance_beside_the_normal_one(self):
+        # C/D of both runs where their bulk.csv has it: at T/4 0.5 (8 phases) and 0.52 (40),
+        # and the finer run's range
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0, cd=lambda p: 0.5 if p == 0.25 else 1.0)
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "40"), 40, lambda p: 1.0,
+             cd=lambda p: 0.52 if p == 0.25 else 1.4 if round(p, 3) == 0.775 else 1.0)
+        text = "\n".join(reproduction.resolution_section(self.a))
+        self.assertIn("| 0.25 | 1 +/- 0.05 | 1 +/- 0.05 | 1 +/- 0.001 | 0.5 +/- 0.02 | 0.52 +/- 0.02 |", text)
+        self.assertIn("| 0.52 to 1.4 |", text)
 
     def test_no_finer_run_no_section(self):
         bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0)

@@ -465,12 +465,14 @@ def presets_section(a, scatter):
 
 
 def bulk_balance(stage_dir):
-    """Per phase bin (phase, A/B, A/B_force) as Values from a stage's bulk.csv (chutepost
-    profiles: sums over the bulk, errors from the cycles); None without them."""
+    """Per phase bin (phase, A/B, A/B_force, C/D or None) as Values from a stage's bulk.csv
+    (chutepost profiles: sums over the bulk, errors from the cycles; C/D where it has it);
+    None without them."""
     rows = read_rows(os.path.join(stage_dir, "bulk.csv"))
     if not rows or "A_over_B" not in rows[0]:
         return None
-    return [(r["phase"], value_of(r, "A_over_B"), value_of(r, "A_over_B_force")) for r in rows]
+    return [(r["phase"], value_of(r, "A_over_B"), value_of(r, "A_over_B_force"),
+             value_of(r, "C_over_D") if "C_over_D" in r else None) for r in rows]
 
 
 def whole_cycles(stage_dir):
@@ -480,10 +482,11 @@ def whole_cycles(stage_dir):
 
 
 def resolution_section(a):
-    """The normal balance of a case run again with more phase bins (a diagnostic, e.g.
+    """The momentum balance of a case run again with more phase bins (a diagnostic, e.g.
     NPHASE=40) beside the campaign's: A/B with a_z the phase derivative of u_z against A/B
-    with a_z from the forces, at the campaign's phases and over all of its own. Whether
-    8 phases resolve the bed's acceleration (the study's Fig. 7) is told by the data."""
+    with a_z from the forces, and the tangential C/D, at the campaign's phases and over all
+    of its own. Whether 8 phases resolve the bed's acceleration (the study's Fig. 7) is
+    told by the data."""
     found = []
     for theta in a.thetas.split():
         for f in a.freqs.split():
@@ -501,22 +504,26 @@ def resolution_section(a):
              "at the campaign's phases (the finer run's bin at the same phase) and the range over all "
              "of the finer run's bins; the errors come from the whole cycles each run dumped (fewer "
              "than about 20 give an error uncertain by tens of percent). " + LOWER_BOUND_NOTE, "",
-             "| case | phase | A/B, " + f"{a.nphase} phases" + " | A/B, finer | A/B_force, finer |",
-             "|---|---|---|---|---|"]
+             "| case | phase | A/B, " + f"{a.nphase} phases" + " | A/B, finer | A/B_force, finer | C/D, "
+             + f"{a.nphase} phases" + " | C/D, finer |",
+             "|---|---|---|---|---|---|---|"]
     for theta, f, base, other, coarse, fine in found:
         n = len(fine)
         label = (f"{theta} deg, f = {f} ({a.nphase} phases: {whole_cycles(base)} cycles; {n} phases: "
                  f"{whole_cycles(other)} cycles, `{os.path.relpath(other, a.scene_dir)}`)")
-        for phase, ab, _ in coarse:
+        for phase, ab, _, cd in coarse:
             k = round(phase * n)
             if abs(k / n - phase) > 1e-9:
                 continue  # no bin of the finer run at this phase
-            lines.append(f"| {label} | {phase:g} | {ab} | {fine[k][1]} | {fine[k][2]} |")
+            lines.append(f"| {label} | {phase:g} | {ab} | {fine[k][1]} | {fine[k][2]} | {cd or ''} | "
+                         f"{fine[k][3] or ''} |")
             label = ""
         lo = min(fine, key=lambda r: r[1].v)
         hi = max(fine, key=lambda r: r[1].v)
+        cds = [r[3].v for r in fine if r[3] is not None]
         lines.append(f"| | all {n} | | {lo[1].v:.3g} (at {lo[0]:g}) to {hi[1].v:.3g} (at {hi[0]:g}) | "
-                     f"{min(r[2].v for r in fine):.4g} to {max(r[2].v for r in fine):.4g} |")
+                     f"{min(r[2].v for r in fine):.4g} to {max(r[2].v for r in fine):.4g} | | "
+                     + (f"{min(cds):.3g} to {max(cds):.3g}" if cds else "") + " |")
     return lines + [""]
 
 
