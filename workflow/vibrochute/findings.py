@@ -175,11 +175,19 @@ def balance_ratio(c, k, b="B"):
         return value_of(r, column) if math.isfinite(r[column]) else None
     if c.balance and b not in c.balance[0]:
         return None  # a balance.csv written before chutepost balance had B_force
-    sel = c.bulk_rows(c.balance, k, ("A", b), derivative=True)
+    summed = summed_ratio(c, k, "A", b)
+    return summed[0] if summed else None
+
+
+def summed_ratio(c, k, num, den):
+    """(sum num / sum den over phase bin k's bulk bins of balance.csv, its SE from the bins'
+    SEs summed (the bins as moving together), the bins' depths); None without such bins."""
+    sel = c.bulk_rows(c.balance, k, (num, den), derivative=True) if c.balance else []
     if not sel:
         return None
-    total = {x: sum(r[x] for r in sel) for x in ("A", "A_se", b, b + "_se")}
-    return ratio(Value(total["A"], total["A_se"]), Value(total[b], total[b + "_se"]))
+    total = {x: sum(r[x] for r in sel) for x in (num, num + "_se", den, den + "_se")}
+    return (ratio(Value(total[num], total[num + "_se"]), Value(total[den], total[den + "_se"])),
+            {r["z_mid"] for r in sel})
 
 
 def tangential_ratio(c, k):
@@ -192,12 +200,10 @@ def tangential_ratio(c, k):
         return value_of(c.bulk[k], "C_over_D") if math.isfinite(c.bulk[k]["C_over_D"]) else None
     if not c.balance or "C" not in c.balance[0]:
         return None
-    sel = c.bulk_rows(c.balance, k, ("C", "D"), derivative=True)
-    if not sel:
+    summed = summed_ratio(c, k, "C", "D")
+    if summed is None:
         return None
-    total = {x: sum(r[x] for r in sel) for x in ("C", "C_se", "D", "D_se")}
-    q = ratio(Value(total["C"], total["C_se"]), Value(total["D"], total["D_se"]))
-    depths = {r["z_mid"] for r in sel}
+    q, depths = summed
     unresolved = any(r.get("dszx_dz_plateau") == 0 for r in c.profiles or []
                      if int(r["phase_bin"]) == k and r["z_mid"] in depths)
     return Value(q.v, q.se, unresolved)
