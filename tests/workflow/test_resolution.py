@@ -1,6 +1,7 @@
 """vibrochute/reproduction.py's phase-resolution section on fabricated bulk series: a case
 run again with 40 phase bins is shown beside the campaign's 8 at the same phases, with the
-range over its own; without such a run there is no section."""
+range over its own, and the C/D finding judged at both resolutions; without such a run
+there is no section."""
 import argparse
 import csv
 import os
@@ -51,6 +52,26 @@ class Resolution(unittest.TestCase):
         text = "\n".join(reproduction.resolution_section(self.a))
         self.assertIn("| 0.25 | 1 +/- 0.05 | 1 +/- 0.05 | 1 +/- 0.001 | 0.5 +/- 0.02 | 0.52 +/- 0.02 |", text)
         self.assertIn("| 0.52 to 1.4 |", text)
+
+    def test_the_finding_is_judged_at_both_resolutions(self):
+        # a dip at T/4 and a peak at 3T/4 narrower than the campaign's bins: 8 phases see
+        # only half of each (not consistent), 40 phases the rigid bed's 0.47 and 1.53
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0,
+             cd=lambda p: {0.25: 0.75, 0.75: 1.25}.get(p, 1.0))
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "40"), 40, lambda p: 1.0,
+             cd=lambda p: {0.25: 0.48, 0.75: 1.52}.get(round(p, 3), 1.0))
+        verdict = [line for line in reproduction.resolution_section(self.a) if line.startswith("- 19 deg")]
+        self.assertEqual(len(verdict), 1)
+        self.assertRegex(verdict[0], r"with 8 phases: not consistent \(.*T/4 0.75 \+/- 0.02, 3T/4 1.25 \+/- 0.02\)")
+        self.assertRegex(verdict[0], r"with 40 phases: consistent \(.*T/4 0.48 \+/- 0.02, 3T/4 1.52 \+/- 0.02\)")
+
+    def test_no_verdict_where_the_finding_is_not_made(self):
+        self.a.freqs = "10"  # 19 degrees, f = 10: the bed is nearly static, no C/D claimed
+        for n in (8, 40):
+            bulk(case_dir(self.a.scene_dir, "19", "10", "0.5", str(n)), n, lambda p: 1.0, cd=lambda p: 1.0)
+        lines = reproduction.resolution_section(self.a)
+        self.assertTrue(lines)
+        self.assertFalse([line for line in lines if line.startswith("- ")])
 
     def test_no_finer_run_no_section(self):
         bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0)

@@ -14,10 +14,10 @@ import os
 import shutil
 import time
 
-from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, Run, cell, ratio, read_rows, value_of
+from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, Report, Run, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
-from .findings import findings_of
+from .findings import findings_of, tangential_balance
 from . import fast_path
 from .preset_compare import table
 from .params import resolve_params
@@ -524,7 +524,26 @@ def resolution_section(a):
         lines.append(f"| | all {n} | | {lo[1].v:.3g} (at {lo[0]:g}) to {hi[1].v:.3g} (at {hi[0]:g}) | "
                      f"{min(r[2].v for r in fine):.4g} to {max(r[2].v for r in fine):.4g} | | "
                      + (f"{min(cds):.3g} to {max(cds):.3g}" if cds else "") + " |")
-    return lines + [""]
+    return lines + [""] + finer_verdicts(a, found)
+
+
+def finer_verdicts(a, found):
+    """The C/D finding (the study's Fig. 7: about 0.5 at T/4, 1.5 at 3T/4) judged on the
+    finer run by the same code as the campaign's: a bin an eighth of a cycle wide averages
+    the balance over its width, so the campaign's verdict may rest on the binning."""
+    lines = []
+    for theta, f, base, other, _, _ in found:
+        if float(f) > 1 or float(theta) != 19.0:
+            continue  # the finding is made at 19 degrees, f <= 1
+        verdicts = []
+        for d in (base, other):
+            rep = Report()
+            tangential_balance(rep, theta, float(f), Run(d), float(a.gamma))
+            verdicts.append(rep.rows[0])
+        lines.append(f"- {theta} deg, f = {f}: the finding \"{verdicts[0][1]}\" with {a.nphase} phases: "
+                     f"{verdicts[0][4]} ({verdicts[0][2]}); with {len(bulk_balance(other))} phases: "
+                     f"{verdicts[1][4]} ({verdicts[1][2]}); criterion: {verdicts[1][3]}.")
+    return lines + [""] if lines else []
 
 
 def other_start_section(a, scatter):
