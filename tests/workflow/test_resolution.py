@@ -4,6 +4,7 @@ range over its own, and the C/D finding judged at both resolutions; without such
 there is no section."""
 import argparse
 import csv
+import math
 import os
 import shutil
 import tempfile
@@ -11,6 +12,7 @@ import unittest
 
 from vibrochute import reproduction
 from vibrochute.layout import case_dir
+from test_findings import stage  # tests/workflow: the findings' fabricated stages
 
 
 def bulk(path, nphase, ab, ab_force=lambda p: 1.0, cd=None):
@@ -53,25 +55,37 @@ class Resolution(unittest.TestCase):
         self.assertIn("| 0.25 | 1 +/- 0.05 | 1 +/- 0.05 | 1 +/- 0.001 | 0.5 +/- 0.02 | 0.52 +/- 0.02 |", text)
         self.assertIn("| 0.52 to 1.4 |", text)
 
-    def test_the_finding_is_judged_at_both_resolutions(self):
+    def full_stages(self, freq, cd8, cd40):
+        """The NV control and the case in 8 and 40 phases with every output the findings
+        read (test_findings' fabricated stages); cdN(phase): C/D of the N-phase run."""
+        stage(os.path.join(self.a.scene_dir, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
+        for n, cd in ((8, cd8), (40, cd40)):
+            stage(case_dir(self.a.scene_dir, "19", freq, "0.5", str(n)), n, lambda p: 10.0, lambda p: 0.592,
+                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), bulk_ab=(1.0, 0.01),
+                  cd=lambda k, n=n, cd=cd: cd(k / n))
+
+    def test_the_findings_are_judged_at_both_resolutions(self):
         # a dip at T/4 and a peak at 3T/4 narrower than the campaign's bins: 8 phases see
         # only half of each (not consistent), 40 phases the rigid bed's 0.47 and 1.53
-        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0,
-             cd=lambda p: {0.25: 0.75, 0.75: 1.25}.get(p, 1.0))
-        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "40"), 40, lambda p: 1.0,
-             cd=lambda p: {0.25: 0.48, 0.75: 1.52}.get(round(p, 3), 1.0))
-        verdict = [line for line in reproduction.resolution_section(self.a) if line.startswith("- 19 deg")]
-        self.assertEqual(len(verdict), 1)
-        self.assertRegex(verdict[0], r"with 8 phases: not consistent \(.*T/4 0.75 \+/- 0.02, 3T/4 1.25 \+/- 0.02\)")
-        self.assertRegex(verdict[0], r"with 40 phases: consistent \(.*T/4 0.48 \+/- 0.02, 3T/4 1.52 \+/- 0.02\)")
-
-    def test_no_verdict_where_the_finding_is_not_made(self):
-        self.a.freqs = "10"  # 19 degrees, f = 10: the bed is nearly static, no C/D claimed
-        for n in (8, 40):
-            bulk(case_dir(self.a.scene_dir, "19", "10", "0.5", str(n)), n, lambda p: 1.0, cd=lambda p: 1.0)
+        self.full_stages("0.2", lambda p: {0.25: 0.75, 0.75: 1.25}.get(p, 1.0),
+                         lambda p: {0.25: 0.48, 0.75: 1.52}.get(round(p, 3), 1.0))
         lines = reproduction.resolution_section(self.a)
-        self.assertTrue(lines)
-        self.assertFalse([line for line in lines if line.startswith("- ")])
+        self.assertIn("| finding | 8 phases | 40 phases |", lines)
+        cd = [line for line in lines if line.startswith("| f = 0.2: tangential balance C/D")]
+        self.assertEqual(len(cd), 1)
+        self.assertRegex(cd[0], r"\| not consistent: [^|]*T/4 0.75 \+/- 0.0\d+, 3T/4 1.25 \+/- 0.0\d+ \| "
+                                r"consistent: [^|]*T/4 0.48 \+/- 0.0\d+, 3T/4 1.52 \+/- 0.0\d+ \|$")
+        # every finding of the case has a row, judged on both runs
+        self.assertIn("| f = 0.2: A/B close to 1 | consistent: ", "\n".join(lines))
+        self.assertNotIn("not judged", "\n".join(lines))
+
+    def test_the_findings_of_f_10_make_no_tangential_claim(self):
+        # 19 degrees, f = 10: the bed is nearly static, no C/D claimed at either resolution
+        self.a.freqs = "10"
+        self.full_stages("10", lambda p: 1.0, lambda p: 1.0)
+        text = "\n".join(reproduction.resolution_section(self.a))
+        self.assertIn("| f = 10: A/B close to 1 |", text)
+        self.assertNotIn("tangential", text)
 
     def test_no_finer_run_no_section(self):
         bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0)

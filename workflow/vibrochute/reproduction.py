@@ -17,7 +17,7 @@ import time
 from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, Report, Run, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
-from .findings import findings_of, tangential_balance
+from .findings import case_19, case_24, findings_of
 from . import fast_path
 from .preset_compare import table
 from .params import resolve_params
@@ -481,7 +481,7 @@ def whole_cycles(stage_dir):
     return f"{rows[0]['cycles']:g}" if rows else "?"
 
 
-def resolution_section(a):
+def resolution_section(a, scatter=None):
     """The momentum balance of a case run again with more phase bins (a diagnostic, e.g.
     NPHASE=40) beside the campaign's: A/B with a_z the phase derivative of u_z against A/B
     with a_z from the forces, and the tangential C/D, at the campaign's phases and over all
@@ -524,26 +524,37 @@ def resolution_section(a):
         lines.append(f"| | all {n} | | {lo[1].v:.3g} (at {lo[0]:g}) to {hi[1].v:.3g} (at {hi[0]:g}) | "
                      f"{min(r[2].v for r in fine):.4g} to {max(r[2].v for r in fine):.4g} | | "
                      + (f"{min(cds):.3g} to {max(cds):.3g}" if cds else "") + " |")
-    return lines + [""] + finer_verdicts(a, found)
+    return lines + [""] + finer_verdicts(a, found, scatter)
 
 
-def finer_verdicts(a, found):
-    """The C/D finding (the study's Fig. 7: about 0.5 at T/4, 1.5 at 3T/4) judged on the
-    finer run by the same code as the campaign's: a bin an eighth of a cycle wide averages
-    the balance over its width, so the campaign's verdict may rest on the binning."""
+def finer_verdicts(a, found, scatter):
+    """The case's findings judged on the finer run by the same code as the campaign's,
+    against the same NV control: a bin an eighth of a cycle wide averages the bed's
+    response over its width (a dip of C/D at T/4, the acceleration's extremes), so a
+    verdict may rest on the binning; "at some phase" claims take the finer run's own
+    multiple-look correction."""
+    check = {19.0: lambda rep, f, c, nv: case_19(rep, f, c, nv, float(a.gamma)),
+             24.0: case_24}
     lines = []
     for theta, f, base, other, _, _ in found:
-        if float(f) > 1 or float(theta) != 19.0:
-            continue  # the finding is made at 19 degrees, f <= 1
+        nv = Run(flow_dir(a.scene_dir, theta), scatter)
+        runs = [Run(d, scatter) for d in (base, other)]
+        if float(theta) not in check or not all(r.present for r in (nv, *runs)):
+            continue
         verdicts = []
-        for d in (base, other):
+        for run in runs:
             rep = Report()
-            tangential_balance(rep, theta, float(f), Run(d), float(a.gamma))
-            verdicts.append(rep.rows[0])
-        lines.append(f"- {theta} deg, f = {f}: the finding \"{verdicts[0][1]}\" with {a.nphase} phases: "
-                     f"{verdicts[0][4]} ({verdicts[0][2]}); with {len(bulk_balance(other))} phases: "
-                     f"{verdicts[1][4]} ({verdicts[1][2]}); criterion: {verdicts[1][3]}.")
-    return lines + [""] if lines else []
+            check[float(theta)](rep, float(f), run, nv)
+            verdicts.append({row[1]: row for row in rep.rows})
+        n = len(runs[1].bulk)
+        lines += [f"The findings of {theta} deg, f = {f} (docs/definitions.md) judged on each run:", "",
+                  f"| finding | {a.nphase} phases | {n} phases |", "|---|---|---|"]
+        for name, row in verdicts[0].items():
+            fine = verdicts[1].get(name)
+            lines.append(f"| {cell(name)} | {row[4]}: {cell(row[2])} | "
+                         + (f"{fine[4]}: {cell(fine[2])}" if fine else "not judged") + " |")
+        lines.append("")
+    return lines
 
 
 def other_start_section(a, scatter):
@@ -649,7 +660,7 @@ def write(a):
     lines += presets_section(a, scatter)
     figure_lines, figures_written = figure_section(a, findings, figdir, rel_figdir)
     lines += figure_lines
-    lines += resolution_section(a)
+    lines += resolution_section(a, scatter)
     lines += other_start_section(a, scatter)
     lines += findings_section(findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
