@@ -115,5 +115,33 @@ class ApproachCells(unittest.TestCase):
         self.assertIn("change above and SE above", reproduction.failure("ke", 0.3, 0.3, 0.2))
         self.assertIn("not known", reproduction.failure("ke", None, 0.1, 0.2))
 
+    def test_the_findings_name_the_cases_sampled_from_a_rejected_window(self):
+        # paper scene: 24 degrees at 0.5 %; u_surface +0.6 % +/- 0.28 % passed the
+        # earlier test (slope within 2.5 SE: 2.1) and fails the test in force; the same
+        # drift at 19 degrees (10 %) passes; a case not steady is no sample at all
+        import argparse
+        import json
+        import tempfile
+        from vibrochute.layout import case_dir
+        with tempfile.TemporaryDirectory() as scene:
+            a = argparse.Namespace(scene="paper", scene_dir=scene, thetas="19 24", freqs="0.2 1",
+                                   gamma="0.5", nphase="8")
+            for theta, f, steady in (("19", "0.2", True), ("24", "0.2", True), ("24", "1", False)):
+                d = case_dir(scene, theta, f, "0.5", "8")
+                os.makedirs(d)
+                with open(os.path.join(d, "steady.csv"), "w") as fh:
+                    fh.write("cycle,time,u_surface,u_mean,bvf,ke\n0,0,1,1,0.6,0.1\n1,20,1,1,0.6,0.1\n")
+                with open(os.path.join(d, "steady.json"), "w") as fh:
+                    json.dump({"steady": steady, "from_index": 0, "criteria": {"rel_tol": 0.005},
+                               "tests": {"u_surface": old_test(0.006, 0.006 / 0.0028)}}, fh)
+            text = reproduction.rejected_windows(a)
+            self.assertIn("The rows of 24 deg, f = 0.2 (u_surface +0.60% +/- 0.28% (change above the "
+                          "tolerance 0.50%)) rest on a sample window", text)
+            self.assertNotIn("19 deg", text)
+            self.assertNotIn("f = 1", text)
+            a.thetas = "19"
+            self.assertEqual(reproduction.rejected_windows(a), "")
+
+
 if __name__ == "__main__":
     unittest.main()

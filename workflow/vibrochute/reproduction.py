@@ -129,13 +129,13 @@ def remove_stale_figures(figdir, written):
             os.remove(stale)
 
 
-def findings_section(findings):
+def findings_section(a, findings):
     lines = ["## Findings (docs/definitions.md, the study's statements as tests)", "",
              "SPEC.md 8 states the findings for the vibrated cases in general (19 degrees: every f <= 1; "
              "24 degrees: f <= 0.2). The study shows the 19 degree phase findings (velocity, network, "
              "stresses, balance) and the 24 degree compression, binary collisions and stress phase at "
-             "f = 0.1 only: a row at another frequency tests SPEC 8's reading, not a statement the study made.",
-             ""]
+             "f = 0.1 only: a row at another frequency tests SPEC 8's reading, not a statement the study made."
+             + rejected_windows(a), ""]
     lines += ["| angle | finding | measured | criterion | verdict |", "|---|---|---|---|---|"]
     lines += [f"| {r['angle']} | {cell(r['finding'])} | {cell(r['measured'])} | "
               f"{cell(r['criterion'])} | {r['verdict']} |" for r in findings]
@@ -163,6 +163,25 @@ def current_test_cell(got, rel_tol):
         return "fails: " + "; ".join(failure(*f) for f in failing)
     resting = [n for n, t in sorted(got["verdict"].get("tests", {}).items()) if t.get("at_rest")]
     return f"passes (tolerance {rel_tol:.2%}" + (f"; at rest: {', '.join(resting)})" if resting else ")")
+
+
+def rejected_windows(a):
+    """' The rows of CASE rest on a window ... rejects ...' for every case of the campaign
+    sampled from a window the steady test in force fails (judged by the earlier test), or
+    '': a reader of a finding sees that its case is steady by an older criterion only."""
+    cases = []
+    for theta in a.thetas.split():
+        rel_tol = steady_tolerance(a.scene, theta)
+        for f in a.freqs.split():
+            got = approach(case_dir(a.scene_dir, theta, f, a.gamma, a.nphase))
+            failing = window_check(got["verdict"], rel_tol) if got and got["steady"] else None
+            if failing:
+                cases.append(f"{theta} deg, f = {f} ({'; '.join(failure(*x) for x in failing)})")
+    if not cases:
+        return ""
+    return (" The rows of " + ", ".join(cases) + " rest on a sample window that the steady test in force "
+            "rejects (it was judged by the earlier test: the approach table above); their verdicts are "
+            "firm only as far as that drift leaves them.")
 
 
 def failure(name, change, se, tol):
@@ -662,7 +681,7 @@ def write(a):
     lines += figure_lines
     lines += resolution_section(a, scatter)
     lines += other_start_section(a, scatter)
-    lines += findings_section(findings)
+    lines += findings_section(a, findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
     remove_stale_figures(figdir, figures_written)
     return a.out
