@@ -1,7 +1,7 @@
 """vibrochute/reproduction.py's phase-resolution section on fabricated bulk series: a case
 run again with 40 phase bins is shown beside the campaign's 8 at the same phases, with the
-range over its own, and the C/D finding judged at both resolutions; without such a run
-there is no section."""
+range over its own, and whether the two runs sampled the same state (the quantities the
+binning cannot change); without such a run there is no section."""
 import argparse
 import csv
 import math
@@ -12,19 +12,21 @@ import unittest
 
 from vibrochute import reproduction
 from vibrochute.layout import case_dir
-from test_findings import stage  # tests/workflow: the findings' fabricated stages
 
 
-def bulk(path, nphase, ab, ab_force=lambda p: 1.0, cd=None):
-    """bulk.csv of a case; with cd(phase), its C_over_D too (older outputs have none)."""
+def bulk(path, nphase, ab, ab_force=lambda p: 1.0, cd=None, extra=None):
+    """bulk.csv of a case; with cd(phase), its C_over_D too (older outputs have none);
+    extra: {column: function of the phase}, each with an SE of 0.1."""
+    extra = extra or {}
     os.makedirs(path, exist_ok=True)
     with open(os.path.join(path, "bulk.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["phase_bin", "phase", "A_over_B", "A_over_B_se", "A_over_B_force", "A_over_B_force_se"]
-                   + (["C_over_D", "C_over_D_se"] if cd else []))
+                   + (["C_over_D", "C_over_D_se"] if cd else []) + [x for n in extra for x in (n, n + "_se")])
         for k in range(nphase):
-            w.writerow([k, k / nphase, ab(k / nphase), 0.05, ab_force(k / nphase), 0.001]
-                       + ([cd(k / nphase), 0.02] if cd else []))
+            p = k / nphase
+            w.writerow([k, p, ab(p), 0.05, ab_force(p), 0.001] + ([cd(p), 0.02] if cd else [])
+                       + [x for fn in extra.values() for x in (fn(p), 0.1)])
 
 
 class Resolution(unittest.TestCase):
@@ -55,37 +57,19 @@ class Resolution(unittest.TestCase):
         self.assertIn("| 0.25 | 1 +/- 0.05 | 1 +/- 0.05 | 1 +/- 0.001 | 0.5 +/- 0.02 | 0.52 +/- 0.02 |", text)
         self.assertIn("| 0.52 to 1.4 |", text)
 
-    def full_stages(self, freq, cd8, cd40):
-        """The NV control and the case in 8 and 40 phases with every output the findings
-        read (test_findings' fabricated stages); cdN(phase): C/D of the N-phase run."""
-        stage(os.path.join(self.a.scene_dir, "theta19", "flow"), 1, lambda p: 10.0, lambda p: 0.59, lambda p: 0.0)
-        for n, cd in ((8, cd8), (40, cd40)):
-            stage(case_dir(self.a.scene_dir, "19", freq, "0.5", str(n)), n, lambda p: 10.0, lambda p: 0.592,
-                  lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), bulk_ab=(1.0, 0.01),
-                  cd=lambda k, n=n, cd=cd: cd(k / n))
-
-    def test_the_findings_are_judged_at_both_resolutions(self):
-        # a dip at T/4 and a peak at 3T/4 narrower than the campaign's bins: 8 phases see
-        # only half of each (not consistent), 40 phases the rigid bed's 0.47 and 1.53
-        self.full_stages("0.2", lambda p: {0.25: 0.75, 0.75: 1.25}.get(p, 1.0),
-                         lambda p: {0.25: 0.48, 0.75: 1.52}.get(round(p, 3), 1.0))
-        lines = reproduction.resolution_section(self.a)
-        self.assertIn("| finding | 8 phases | 40 phases |", lines)
-        cd = [line for line in lines if line.startswith("| f = 0.2: tangential balance C/D")]
-        self.assertEqual(len(cd), 1)
-        self.assertRegex(cd[0], r"\| not consistent: [^|]*T/4 0.75 \+/- 0.0\d+, 3T/4 1.25 \+/- 0.0\d+ \| "
-                                r"consistent: [^|]*T/4 0.48 \+/- 0.0\d+, 3T/4 1.52 \+/- 0.0\d+ \|$")
-        # every finding of the case has a row, judged on both runs
-        self.assertIn("| f = 0.2: A/B close to 1 | consistent: ", "\n".join(lines))
-        self.assertNotIn("not judged", "\n".join(lines))
-
-    def test_the_findings_of_f_10_make_no_tangential_claim(self):
-        # 19 degrees, f = 10: the bed is nearly static, no C/D claimed at either resolution
-        self.a.freqs = "10"
-        self.full_stages("10", lambda p: 1.0, lambda p: 1.0)
+    def test_the_runs_sampled_the_same_state_or_not(self):
+        # snapshots at the same phase: BVF equal in both runs (chi^2 0), u_surface 3 SE
+        # apart at every shared phase (chi^2 / 8 = 9); the finer run's extra phases and a
+        # quantity only one run has are not compared
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0,
+             extra={"BVF": lambda p: 0.59, "u_surface": lambda p: 1.0, "BNS": lambda p: 10.0})
+        bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "40"), 40, lambda p: 1.0,
+             extra={"BVF": lambda p: 0.59 if round(p * 8, 9) % 1 == 0 else 0.7,
+                    "u_surface": lambda p: 1.0 - 0.3 * math.sqrt(2)})
         text = "\n".join(reproduction.resolution_section(self.a))
-        self.assertIn("| f = 10: A/B close to 1 |", text)
-        self.assertNotIn("tangential", text)
+        self.assertIn("| 19 deg, f = 0.2 | u_surface | 9 (n = 8) | " + ", ".join(["+3.0"] * 8) + " |", text)
+        self.assertIn("|  | BVF | 0 (n = 8) |", text)
+        self.assertNotIn("BNS", text.split("chi^2 / n |")[1])
 
     def test_no_finer_run_no_section(self):
         bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0)

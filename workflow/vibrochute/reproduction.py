@@ -14,10 +14,10 @@ import os
 import shutil
 import time
 
-from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, Report, Run, cell, ratio, read_rows, value_of
+from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, Run, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
-from .findings import case_19, case_24, findings_of
+from .findings import findings_of
 from . import fast_path
 from .preset_compare import table
 from .params import resolve_params
@@ -500,12 +500,13 @@ def whole_cycles(stage_dir):
     return f"{rows[0]['cycles']:g}" if rows else "?"
 
 
-def resolution_section(a, scatter=None):
+def resolution_section(a):
     """The momentum balance of a case run again with more phase bins (a diagnostic, e.g.
     NPHASE=40) beside the campaign's: A/B with a_z the phase derivative of u_z against A/B
     with a_z from the forces, and the tangential C/D, at the campaign's phases and over all
     of its own. Whether 8 phases resolve the bed's acceleration (the study's Fig. 7) is
-    told by the data."""
+    told by the data; whether the two runs sampled the same state, by the quantities the
+    binning cannot change (same_state)."""
     found = []
     for theta in a.thetas.split():
         for f in a.freqs.split():
@@ -530,10 +531,8 @@ def resolution_section(a, scatter=None):
         n = len(fine)
         label = (f"{theta} deg, f = {f} ({a.nphase} phases: {whole_cycles(base)} cycles; {n} phases: "
                  f"{whole_cycles(other)} cycles, `{os.path.relpath(other, a.scene_dir)}`)")
-        for phase, ab, _, cd in coarse:
-            k = round(phase * n)
-            if abs(k / n - phase) > 1e-9:
-                continue  # no bin of the finer run at this phase
+        for k_coarse, k in shared_bins(coarse, n):
+            phase, ab, _, cd = coarse[k_coarse]
             lines.append(f"| {label} | {phase:g} | {ab} | {fine[k][1]} | {fine[k][2]} | {cd or ''} | "
                          f"{fine[k][3] or ''} |")
             label = ""
@@ -543,37 +542,59 @@ def resolution_section(a, scatter=None):
         lines.append(f"| | all {n} | | {lo[1].v:.3g} (at {lo[0]:g}) to {hi[1].v:.3g} (at {hi[0]:g}) | "
                      f"{min(r[2].v for r in fine):.4g} to {max(r[2].v for r in fine):.4g} | | "
                      + (f"{min(cds):.3g} to {max(cds):.3g}" if cds else "") + " |")
-    return lines + [""] + finer_verdicts(a, found, scatter)
+    return lines + [""] + same_state(a, found)
 
 
-def finer_verdicts(a, found, scatter):
-    """The case's findings judged on the finer run by the same code as the campaign's,
-    against the same NV control: a bin an eighth of a cycle wide averages the bed's
-    response over its width (a dip of C/D at T/4, the acceleration's extremes), so a
-    verdict may rest on the binning; "at some phase" claims take the finer run's own
-    multiple-look correction."""
-    check = {19.0: lambda rep, f, c, nv: case_19(rep, f, c, nv, float(a.gamma)),
-             24.0: case_24}
-    lines = []
-    for theta, f, base, other, _, _ in found:
-        nv = Run(flow_dir(a.scene_dir, theta), scatter)
-        runs = [Run(d, scatter) for d in (base, other)]
-        if float(theta) not in check or not all(r.present for r in (nv, *runs)):
-            continue
-        verdicts = []
-        for run in runs:
-            rep = Report()
-            check[float(theta)](rep, float(f), run, nv)
-            verdicts.append({row[1]: row for row in rep.rows})
-        n = len(runs[1].bulk)
-        lines += [f"The findings of {theta} deg, f = {f} (docs/definitions.md) judged on each run:", "",
-                  f"| finding | {a.nphase} phases | {n} phases |", "|---|---|---|"]
-        for name, row in verdicts[0].items():
-            fine = verdicts[1].get(name)
-            lines.append(f"| {cell(name)} | {row[4]}: {cell(row[2])} | "
-                         + (f"{fine[4]}: {cell(fine[2])}" if fine else "not judged") + " |")
-        lines.append("")
-    return lines
+def shared_bins(coarse, n):
+    """(campaign's bin, finer run's bin) of every campaign phase that the finer run's n
+    bins hold too (n a multiple of the campaign's: all of them)."""
+    pairs = []
+    for k_coarse, row in enumerate(coarse):
+        k = round(row[0] * n)
+        if abs(k / n - row[0]) < 1e-9:
+            pairs.append((k_coarse, k))
+    return pairs
+
+
+# bulk.csv's quantities the binning cannot change: phase-locked snapshots at the phase
+# itself, with no phase derivative (D = rho phi g sin theta)
+SNAPSHOTS = ("u_surface", "BVF", "BNS", "C_over_D")
+
+
+def same_state(a, found):
+    """Whether the campaign's run and the finer one sampled the same state: the dumps are
+    phase-locked snapshots at the phases themselves, so at a shared phase only A/B (a_z the
+    phase derivative) can depend on the binning; every snapshot quantity differs only by
+    sampling. chi^2 / n of their differences in combined SEs well above 1 says the runs
+    sampled different states (another window of a bed still changing: the finer run
+    continues the campaign's from its end), and that the A/B columns above mix the
+    resolution with it."""
+    lines = ["Whether the two runs sampled the same state: at the shared phases the quantities the "
+             "binning cannot change (phase-locked snapshots without a phase derivative), their "
+             "differences, campaign minus finer, in combined SEs; chi^2 / n about 1 for one state "
+             "sampled twice, well above 1 for different states (the finer run continues the "
+             "campaign's from its end: another window of a bed that may still change), and then the "
+             "A/B columns above mix the resolution with that difference. " + LOWER_BOUND_NOTE, "",
+             "| case | quantity | chi^2 / n | differences (SE) |", "|---|---|---|---|"]
+    for theta, f, base, other, coarse, _ in found:
+        rows = [read_rows(os.path.join(d, "bulk.csv")) for d in (base, other)]
+        label = f"{theta} deg, f = {f}"
+        for name in SNAPSHOTS:
+            if not all(name in r[0] for r in rows):
+                continue
+            zs, lower = [], False
+            for k_coarse, k in shared_bins(coarse, len(rows[1])):
+                x, y = value_of(rows[0][k_coarse], name), value_of(rows[1][k], name)
+                se = math.hypot(x.se, y.se)
+                if math.isfinite(se) and se > 0:
+                    zs.append((x.v - y.v) / se)
+                    lower = lower or x.lower_bound or y.lower_bound
+            if zs:
+                chi2 = sum(z * z for z in zs) / len(zs)
+                lines.append(f"| {label} | {name} | {'at most ' if lower else ''}{chi2:.3g} (n = {len(zs)}) | "
+                             + ", ".join(f"{z:+.1f}" for z in zs) + " |")
+                label = ""
+    return lines + [""]
 
 
 def other_start_section(a, scatter):
@@ -679,7 +700,7 @@ def write(a):
     lines += presets_section(a, scatter)
     figure_lines, figures_written = figure_section(a, findings, figdir, rel_figdir)
     lines += figure_lines
-    lines += resolution_section(a, scatter)
+    lines += resolution_section(a)
     lines += other_start_section(a, scatter)
     lines += findings_section(a, findings)
     write_atomic(a.out, "\n".join(lines) + "\n")
