@@ -17,7 +17,6 @@ which `chutepost profiles --from-steady` reads so that only the steady part is a
 import argparse
 import math
 import os
-import shlex
 import subprocess
 import sys
 
@@ -25,45 +24,15 @@ from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.params import BadParameter, number
 from vibrochute.stage import collect_params, parse_args
-from vibrochute.stagedir import BULK_SERIES, dumps_pruned, held_steps
-
-TIMES = {"chunk_time": "vib_chunk_time", "sample_time": "vib_sample_time",
-         "max_time": "vib_max_time", "block_time": "steady_block_time",
-         "min_time": "steady_min_time"}
+from vibrochute.stagedir import dumps_pruned, held_steps
+from vibrochute.steady_test import TIMES, scene_times, steady_command
 
 
-def scene_times(stage_args, given):
-    """The durations in t0: given on the command line, else the scene's; f; and the
-    scene's drift tolerance of the steady test (steady_rel_tol, 0 when it has none)."""
+def times_of(stage_args, given):
+    """The durations in t0 and drift tolerance (vibrochute.steady_test.scene_times) of the
+    scene the stage options name, and f."""
     params = collect_params(parse_args(["vibrate", "--dir", ".", *stage_args]))
-    out = {"rel_tol": float(params.get("steady_rel_tol", 0))}
-    for key, scene_key in TIMES.items():
-        value = given[key] if given[key] is not None else params.get(scene_key)
-        if value is None:
-            raise BadParameter(f"no --{key.replace('_', '-')} and no {scene_key} in the scene")
-        out[key] = float(value)
-        if not out[key] > 0:
-            raise BadParameter(f"--{key.replace('_', '-')}={value} must be > 0 (t0)")
-    return out, number(params, "freq")
-
-
-def steady_command(a, t):
-    """chutepost steady on the stage, its per-frame series kept in the stage's folder
-    (BULK_SERIES: a case packed to cross machines without its early dumps is still judged
-    on its whole history, workflow/pack_state.py): blocks of block_time, a window of at least min_time
-    t0 and no smaller fraction of the run (the run starts with the transient, so a share
-    of it is no criterion: --min-fraction 0), the scene's tolerance of the equivalence test
-    (steady_rel_tol: every series at rest, or its change over the window and that change's
-    SE within the tolerance; docs/pipeline.md "CYCLES=auto"); an option --steady-args gives replaces the default (chutepost takes each once)."""
-    extra = shlex.split(a.steady_args)
-    defaults = {"--block-time": repr(t["block_time"]), "--min-time": repr(t["min_time"]),
-                "--min-fraction": "0", "--rel-tol": repr(t["rel_tol"])}
-    given = {x.split("=")[0] for x in extra if x.startswith("--")}
-    cmd = [a.chutepost, "steady", "--run", a.dir, "--bulk-series", os.path.join(a.dir, BULK_SERIES)]
-    for option, value in defaults.items():
-        if option not in given:
-            cmd += [option, value]
-    return cmd + extra
+    return scene_times(params, given), number(params, "freq")
 
 
 def sampled_time(steady, ran):
@@ -103,14 +72,15 @@ def main():
     p.add_argument("--stamp")
     a, stage_args = p.parse_known_args()
     try:
-        t, freq = scene_times(stage_args, vars(a))
+        t, freq = times_of(stage_args, vars(a))
     except BadParameter as exc:
         sys.exit(f"auto_cycles: {exc}")
     if dumps_pruned(a.dir):
         # its results stand; with no dumps left a steady test would count no sample and
         # extend a finished case
         sys.exit(f"auto_cycles: {a.dir}: its dumps were pruned (dumps/PRUNED.txt): a finished "
-                 "case, not run again (to run it anew, remove the folder)")
+                 "case, not run again (to judge it by the steady test in force on its kept bulk series: "
+                 "workflow/rejudge_steady.py; to run it anew, remove the folder)")
     to_cycles = lambda time: max(1, math.ceil(time * freq - 1e-9))  # noqa: E731
     chunk, most = to_cycles(t["chunk_time"]), to_cycles(t["max_time"])
     # a case run before (an earlier auto run that stopped, or CYCLES=N) continues from
@@ -123,7 +93,7 @@ def main():
         rc = subprocess.run(cmd).returncode
         if rc != 0:
             return rc
-        res = subprocess.run(steady_command(a, t), capture_output=True, text=True)
+        res = subprocess.run(steady_command(a.chutepost, a.dir, t, a.steady_args), capture_output=True, text=True)
         if res.returncode != 0:
             sys.stderr.write(res.stderr)
             return res.returncode

@@ -1,15 +1,15 @@
-"""workflow/auto_cycles.py: the count of the cycles a vibrate stage holds (after an
+"""workflow/auto_cycles.py (and vibrochute.steady_test): the count of the cycles a vibrate stage holds (after an
 interrupted chunk the newest restart is beyond meta.json's final_step, the last chunk
 that finished, and the count is that restart's); and the steady test it asks for (the
 scene's times and drift tolerance, no share of the run as a minimum, an option of
 --steady-args in place of the default: chutepost takes each option once)."""
-import argparse
 import json
 import os
 import tempfile
 import unittest
 
-from auto_cycles import cycles_done, sampled_time, steady_command
+from auto_cycles import cycles_done, sampled_time
+from vibrochute.steady_test import steady_command
 
 
 def stage(tmp, final_step, restarts):
@@ -70,8 +70,7 @@ class SteadyCommand(unittest.TestCase):
     TIMES = {"block_time": 20.0, "min_time": 200.0, "rel_tol": 0.005}
 
     def command(self, steady_args):
-        a = argparse.Namespace(chutepost="chutepost", dir="D", steady_args=steady_args)
-        return steady_command(a, self.TIMES)
+        return steady_command("chutepost", "D", self.TIMES, steady_args)
 
     def test_the_scene_criterion(self):
         self.assertEqual(self.command(""), ["chutepost", "steady", "--run", "D", "--bulk-series",

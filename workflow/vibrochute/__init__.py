@@ -20,6 +20,8 @@ Judging a stage
     window_scatter   window-to-window scatter of a steady flow's means (window_scatter.py)
     energy           the energy budget of a stage (energy_budget.py)
     stage_report     what a finished stage says about its start, cost and steadiness
+    steady_test      chutepost steady as the pipeline asks it of a vibrated case
+    rejudge          a finished case judged again on its kept bulk series (rejudge_steady.py)
 
 The study's analysis
     profiles         reading and comparing profiles.csv (compare_profiles.py)

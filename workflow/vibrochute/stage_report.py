@@ -8,6 +8,7 @@ from .files import load_json
 from .params import BadParameter, neighbour_of, number, phase_locking
 from .profiles import phase_rows, read_csv
 from .stagedir import held_steps, stage_finished
+from .steady_test import by_equivalence_test
 from .flow_criterion import STATIC_KE, STATIC_U, at_rest_since
 from .thermo import loop_totals, stage_thermo
 
@@ -47,10 +48,11 @@ def stage_summary(stage_dir):
         out["start"] = start_of(vib_from)
         steady = load_json(os.path.join(stage_dir, "steady.json"))
         if steady and steady.get("steady"):
-            # judged before the steady test became an equivalence test (its tests have no
-            # se_inflation): docs/reproduction.md's approach table checks it by the test in force
-            earlier = steady.get("tests") and not any("se_inflation" in t for t in steady["tests"].values())
-            out["steady"] = (f"steady from {steady['from_first_time']:.4g} t0" + sampled_window(stage_dir, meta)
+            # judged before the steady test became an equivalence test: docs/reproduction.md's
+            # approach table checks it by the test in force
+            earlier = steady.get("tests") and not by_equivalence_test(steady)
+            out["steady"] = (f"steady from {steady['from_first_time']:.4g} t0"
+                             + sampled_text(sampled_window(stage_dir, meta), steady["from_first_time"])
                              + (" (earlier test)" if earlier else ""))
         else:
             out["steady"] = "not steady" if steady else "not checked"
@@ -58,14 +60,27 @@ def stage_summary(stage_dir):
 
 
 def sampled_window(stage_dir, meta):
-    """", sampled A-B t0": the frames the case's profiles averaged (profiles.json's first
-    and last step times dt; a case resumed from a packed state samples from its first
-    dump on), or "" where the profiles do not say."""
+    """(A, B) in t0: the frames the case's profiles averaged (profiles.json's first and
+    last step times dt; a case resumed from a packed state samples from its first dump
+    on), or None where the profiles do not say."""
     prof = load_json(os.path.join(stage_dir, "profiles.json")) or {}
     dt = meta.get("dt")
     if dt is None or prof.get("first_step") is None or prof.get("last_step") is None:
+        return None
+    return prof["first_step"] * float(dt), prof["last_step"] * float(dt)
+
+
+def sampled_text(window, steady_from):
+    """", sampled A-B t0", and the share of it before the steady start where there is
+    one: a case judged again by the test in force after its dumps were gone
+    (workflow/rejudge_steady.py) keeps the profiles averaged from the earlier start."""
+    if window is None:
         return ""
-    return f", sampled {prof['first_step'] * float(dt):.4g}-{prof['last_step'] * float(dt):.4g} t0"
+    first, last = window
+    early = steady_from - first
+    before = (f" ({early:.4g} t0 of it before the steady start: averaged before the test in force "
+              "judged the case)") if early > 1e-6 * max(1.0, abs(steady_from)) else ""
+    return f", sampled {first:.4g}-{last:.4g} t0{before}"
 
 
 def stage_dt(meta):
