@@ -10,12 +10,7 @@ with the new steady start.
 import argparse
 import sys
 
-from vibrochute.params import BadParameter
-from vibrochute.rejudge import rejudge
-
-
-def summary(verdict):
-    return (f"steady from {verdict['from_first_time']:g} t0" if verdict.get("steady") else "not steady")
+from vibrochute.rejudge import CannotRejudge, rejudge, verdict_text
 
 
 def main():
@@ -26,13 +21,13 @@ def main():
     failed = 0
     for stage_dir in a.stages:
         try:
-            earlier, now = rejudge(stage_dir, a.chutepost)
-        except BadParameter as exc:
+            earlier, now, changed = rejudge(stage_dir, a.chutepost)
+        except CannotRejudge as exc:
             print(f"rejudge_steady: {exc}", file=sys.stderr)
             failed += 1
             continue
-        told = "unchanged: judged by the test in force" if earlier is now else f"earlier {summary(earlier)}"
-        print(f"{stage_dir}: {summary(now)} ({told})")
+        told = f"earlier {verdict_text(earlier)}" if changed else "unchanged: the test in force's verdict"
+        print(f"{stage_dir}: {verdict_text(now)} ({told})")
     return 1 if failed else 0
 
 

@@ -142,6 +142,45 @@ class ApproachCells(unittest.TestCase):
             a.thetas = "19"
             self.assertEqual(reproduction.rejected_windows(a), "")
 
+    def test_a_case_judged_again_whose_profiles_average_from_the_earlier_start(self):
+        # judged again by the test in force (steady from 40 t0 at 24 degrees' 0.5 %) after
+        # its dumps were gone: the profiles average from 20 t0, the earlier test's start,
+        # a window whose u_surface changed by 0.6 %; the blocks from 40 t0 are 1 % faster
+        import argparse
+        import json
+        import tempfile
+        from vibrochute.layout import case_dir
+        with tempfile.TemporaryDirectory() as scene:
+            a = argparse.Namespace(scene="paper", scene_dir=scene, thetas="24", freqs="0.2",
+                                   gamma="0.5", nphase="8")
+            d = case_dir(scene, "24", "0.2", "0.5", "8")
+            os.makedirs(d)
+            now = {"relative_drift": 0.001, "relative_drift_se": 0.001, "se_inflation": 1.0, "tolerance": 0.005,
+                   "t": 1.0, "slope": 1e-4, "steady": True}
+            files = {"steady.csv": "cycle,time,u_surface,u_mean,bvf,ke\n0,20,0.98,1,0.6,0.1\n1,40,0.99,1,0.6,0.1\n"
+                                   "2,60,0.99,1,0.6,0.1\n",
+                     "steady.json": {"steady": True, "from_index": 1, "from_first_time": 40.0,
+                                     "criteria": {"rel_tol": 0.005}, "tests": {"u_surface": now}},
+                     "steady-earlier.json": {"steady": True, "from_first_time": 20.0, "criteria": {"rel_tol": 0.005},
+                                             "tests": {"u_surface": old_test(0.006, 0.006 / 0.0028)}},
+                     "profiles.json": {"first_step": 200000, "last_step": 700000},
+                     "meta.json": {"dt": 1e-4}}
+            for name, content in files.items():
+                with open(os.path.join(d, name), "w") as fh:
+                    fh.write(content if isinstance(content, str) else json.dumps(content))
+            text = reproduction.rejected_windows(a)
+            self.assertIn("The rows of 24 deg, f = 0.2 (sampled from 20 t0, steady by the test in force from 40 t0; "
+                          "the sampled window by steady-earlier.json: u_surface +0.60% +/- 0.28% (change above the "
+                          "tolerance 0.50%); the mean surface velocity from the steady start differs from the "
+                          "sample's by +0.34%) rest on", text)
+            row = [line for line in reproduction.approach_section(a) if line.startswith("| 24 deg, f = 0.2")][0]
+            self.assertIn("passes (tolerance 0.50%); the profiles average from 20 t0, 20 t0 earlier: a window "
+                          "it does not pass |", row)
+            # profiles from the steady start on: nothing to say
+            with open(os.path.join(d, "profiles.json"), "w") as fh:
+                json.dump({"first_step": 400000, "last_step": 700000}, fh)
+            self.assertEqual(reproduction.rejected_windows(a), "")
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -20,9 +20,10 @@ from .layout import case_dir, flow_dir, scene_dir
 from .findings import findings_of
 from . import fast_path
 from .preset_compare import table
-from .params import resolve_params
-from .stage_report import approach, bulk_at, costs, not_finished, nv_control, stage_summary, window_check
+from .stage_report import (approach, bulk_at, costs, early_sample, not_finished, nv_control, stage_summary,
+                           window_check)
 from .window_scatter import choose, note
+from .steady_test import test_in_force
 
 # The study's figures of section 4: (figure, angle, frequency or None for all, our
 # figure file, the study's statement, the finding rows (prefixes) that test it).
@@ -148,8 +149,9 @@ def findings_section(a, findings):
 
 def steady_tolerance(scene, theta):
     """The scene's tolerance of chutepost steady's equivalence test at this angle
-    (steady_rel_tol, per angle where the scene says so; 0: none)."""
-    return float(resolve_params(scene, overrides={"theta": theta}).get("steady_rel_tol", 0))
+    (steady_rel_tol, per angle where the scene says so; 0: none), for the reference
+    campaign."""
+    return test_in_force(scene, "reference", theta)["rel_tol"]
 
 
 def current_test_cell(got, rel_tol):
@@ -167,21 +169,39 @@ def current_test_cell(got, rel_tol):
 
 def rejected_windows(a):
     """' The rows of CASE rest on a window ... rejects ...' for every case of the campaign
-    sampled from a window the steady test in force fails (judged by the earlier test), or
-    '': a reader of a finding sees that its case is steady by an older criterion only."""
+    whose profiles averaged over a window the steady test in force fails, or '': a reader
+    of a finding sees that its case is steady by an older criterion only. Such a window
+    is either the one a case judged by the earlier test was sampled from, or, for a case
+    judged again on its kept series (workflow/rejudge_steady.py), the earlier start its
+    profiles still average from (with how much that start moves the mean surface velocity)."""
     cases = []
     for theta in a.thetas.split():
         rel_tol = steady_tolerance(a.scene, theta)
         for f in a.freqs.split():
-            got = approach(case_dir(a.scene_dir, theta, f, a.gamma, a.nphase))
+            d = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
+            got, early = approach(d), early_sample(d)
             failing = window_check(got["verdict"], rel_tol) if got and got["steady"] else None
             if failing:
                 cases.append(f"{theta} deg, f = {f} ({'; '.join(failure(*x) for x in failing)})")
+            elif early:
+                cases.append(f"{theta} deg, f = {f} ({early_text(d, early, rel_tol)})")
     if not cases:
         return ""
     return (" The rows of " + ", ".join(cases) + " rest on a sample window that the steady test in force "
-            "rejects (it was judged by the earlier test: the approach table above); their verdicts are "
-            "firm only as far as that drift leaves them.")
+            "rejects (the approach table above); their verdicts are firm only as far as that drift "
+            "leaves them.")
+
+
+def early_text(stage_dir, early, rel_tol):
+    """A sample begun before the steady start: where, the earlier verdict's failures of
+    that window by the test in force (steady-earlier.json), and the mean's shift."""
+    earlier = load_json(os.path.join(stage_dir, "steady-earlier.json"))
+    failing = window_check(earlier, rel_tol) if earlier else None
+    shift = (f"; the mean surface velocity from the steady start differs from the sample's by "
+             f"{early['shift']:+.2%}") if early["shift"] is not None else ""
+    return (f"sampled from {early['first']:.4g} t0, steady by the test in force from {early['steady_from']:.4g} t0"
+            + (f"; the sampled window by steady-earlier.json: {'; '.join(failure(*x) for x in failing)}"
+               if failing else "") + shift)
 
 
 def failure(name, change, se, tol):
@@ -256,8 +276,11 @@ def approach_section(a):
             surface = ", ".join(f"{us:.4g}" for _, _, us in got["series"])
             drift = drift_cell(got)
             verdict = f"steady from {got['window_from']:.4g} t0" if got["steady"] else "not steady yet"
+            early = early_sample(d)
+            sampled = (f"; the profiles average from {early['first']:.4g} t0, {early['early']:.4g} t0 earlier: "
+                       "a window it does not pass" if early else "")
             lines.append(f"| {theta} deg, f = {f} | {nv} | {series} | {surface} | {drift} | {verdict} "
-                         f"| {current_test_cell(got, rel_tol)} |")
+                         f"| {current_test_cell(got, rel_tol)}{sampled} |")
     return lines + [""]
 
 

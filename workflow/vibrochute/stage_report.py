@@ -52,7 +52,7 @@ def stage_summary(stage_dir):
             # approach table checks it by the test in force
             earlier = steady.get("tests") and not by_equivalence_test(steady)
             out["steady"] = (f"steady from {steady['from_first_time']:.4g} t0"
-                             + sampled_text(sampled_window(stage_dir, meta), steady["from_first_time"])
+                             + sampled_text(sampled_window(stage_dir, meta), early_sample(stage_dir, meta))
                              + (" (earlier test)" if earlier else ""))
         else:
             out["steady"] = "not steady" if steady else "not checked"
@@ -70,17 +70,37 @@ def sampled_window(stage_dir, meta):
     return prof["first_step"] * float(dt), prof["last_step"] * float(dt)
 
 
-def sampled_text(window, steady_from):
-    """", sampled A-B t0", and the share of it before the steady start where there is
-    one: a case judged again by the test in force after its dumps were gone
-    (workflow/rejudge_steady.py) keeps the profiles averaged from the earlier start."""
+def sampled_text(window, early):
+    """", sampled A-B t0", and the part of it before the steady start where there is one
+    (early_sample)."""
     if window is None:
         return ""
-    first, last = window
-    early = steady_from - first
-    before = (f" ({early:.4g} t0 of it before the steady start: averaged before the test in force "
-              "judged the case)") if early > 1e-6 * max(1.0, abs(steady_from)) else ""
-    return f", sampled {first:.4g}-{last:.4g} t0{before}"
+    before = (f" (averaged from the earlier test's start, steady-earlier.json: {early['early']:.4g} of "
+              f"{early['last'] - early['first']:.4g} t0 before the steady start)") if early else ""
+    return f", sampled {window[0]:.4g}-{window[1]:.4g} t0{before}"
+
+
+def early_sample(stage_dir, meta=None):
+    """Where a case's profiles averaged from before the start of its steady window: a case
+    judged again by the test in force after its dumps were gone (workflow/rejudge_steady.py)
+    keeps the profiles averaged from the earlier test's start, a window the test in force
+    does not pass (it starts each window at the earliest that passes). {first, last,
+    steady_from, early (t0), shift: the relative change of the mean surface velocity over
+    steady.csv's blocks from the steady start against from the sample's (None where the
+    blocks do not say)}, or None when the sample begins at or after the steady start."""
+    meta = meta if meta is not None else load_json(os.path.join(stage_dir, "meta.json")) or {}
+    steady = load_json(os.path.join(stage_dir, "steady.json")) or {}
+    window = sampled_window(stage_dir, meta)
+    if window is None or not steady.get("steady"):
+        return None
+    start = steady["from_first_time"]
+    if start - window[0] <= 1e-6 * max(1.0, abs(start)):
+        return None
+    blocks = read_csv(os.path.join(stage_dir, "steady.csv")) if os.path.exists(os.path.join(stage_dir, "steady.csv")) else []
+    means = [[r["u_surface"] for r in blocks if r["time"] >= t - 1e-9] for t in (window[0], start)]
+    shift = (sum(means[1]) / len(means[1])) / (sum(means[0]) / len(means[0])) - 1 if all(means) else None
+    return {"first": window[0], "last": window[1], "steady_from": start, "early": start - window[0],
+            "shift": shift}
 
 
 def stage_dt(meta):

@@ -5,7 +5,7 @@ whether a verdict was written by the test in force."""
 import os
 import shlex
 
-from .params import BadParameter
+from .params import BadParameter, resolve_params
 from .stagedir import BULK_SERIES
 
 # the durations of a CYCLES=auto case, in t0: command-line option -> the scene's name
@@ -29,7 +29,13 @@ def scene_times(params, given=None):
     return out
 
 
-def steady_command(chutepost, stage_dir, times, steady_args=""):
+def test_in_force(scene, accuracy, theta):
+    """The durations and tolerance in force for a case of the scene and preset at the
+    angle: what a case run today would be judged by (without BLOCK_TIME, STEADY_ARGS)."""
+    return scene_times(resolve_params(scene, accuracy, {"theta": theta}))
+
+
+def steady_command(chutepost, stage_dir, times, steady_args="", series=None, output=None):
     """chutepost steady on the stage, its per-frame series kept in the stage's folder
     (BULK_SERIES: a case packed to cross machines without its early dumps is still judged
     on its whole history, workflow/pack_state.py): blocks of block_time, a window of at
@@ -37,12 +43,16 @@ def steady_command(chutepost, stage_dir, times, steady_args=""):
     transient, so a share of it is no criterion: --min-fraction 0), the scene's tolerance
     of the equivalence test (steady_rel_tol: every series at rest, or its change over the
     window and that change's SE within the tolerance; docs/pipeline.md "CYCLES=auto"); an
-    option of steady_args replaces the default (chutepost takes each once)."""
+    option of steady_args replaces the default (chutepost takes each once). series, output:
+    another bulk series (default: the stage's) and series CSV (default: the stage's
+    steady.csv, its verdict steady.json beside it)."""
     extra = shlex.split(steady_args)
     defaults = {"--block-time": repr(times["block_time"]), "--min-time": repr(times["min_time"]),
                 "--min-fraction": "0", "--rel-tol": repr(times["rel_tol"])}
     given = {x.split("=")[0] for x in extra if x.startswith("--")}
-    cmd = [chutepost, "steady", "--run", stage_dir, "--bulk-series", os.path.join(stage_dir, BULK_SERIES)]
+    cmd = [chutepost, "steady", "--run", stage_dir, "--bulk-series", series or os.path.join(stage_dir, BULK_SERIES)]
+    if output:
+        cmd += ["-o", output]
     for option, value in defaults.items():
         if option not in given:
             cmd += [option, value]
