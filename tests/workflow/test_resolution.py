@@ -55,7 +55,7 @@ class Resolution(unittest.TestCase):
              cd=lambda p: 0.52 if p == 0.25 else 1.4 if round(p, 3) == 0.775 else 1.0)
         text = "\n".join(reproduction.resolution_section(self.a))
         self.assertIn("| 0.25 | 1 +/- 0.05 | 1 +/- 0.05 | 1 +/- 0.001 | 0.5 +/- 0.02 | 0.52 +/- 0.02 |", text)
-        self.assertIn("| 0.52 to 1.4 |", text)
+        self.assertIn("| 0.52 (at 0.25) to 1.4 (at 0.775) |", text)
 
     def test_the_runs_sampled_the_same_state_or_not(self):
         # snapshots at the same phase: BVF equal in both runs (chi^2 0), u_surface 3 SE
@@ -70,6 +70,25 @@ class Resolution(unittest.TestCase):
         self.assertIn("| 19 deg, f = 0.2 | u_surface | 9 (n = 8) | " + ", ".join(["+3.0"] * 8) + " |", text)
         self.assertIn("|  | BVF | 0 (n = 8) |", text)
         self.assertNotIn("BNS", text.split("chi^2 / n |")[1])
+
+    def cycle_means(self, n, u_surface, bvf=0.59):
+        with open(os.path.join(case_dir(self.a.scene_dir, "19", "0.2", "0.5", str(n)), "bulk-cycle.csv"), "w") as f:
+            f.write("cycles,u_surface,u_surface_se,BVF,BVF_se\n")
+            f.write(f"30,{u_surface},0.01,{bvf},0.0001\n")
+
+    def test_the_cycle_means_tell_one_state_from_two(self):
+        for n in (8, 40):
+            bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", str(n)), n, lambda p: 1.0)
+        self.cycle_means(8, 1.0)
+        self.cycle_means(40, 1.0 - 0.03 * math.sqrt(2))  # 3 combined SEs slower
+        line = [x for x in reproduction.resolution_section(self.a) if x.startswith("- 19 deg")]
+        self.assertEqual(len(line), 1)
+        self.assertIn("u_surface 1 +/- 0.01 / 0.9576 +/- 0.01 (+3.0 SE); BVF 0.59 +/- 0.0001 / 0.59 +/- 0.0001 "
+                      "(+0.0 SE): different states", line[0])
+        self.cycle_means(40, 1.0 - 0.01 * math.sqrt(2))  # 1 SE: one state
+        line = [x for x in reproduction.resolution_section(self.a) if x.startswith("- 19 deg")]
+        self.assertIn("(+1.0 SE); BVF", line[0])
+        self.assertIn("the same state within 2 SE", line[0])
 
     def test_no_finer_run_no_section(self):
         bulk(case_dir(self.a.scene_dir, "19", "0.2", "0.5", "8"), 8, lambda p: 1.0)

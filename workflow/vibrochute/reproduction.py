@@ -548,7 +548,7 @@ def resolution_section(a):
              "of the finer run's bins; the errors come from the whole cycles each run dumped (fewer "
              "than about 20 give an error uncertain by tens of percent). " + LOWER_BOUND_NOTE, "",
              "| case | phase | A/B, " + f"{a.nphase} phases" + " | A/B, finer | A/B_force, finer | C/D, "
-             + f"{a.nphase} phases" + " | C/D, finer |",
+             + f"{a.nphase} phases (a snapshot: the binning cannot change it)" + " | C/D, finer |",
              "|---|---|---|---|---|---|---|"]
     for theta, f, base, other, coarse, fine in found:
         n = len(fine)
@@ -561,10 +561,10 @@ def resolution_section(a):
             label = ""
         lo = min(fine, key=lambda r: r[1].v)
         hi = max(fine, key=lambda r: r[1].v)
-        cds = [r[3].v for r in fine if r[3] is not None]
+        cds = [(r[3].v, r[0]) for r in fine if r[3] is not None]
         lines.append(f"| | all {n} | | {lo[1].v:.3g} (at {lo[0]:g}) to {hi[1].v:.3g} (at {hi[0]:g}) | "
                      f"{min(r[2].v for r in fine):.4g} to {max(r[2].v for r in fine):.4g} | | "
-                     + (f"{min(cds):.3g} to {max(cds):.3g}" if cds else "") + " |")
+                     + ("{:.3g} (at {:g}) to {:.3g} (at {:g})".format(*min(cds), *max(cds)) if cds else "") + " |")
     return lines + [""] + same_state(a, found)
 
 
@@ -617,7 +617,28 @@ def same_state(a, found):
                 lines.append(f"| {label} | {name} | {'at most ' if lower else ''}{chi2:.3g} (n = {len(zs)}) | "
                              + ", ".join(f"{z:+.1f}" for z in zs) + " |")
                 label = ""
-    return lines + [""]
+    return lines + [""] + [cycle_mean_verdict(theta, f, base, other) for theta, f, base, other, _, _ in found] + [""]
+
+
+def cycle_mean_verdict(theta, f, base, other):
+    """One line: the two runs' cycle means (bulk-cycle.csv) of u_surface and BVF and their
+    difference in combined SEs, and whether they sampled the same state (every cycle-mean
+    difference within 2 SE; the phases' differences above move together, so the cycle
+    mean, not their chi^2 alone, is the test of one shift)."""
+    means = [Run(d) for d in (base, other)]
+    if any(m.cycle is None for m in means):
+        return f"- {theta} deg, f = {f}: no cycle means (bulk-cycle.csv) to compare."
+    parts, apart = [], False
+    for name in ("u_surface", "BVF"):
+        x, y = (m.cycle_mean(name) for m in means)
+        se = math.hypot(x.se, y.se)
+        z = (x.v - y.v) / se if se > 0 else math.inf
+        apart = apart or abs(z) > 2
+        parts.append(f"{name} {x} / {y} ({'at most ' if x.lower_bound or y.lower_bound else ''}{z:+.1f} SE)")
+    verdict = ("different states: the finer run's window is another sample of a bed that wanders, and "
+               "the A/B columns' differences mix the binning with that" if apart else
+               "the same state within 2 SE: the A/B columns differ by the binning")
+    return f"- {theta} deg, f = {f}, cycle means, campaign / finer: " + "; ".join(parts) + f": {verdict}."
 
 
 def other_start_section(a, scatter):
