@@ -206,6 +206,10 @@ class Findings(unittest.TestCase):
                 return {r["finding"]: r for r in run(scene, "19", "0.1")}["f = 0.1: stress ratio about the same"]
         self.assertEqual(row(None)["verdict"], "consistent")
         self.assertEqual(row(lambda p: 0.45 if p == 0.25 else 0.34)["verdict"], "not consistent")
+        # a change of 0.206 at SE 0.006 (bulk.csv's 0.002 over 0.34): beyond 0.2 by less
+        # than 2 SE, undecided; 0.221 by more, a miss
+        self.assertEqual(row(lambda p: 0.34 * 1.206 if p == 0.25 else 0.34)["verdict"], "undecided")
+        self.assertEqual(row(lambda p: 0.34 * 1.221 if p == 0.25 else 0.34)["verdict"], "not consistent")
         self.assertEqual(row(lambda p: math.nan if p == 0.25 else 0.34)["verdict"], "not measured")
 
     def test_the_tangential_balance_follows_the_normal_one(self):

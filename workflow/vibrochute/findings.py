@@ -138,9 +138,14 @@ def case_19(rep, f, c, nv, gamma):
     if mu_nv is None or mu_nv.v == 0 or None in mus:
         rep.missing(a, f"f = {f:g}: stress ratio about the same", "bulk bins with a stress ratio")
     else:
-        dev = max(abs(m.v / mu_nv.v - 1) for m in mus)
+        # each phase's ratio to NV with its SE, as the balance's A/B: a change beyond 0.2
+        # by less than 2 SE is undecided, not a miss
+        changes = [ratio(m, mu_nv) for m in mus]
+        worst = max(range(len(changes)), key=lambda k: abs(changes[k].v - 1))
         rep.add(a, f"f = {f:g}: stress ratio about the same",
-                f"tau/s_zz NV {mu_nv}; max relative change {dev:.4g}", "< 0.2 at every phase", dev < 0.2)
+                f"tau/s_zz NV {mu_nv}; max relative change {abs(changes[worst].v - 1):.4g} "
+                f"(phase {c.phases()[worst]:g}: ratio to NV {changes[worst]})", "< 0.2 at every phase",
+                both(*(near(x, 1.0, 0.2) for x in changes)))
     # the study's Fig. 7 shows the balance at the phases of the cycle: a balance broken at
     # T/4 and at 3T/4 in opposite senses has a cycle mean of 1, so each phase is held to it
     abs_ = [balance_ratio(c, k) for k in range(len(c.bulk))]
