@@ -2,7 +2,7 @@
 """The study's findings (SPEC.md 8), checked one by one against a sweep's outputs.
 
     python3 workflow/findings.py RUNS/paper-particles --thetas "19 24" --freqs "0.1 0.2 1 10" \\
-        [--gamma 0.5] [--nphase 8] [--scene paper] [--window-scatter FILE.json|none]
+        [--gamma 0.5] [--nphase 8] [--scene paper] [--window-scatter FILE.json[,...]|none]
     python3 workflow/findings.py RUNS/paper-particles RUNS/paper-particles-seed67867967 ... \\
         --replicas RUNS/paper-particles-replicas.md     (independent replicas side by side)
 
@@ -32,9 +32,10 @@ def main():
     p.add_argument("--nphase", default="8")
     p.add_argument("--replicas", help="with several scene directories: the side-by-side report")
     p.add_argument("--scene", help="the scene's name: its window-to-window scatter by default")
-    p.add_argument("--window-scatter",
-                   help="a window-to-window scatter JSON (workflow/window_scatter.py), or none "
-                        "(default: the scene's own with --scene, else none)")
+    p.add_argument("--window-scatter", metavar="FILE.json[,FILE.json...]|none",
+                   help="window-scatter JSONs (workflow/window_scatter.py), comma-separated: the scene's "
+                        "main measurement first, then those at other angles; or none (default: "
+                        "the scene's own)")
     a = p.parse_args()
     try:
         scatter = choose(a.scene, a.window_scatter)

@@ -7,7 +7,7 @@ each against the reference preset's same case with the combined standard error, 
 case's atom-steps and wall time. Runs nothing: it reads RUNS/<scene>-<mode>[-<preset>]/.
 
     preset_table.py RUNS --scene paper --presets "fast balanced stiff" --cases "19:0 24:0 24:0.2 ..."
-                    [--gamma 0.5] [--nphase 8] [--window-scatter FILE.json|none]
+                    [--gamma 0.5] [--nphase 8] [--window-scatter FILE.json[,...]|none]
                     [--out docs/measured/presets-paper.md]
 
 The velocities' standard errors include the scene's window-to-window scatter
@@ -37,7 +37,10 @@ def main(argv=None):
                         "its two NV controls)")
     p.add_argument("--gamma", default="0.5")
     p.add_argument("--nphase", default="8")
-    p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")
+    p.add_argument("--window-scatter", metavar="FILE.json[,FILE.json...]|none",
+                   help="window-scatter JSONs (workflow/window_scatter.py), comma-separated: the scene's "
+                        "main measurement first, then those at other angles; or none (default: "
+                        "the scene's own)")
     p.add_argument("--out")
     a = p.parse_args(argv)
     command = "python3 workflow/preset_table.py " + shlex.join(argv if argv is not None else sys.argv[1:])

@@ -2,7 +2,7 @@
 """The reproduction report from a campaign's runs (workflow/vibrochute/reproduction.py):
 
     reproduction.py SCENE_DIR [--thetas "19 24"] [--freqs "0.1 0.2 1 10"] [--gamma 0.5]
-                    [--nphase 8] [--window-scatter FILE.json|none] [--cores 2]
+                    [--nphase 8] [--window-scatter FILE.json[,...]|none] [--cores 2]
                     [--other-start SCENE_DIR [--other-start-label TEXT]] --out docs/reproduction.md
 
 --window-scatter: the scene's window-to-window scatter of the velocity that widens the
@@ -40,7 +40,10 @@ def main(argv=None):
     p.add_argument("--presets", default=FASTEST_FIRST,
                    help="accuracy presets whose campaigns (beside SCENE_DIR) are compared with it, "
                         "fastest first (the fast path takes the first one valid for a case)")
-    p.add_argument("--window-scatter", help="a window-scatter JSON, or none (default: the scene's own)")
+    p.add_argument("--window-scatter", metavar="FILE.json[,FILE.json...]|none",
+                   help="window-scatter JSONs (workflow/window_scatter.py), comma-separated: the scene's "
+                        "main measurement first, then those at other angles; or none (default: "
+                        "the scene's own)")
     p.add_argument("--cores", type=int, default=TARGET_CORES,
                    help="cores of the machine the campaigns ran on, for the wall-time target "
                         f"(default {TARGET_CORES}: the target's machine)")

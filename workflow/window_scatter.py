@@ -7,7 +7,8 @@ preset table, the findings and the report use it).
     python3 workflow/window_scatter.py SOURCE --scene paper --theta 24 --from 1800 [--window 200]
         [--every 10] [--out docs/measured/window-scatter-paper.json]
 
-SOURCE: a flow stage directory (its LIGGGHTS logs) or a flow-history CSV
+SOURCE: a flow stage directory (its LIGGGHTS logs), a vibrated one (whole cycles per
+window: at a frequency whose period divides the window), or a flow-history CSV
 (workflow/flow_history.py writes one beside its report). --from: the end of the first
 window counted, t0: the windows must start where the run is steady, after its approach
 (the report gives what the approach fit leaves at the first window's start). --window: the sample
@@ -24,7 +25,7 @@ import shlex
 import sys
 
 from vibrochute import window_scatter as ws
-from vibrochute.files import write_atomic
+from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.params import read_vars
 from vibrochute.stats import fit_approach
@@ -54,7 +55,9 @@ def measure(a):
 
 def report(a, command, table, means, result):
     mean, sd = result
-    fit = approach_residual(table, a.t_from - a.window)
+    # a vibrated case's velocity oscillates within each cycle: no monotonic approach to fit
+    vibrated = os.path.isdir(a.source) and (load_json(os.path.join(a.source, "meta.json")) or {}).get("stage") == "vibrate"
+    fit = None if vibrated else approach_residual(table, a.t_from - a.window)
     data = {"generated_by": "workflow/window_scatter.py", "command": command, "scene": a.scene,
             "theta": a.theta, "source": a.source, "window_t0": a.window, "from_t0": a.t_from,
             "windows": len(means), "u_x": {"mean": mean, "sd": sd, "relative_scatter": sd / mean},

@@ -136,10 +136,10 @@ def balance_case_19(scene, **balance):
           lambda p: 1 + 0.5 * math.sin(2 * math.pi * (p - 0.25)), **balance)
 
 
-def scatter_file(scene, relative, window, theta=None):
+def scatter_file(scene, relative, window, theta=None, name="scatter.json"):
     """A window-scatter JSON (workflow/window_scatter.py's keys) in the scene folder,
     measured at `theta` (None: no angle recorded)."""
-    path = os.path.join(scene, "scatter.json")
+    path = os.path.join(scene, name)
     with open(path, "w") as f:
         json.dump({"window_t0": window, "u_x": {"relative_scatter": relative},
                    **({} if theta is None else {"theta": theta})}, f)
@@ -769,20 +769,31 @@ class Findings(unittest.TestCase):
         self.assertIn("theta19/flow", note)  # the NV control has none here
         self.assertNotIn("vibrate", note)
 
+    def measured_with_scatters(self, theta, scatters):
+        """The findings' measured texts of an NV flow and an f = 10 case at theta whose
+        surface velocity is 4, with window-scatter JSONs (relative, measured at) given."""
+        with tempfile.TemporaryDirectory() as scene:
+            for d, n in ((os.path.join(scene, f"theta{theta}", "flow"), 1),
+                         (os.path.join(scene, f"theta{theta}", f"f10-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE)):
+                stage(d, n, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
+                with open(os.path.join(d, "meta.json"), "w") as f:
+                    json.dump({"dt": 1e-4, "params": {"theta": str(theta)}}, f)
+            files = ",".join(scatter_file(scene, rel, 200, at, f"s{k}.json") for k, (rel, at) in enumerate(scatters))
+            return {r["finding"]: r["measured"] for r in run(scene, theta, "10", "--window-scatter", files)}
+
     def test_a_scatter_of_another_angle_leaves_a_lower_bound(self):
         # a 24 degree scatter widens a 24 degree case's surface velocity (plainly) and a
         # 19 degree case's to a lower bound (>=): the 19 degree bed's scatter is unmeasured
-        def measured(theta, scatter_theta):
-            with tempfile.TemporaryDirectory() as scene:
-                for d, n in ((os.path.join(scene, f"theta{theta}", "flow"), 1),
-                             (os.path.join(scene, f"theta{theta}", f"f10-G{GAMMA}-n{NPHASE}", "vibrate"), NPHASE)):
-                    stage(d, n, lambda p: 10.0, lambda p: 0.57, lambda p: 4.0)
-                    with open(os.path.join(d, "meta.json"), "w") as f:
-                        json.dump({"dt": 1e-4, "params": {"theta": str(theta)}}, f)
-                rows = run(scene, theta, "10", "--window-scatter", scatter_file(scene, 0.01, 200, scatter_theta))
-                return {r["finding"]: r["measured"] for r in rows}
-        self.assertNotIn(">=", measured("24", 24)["f = 10: surface velocity changes little"])
-        self.assertIn(">=", measured("19", 24)["NV: the bed is static"])
+        self.assertNotIn(">=", self.measured_with_scatters("24", [(0.01, 24)])["f = 10: surface velocity changes little"])
+        self.assertIn(">=", self.measured_with_scatters("19", [(0.01, 24)])["NV: the bed is static"])
+
+    def test_each_angle_takes_its_own_scatter(self):
+        # the scene's 24 degree measurement (0.1 %) first, then a 19 degree one (2 %): a 19
+        # degree case takes 2 % (4.0 +/- 0.08, no longer a lower bound), a 24 degree one
+        # 0.1 % (a ratio to NV of 1 +/- 0.0019; with 2 % it would be 0.028)
+        both = [(0.001, 24), (0.02, 19)]
+        self.assertIn("u_surface = 4 +/- 0.08", self.measured_with_scatters("19", both)["NV: the bed is static"])
+        self.assertIn("1 +/- 0.0019", self.measured_with_scatters("24", both)["f = 10: surface velocity changes little"])
 
     def test_an_se_without_a_blocking_plateau_is_shown_as_a_lower_bound(self):
         # BNS, BVF, u_surface flagged 0 (no plateau): their SEs are written >=; flagged 1 or

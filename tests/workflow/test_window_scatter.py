@@ -110,5 +110,44 @@ class Widening(unittest.TestCase):
                     load(path)
 
 
+class PerAngle(unittest.TestCase):
+    """Measurements at several angles: a case takes its own angle's, else the first (the
+    scene's main one); given comma-separated, or found beside the scene's main file."""
+
+    def scatter(self, tmp, name, relative, theta):
+        path = os.path.join(tmp, name)
+        with open(path, "w") as f:
+            json.dump({"window_t0": 200, "u_x": {"relative_scatter": relative}, "theta": theta}, f)
+        return path
+
+    def test_each_angle_its_own_else_the_first(self):
+        from vibrochute.window_scatter import ScatterSet, choose
+        with tempfile.TemporaryDirectory() as tmp:
+            both = choose("paper", ",".join((self.scatter(tmp, "a.json", 0.003, 24),
+                                             self.scatter(tmp, "b.json", 0.02, 19))))
+        self.assertIsInstance(both, ScatterSet)
+        self.assertEqual([both.for_angle(t).relative for t in (19.0, 24.0, 22.0, None)], [0.02, 0.003, 0.003, 0.003])
+        self.assertIn("0.30% of the velocity per 200 t0 window", both.describe())
+        self.assertIn("2.00% of the velocity per 200 t0 window", both.describe())
+        self.assertIn("each applied at its own angle, at any other the first", both.describe())
+        with tempfile.TemporaryDirectory() as tmp:
+            one = choose("paper", self.scatter(tmp, "a.json", 0.003, 24))
+        self.assertIsInstance(one, WindowScatter)
+        self.assertIs(one.for_angle(19.0), one)
+
+    def test_the_scenes_own_files(self):
+        from vibrochute import window_scatter as ws
+        with tempfile.TemporaryDirectory() as tmp:
+            main = self.scatter(tmp, "window-scatter-x.json", 0.003, 24)
+            self.scatter(tmp, "window-scatter-x-19.json", 0.02, 19)
+            real = ws.scene_file
+            ws.scene_file = lambda scene: main
+            try:
+                found = ws.choose("x")
+            finally:
+                ws.scene_file = real
+        self.assertEqual([s.theta for s in found.scatters], [24.0, 19.0])
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -18,8 +18,12 @@ CAL_THETAS ?= 22 23 24 25
 FLOWCURVE_ARGS ?=
 # The scene's window-to-window scatter of window-mean velocities, which widens their SEs
 # in the findings, the report and the preset table (docs/pipeline.md "Window-to-window
-# scatter"); none without a measurement for the scene.
-WINDOW_SCATTER ?= $(or $(wildcard docs/measured/window-scatter-$(SCENE).json),none)
+# scatter"): its main measurement, then those at other angles (window-scatter-SCENE-THETA.json),
+# comma-separated; none without a measurement for the scene.
+comma := ,
+scatter_files = $(wildcard docs/measured/window-scatter-$(SCENE).json) \
+  $(if $(wildcard docs/measured/window-scatter-$(SCENE).json),$(wildcard docs/measured/window-scatter-$(SCENE)-*.json))
+WINDOW_SCATTER ?= $(or $(subst $() ,$(comma),$(strip $(scatter_files))),none)
 NP      ?= 2
 # One rank is not bound to a core: OpenMPI binds a 1-rank job to core 0 by default, and two
 # such runs side by side (two sweeps, ctest -j 2) then share that core at half speed each.

@@ -321,7 +321,7 @@ class Run:
     cycle-mean velocities."""
 
     def __init__(self, path, scatter=None):
-        self.path, self.scatter = path, scatter
+        self.path = path
         self.bulk = read_rows(os.path.join(path, "bulk.csv"))
         # the cycle means, their errors from the profiles' blocks (chutepost profiles
         # since bulk-cycle.csv exists; older outputs lack it)
@@ -337,6 +337,8 @@ class Run:
         meta = read_json(os.path.join(path, "meta.json")) or {}
         theta = (meta.get("params") or {}).get("theta")
         self.theta = float(theta) if theta is not None else None
+        # a scene's measurements at several angles: this stage's own angle's
+        self.scatter = scatter.for_angle(self.theta) if scatter is not None else None
 
     @property
     def present(self):

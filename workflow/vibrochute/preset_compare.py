@@ -41,7 +41,7 @@ def measures(a, preset, theta, freq, scatter=None):
     else:  # older outputs: the phases' profile means, as independent, widened
         u_mean = run.widened(mean_of([Value(*mean_ux(phase_rows(rows, k))) for k in range(len(run.bulk))]))
     out = {"dir": d, "rows": rows, "phase_bins": len(run.bulk),
-           "relative_scatter": scatter.relative_for(sample_window(d)) if scatter else 0.0,
+           "relative_scatter": run.scatter.relative_for(sample_window(d)) if run.scatter else 0.0,
            "u_surface": (u_surface.v, u_surface.se), "surface": run.bulk[0]["surface"], "meta": summary["meta"],
            "u_mean": (u_mean.v, u_mean.se), "bvf": (bvf.v, bvf.se),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"],

@@ -24,6 +24,7 @@ flow) is applied to every case of the scene, other angles and vibrated cases inc
 Volume fraction and stresses keep their SEs (assumed not to wander: the warm-started and
 the from-rest 24 degree NV flows agree in BVF within 0.5 SE).
 """
+import glob
 import json
 import math
 import os
@@ -109,13 +110,37 @@ class WindowScatter:
     def widen(self, value, se, window):
         return math.hypot(se, self.relative_for(window) * abs(value))
 
-    def describe(self):
-        # measured on one angle's NV flow; applied to every case of the scene, at other
-        # angles an assumption (a creeping bed's own block SEs are far larger anyway)
-        where = (f", measured on the {self.theta:g} degree NV flow and applied to every angle; at other angles "
-                 "the SE so widened is written as a lower bound" if self.theta else "")
+    def describe(self, alone=True):
+        # measured at one angle; alone, applied to every case of the scene, at other angles
+        # an assumption (a creeping bed's own block SEs are far larger anyway)
+        where = f", measured at {self.theta:g} degrees" if self.theta else ""
+        if alone and self.theta:
+            where += "; applied to every angle: at other angles the SE so widened is written as a lower bound"
         return (f"{self.relative:.2%} of the velocity per {self.width:g} t0 window "
                 f"({os.path.relpath(self.path, ROOT)}{where})")
+
+    def for_angle(self, theta):
+        return self
+
+
+class ScatterSet:
+    """A scene's measurements at several angles (one JSON each): a case takes the one of
+    its own angle, else the first given (the scene's main measurement), whose SEs it
+    then writes as lower bounds (casedata.Run)."""
+
+    def __init__(self, scatters):
+        self.scatters = scatters
+
+    def for_angle(self, theta):
+        for s in self.scatters:
+            if None not in (s.theta, theta) and abs(s.theta - theta) < 1e-9:
+                return s
+        return self.scatters[0]
+
+    def describe(self):
+        return ("; ".join(s.describe(alone=False) for s in self.scatters)
+                + "; each applied at its own angle, at any other the first, the SE so widened then written as "
+                "a lower bound")
 
 
 def load(path):
@@ -168,14 +193,21 @@ def widened(scatter, value, stage_dir):
 
 
 def choose(scene, choice=None):
-    """The scatter a report uses: `choice` a JSON path, "none" (the blocks' SEs only), or
-    None for the scene's own measurement when it has one (none without a scene)."""
+    """The scatter a report uses: `choice` a JSON path or several separated by commas (one
+    per angle, the first the scene's main measurement: a ScatterSet), "none" (the blocks'
+    SEs only), or None for the scene's own measurement when it has one (none without a
+    scene)."""
     if choice == "none" or (choice is None and scene is None):
         return None
     if choice:
-        return load(choice)
-    path = scene_file(scene)
-    return load(path) if os.path.exists(path) else None
+        paths = [path for path in choice.split(",") if path]
+    else:  # the main measurement, then those at other angles (SCENE-THETA), as make's WINDOW_SCATTER
+        main = scene_file(scene)
+        paths = [main] + sorted(glob.glob(os.path.splitext(main)[0] + "-*.json")) if os.path.exists(main) else []
+    scatters = [load(path) for path in paths]
+    if not scatters:
+        return None
+    return scatters[0] if len(scatters) == 1 else ScatterSet(scatters)
 
 
 def note(scatter):
