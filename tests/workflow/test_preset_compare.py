@@ -43,6 +43,20 @@ class PresetCompare(unittest.TestCase):
         self.assertTrue(r[8].startswith("0.00 %"), r)    # sigma_zz
         self.assertIn("differs: u_surface, u_mean, u_surface effect", r[13])
 
+    def test_a_sample_begun_before_the_steady_start_is_said(self):
+        # the preset's case judged again by the test in force: steady from 50 t0, its
+        # profiles still from 0 (the earlier start); its blocks 0.9 before 50 t0, 1 after
+        import json
+        d = os.path.join(self.runs, "paper-particles-fast", "theta24", f"f10-G0.5-n{NPHASE}", "vibrate")
+        with open(os.path.join(d, "steady.json"), "w") as fh:
+            json.dump({"steady": True, "from_first_time": 50.0}, fh)
+        with open(os.path.join(d, "steady.csv"), "w") as fh:
+            fh.write("cycle,time,u_surface,u_mean,bvf,ke\n0,0,0.9,1,0.6,1\n1,50,1.0,1,0.6,1\n2,100,1.0,1,0.6,1\n")
+        r = self.row("24 deg, f = 10")
+        self.assertIn("preset: sampled from 0 t0, 50 t0 before its steady start, the mean u_surface from the "
+                      "steady start +3.45%", r[13])
+        self.assertNotIn("reference: sampled", r[13])
+
     def test_an_nv_flow_has_its_one_bin(self):
         r = self.row("24 deg, NV")
         self.assertTrue(r[2].startswith("+0.00 % (+0.0 SE)"), r)

@@ -11,7 +11,7 @@ import os
 
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
-from .stage_report import not_finished, stage_summary
+from .stage_report import early_sample, not_finished, stage_summary
 from . import preset_rule
 from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, Value, mean_of, value_of
 from .window_scatter import choose, note, sample_window
@@ -180,6 +180,14 @@ def unsteady(m, ref):
     away is compared over its last window, not at a steady state)."""
     notes = [f"{who}: {x['steady']}" for who, x in (("preset", m), ("reference", ref))
              if x["steady"].lower().startswith("not steady")]  # found not steady, not just unchecked
+    # judged again after its dumps were gone (rejudge_steady.py), a case's profiles may
+    # average from before its steady start: a window the test in force does not pass
+    for who, x in (("preset", m), ("reference", ref)):
+        early = early_sample(x["dir"])
+        if early:
+            shift = f", the mean u_surface from the steady start {early['shift']:+.2%}" if early["shift"] is not None else ""
+            notes.append(f"{who}: sampled from {early['first']:.4g} t0, {early['early']:.4g} t0 before its steady "
+                         f"start{shift}")
     return f"; {', '.join(notes)}" if notes else ""
 
 
