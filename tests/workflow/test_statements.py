@@ -30,6 +30,15 @@ class Statements(unittest.TestCase):
                       "started from the NV state start from a slowly creeping bed", text)
         self.assertIn("- 19 deg NV control: not run.", text)
 
+    def test_the_tally_keeps_the_studys_statements_apart_from_spec_8s_extensions(self):
+        # 24 degrees, f = 0.1 (the study's) and f = 0.2 (SPEC 8's "the same at f = 0.2")
+        rows = [{"angle": "24", "finding": f"f = {f}: phi lower than NV over the cycle", "measured": "",
+                 "verdict": v} for f, v in (("0.1", "consistent"), ("0.2", "not consistent"))]
+        tally = [x for x in reproduction.statements_section(self.a, [finding("undecided")] + rows)
+                 if x.startswith("The study's own")]
+        self.assertEqual(tally, ["The study's own statements above: 1 consistent, 1 undecided; SPEC 8's "
+                                 "extensions of them (rows in brackets): 1 not consistent."])
+
     def test_a_static_bed_needs_no_such_note(self):
         self.assertNotIn("did not come to rest", self.text("consistent"))
 

@@ -14,7 +14,7 @@ import os
 import shutil
 import time
 
-from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, Run, cell, ratio, read_rows, value_of
+from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, UNDECIDED, VERDICTS, Run, cell, ratio, read_rows, value_of
 from .files import load_json, write_atomic
 from .layout import case_dir, flow_dir, scene_dir
 from .findings import findings_of
@@ -404,7 +404,7 @@ def statements_section(a, findings):
             lines.append(f"| {statement} | {prefix} | not measured yet | |")
         for r in rows:
             lines.append(f"| {statement} | {cell(r['finding'])} | {cell(r['measured'])} | {r['verdict']} |")
-    lines.append("")
+    lines += ["", verdict_tally(findings)]
     for theta in a.thetas.split():
         state = nv_control(flow_dir(a.scene_dir, theta))
         lines.append(f"- {theta} deg NV control: " + (state or not_finished(flow_dir(a.scene_dir, theta))) + ".")
@@ -419,6 +419,25 @@ def statements_section(a, findings):
                          "vibrated cases started from the NV state start from a slowly creeping bed, not "
                          "from the static bed of the study's protocol; the NV control is that creep.")
     return lines + [""]
+
+
+def extends(statement):
+    """A headline row that states SPEC 8's extension of the study (its "(the same at f =
+    0.2)", "(SPEC 8 extends ...)"), not a statement the study made."""
+    return ": (" in statement
+
+
+def verdict_tally(findings):
+    """One line: the verdicts of the rows above, the study's own statements apart from
+    SPEC 8's extensions of them, so that a count cited is the study's."""
+    groups = {True: {}, False: {}}
+    for statement, angle, prefix in HEADLINES:
+        for r in matching(findings, angle, [prefix]):
+            tally = groups[extends(statement)]
+            tally[r["verdict"]] = tally.get(r["verdict"], 0) + 1
+    text = lambda t: ", ".join(f"{t[v]} {v}" for v in VERDICTS if v in t) or "none measured"  # noqa: E731
+    return (f"The study's own statements above: {text(groups[False])}; SPEC 8's extensions of them "
+            f"(rows in brackets): {text(groups[True])}.")
 
 
 def headline_section(a, scatter):
