@@ -100,5 +100,23 @@ class RunTable(unittest.TestCase):
             json.dump(record, fh)
         self.assertIn("| flow | rest | 0.1 | steady within its error only |", self.row(d))
 
+class OtherResolutions(unittest.TestCase):
+    def test_a_case_run_at_another_phase_resolution_is_costed_beside_the_campaigns(self):
+        import argparse
+        from vibrochute.layout import case_dir
+        root = tempfile.mkdtemp(prefix="vc-runtable-")
+        self.addCleanup(shutil.rmtree, root, True)
+        for n in ("8", "40"):
+            vibrate(os.path.dirname(case_dir(root, "19", "0.1", "0.5", n)), "vibrate", "0.1-n8" if n == "40" else None)
+        a = argparse.Namespace(thetas="19", freqs="0.1 0.2", gamma="0.5", nphase="8")
+        self.assertEqual([label for label, _ in reproduction.other_resolutions(a, root, "19")],
+                         ["19 deg, f = 0.1 (40 phases)"])
+        lines = reproduction.runs_section(a, root, "Runs")
+        self.assertTrue(any(x.startswith("| 19 deg, f = 0.1 (40 phases) | vibrate | from f = 0.1, 8 phases;")
+                            for x in lines), lines)
+        # both cases' loop times (36 s each) in the total
+        self.assertIn("All stages: 0.02 h of LIGGGHTS loop time", "\n".join(lines))
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -297,6 +297,7 @@ def runs_section(a, scene_dir, title):
         stages += [(f"{theta} deg, NV control", flow_dir(scene_dir, theta))]
         stages += [(f"{theta} deg, f = {f}", case_dir(scene_dir, theta, f, a.gamma, a.nphase))
                    for f in a.freqs.split()]
+        stages += other_resolutions(a, scene_dir, theta)
     total_wall = total_as = 0.0
     unknown = []
     for label, d in stages:
@@ -310,6 +311,19 @@ def runs_section(a, scene_dir, title):
               "(unfinished stages as far as they ran)"
               + (f"; cost unknown (no LIGGGHTS logs kept): {', '.join(unknown)}." if unknown else "."), ""]
     return lines
+
+
+def other_resolutions(a, scene_dir, theta):
+    """(label, stage) of the cases run again at another phase resolution (NPHASE=40
+    VIB_FROM=F-n8): part of the campaign's cost, beside the campaign's own cases."""
+    out = []
+    for f in a.freqs.split():
+        own = case_dir(scene_dir, theta, f, a.gamma, a.nphase)
+        for d in sorted(glob.glob(case_dir(scene_dir, theta, f, a.gamma, "*"))):
+            if d != own:
+                n = os.path.basename(os.path.dirname(d)).rsplit("-n", 1)[-1]
+                out.append((f"{theta} deg, f = {f} ({n} phases)", d))
+    return out
 
 
 def run_row(label, d):
