@@ -117,6 +117,22 @@ class OtherResolutions(unittest.TestCase):
         # both cases' loop times (36 s each) in the total
         self.assertIn("All stages: 0.02 h of LIGGGHTS loop time", "\n".join(lines))
 
+    def test_a_presets_nv_controls_are_told_below_its_table(self):
+        import argparse
+        root = tempfile.mkdtemp(prefix="vc-runtable-")
+        self.addCleanup(shutil.rmtree, root, True)
+        d = stage_dir(os.path.join(root, "theta24"), "flow", {"stage": "flow", "final_step": 5000000, "dt": 1e-4,
+                                                              "params": {"dt_max": "1e-4"}})
+        with open(os.path.join(d, "flow-check.json"), "w") as fh:
+            json.dump({"window": [300, 500], "steady": True,
+                       "thermo": {"u_x": {"mean": 11.4, "relative_drift": -0.0039}}}, fh)
+        a = argparse.Namespace(thetas="24", freqs="0.2", gamma="0.5", nphase="8")
+        told = [x for x in reproduction.runs_section(a, root, "Runs") if x.startswith("- 24 deg NV control")]
+        self.assertEqual(len(told), 1)
+        self.assertIn("500 t0 from rest; flow check over 300-500 t0", told[0])
+        self.assertEqual([x for x in reproduction.runs_section(a, root, "Runs", nv_checks=False)
+                          if x.startswith("- 24 deg NV control")], [])
+
 
 if __name__ == "__main__":
     unittest.main()

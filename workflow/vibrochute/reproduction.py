@@ -284,9 +284,10 @@ def approach_section(a):
     return lines + [""]
 
 
-def runs_section(a, scene_dir, title):
+def runs_section(a, scene_dir, title, nv_checks=True):
     """Per case of one campaign (scene_dir): how it started, how long it ran, whether
-    steady, its cost."""
+    steady, its cost; and its NV controls' flow checks (nv_checks: the reference's are
+    beside the study's statements instead)."""
     lines = [f"## {title}", "",
              "Wall time and atom-steps are LIGGGHTS' loop times and step counts summed over "
              "every log of the stage (all attempts); t0 run is the stage's final step times dt.",
@@ -310,7 +311,8 @@ def runs_section(a, scene_dir, title):
     lines += ["", f"All stages: {total_wall / 3600:.3g} h of LIGGGHTS loop time, {total_as:.3g} atom-steps "
               "(unfinished stages as far as they ran)"
               + (f"; cost unknown (no LIGGGHTS logs kept): {', '.join(unknown)}." if unknown else "."), ""]
-    return lines
+    checks = [(theta, nv_control(flow_dir(scene_dir, theta))) for theta in a.thetas.split()] if nv_checks else []
+    return lines + [f"- {theta} deg NV control: {state}." for theta, state in checks if state] + [""]
 
 
 def other_resolutions(a, scene_dir, theta):
@@ -769,7 +771,7 @@ def write(a):
              f"{a.nphase} phase bins). The study: \"Solid-like and liquid-like granular flows on "
              "inclined surfaces under vibration - implications for earthquake-induced landslides\". "
              "Where our result differs from the study's statement the verdict says so.", ""]
-    lines += runs_section(a, a.scene_dir, "Runs and their cost (reference preset)")
+    lines += runs_section(a, a.scene_dir, "Runs and their cost (reference preset)", nv_checks=False)
     lines += approach_section(a)
     lines += statements_section(a, findings)
     lines += untested_section()
