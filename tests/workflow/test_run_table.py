@@ -109,8 +109,7 @@ class OtherResolutions(unittest.TestCase):
         for n in ("8", "40"):
             vibrate(os.path.dirname(case_dir(root, "19", "0.1", "0.5", n)), "vibrate", "0.1-n8" if n == "40" else None)
         a = argparse.Namespace(thetas="19", freqs="0.1 0.2", gamma="0.5", nphase="8")
-        self.assertEqual([label for label, _ in reproduction.other_resolutions(a, root, "19")],
-                         ["19 deg, f = 0.1 (40 phases)"])
+        self.assertEqual([(f, n) for f, n, _ in reproduction.other_resolutions(a, root, "19")], [("0.1", "40")])
         lines = reproduction.runs_section(a, root, "Runs")
         self.assertTrue(any(x.startswith("| 19 deg, f = 0.1 (40 phases) | vibrate | from f = 0.1, 8 phases;")
                             for x in lines), lines)

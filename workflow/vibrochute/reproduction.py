@@ -298,7 +298,8 @@ def runs_section(a, scene_dir, title, nv_checks=True):
         stages += [(f"{theta} deg, NV control", flow_dir(scene_dir, theta))]
         stages += [(f"{theta} deg, f = {f}", case_dir(scene_dir, theta, f, a.gamma, a.nphase))
                    for f in a.freqs.split()]
-        stages += other_resolutions(a, scene_dir, theta)
+        # cases run again at another phase resolution: part of the campaign's cost
+        stages += [(f"{theta} deg, f = {f} ({n} phases)", d) for f, n, d in other_resolutions(a, scene_dir, theta)]
     total_wall = total_as = 0.0
     unknown = []
     for label, d in stages:
@@ -316,15 +317,14 @@ def runs_section(a, scene_dir, title, nv_checks=True):
 
 
 def other_resolutions(a, scene_dir, theta):
-    """(label, stage) of the cases run again at another phase resolution (NPHASE=40
-    VIB_FROM=F-n8): part of the campaign's cost, beside the campaign's own cases."""
+    """(f, phase bins, stage) of the cases at theta run again at another phase resolution
+    (NPHASE=40 VIB_FROM=F-n8) than the campaign's a.nphase."""
     out = []
     for f in a.freqs.split():
         own = case_dir(scene_dir, theta, f, a.gamma, a.nphase)
         for d in sorted(glob.glob(case_dir(scene_dir, theta, f, a.gamma, "*"))):
             if d != own:
-                n = os.path.basename(os.path.dirname(d)).rsplit("-n", 1)[-1]
-                out.append((f"{theta} deg, f = {f} ({n} phases)", d))
+                out.append((f, os.path.basename(os.path.dirname(d)).rsplit("-n", 1)[-1], d))
     return out
 
 
@@ -567,13 +567,12 @@ def resolution_section(a):
     binning cannot change (same_state)."""
     found = []
     for theta in a.thetas.split():
-        for f in a.freqs.split():
+        for f, _, other in other_resolutions(a, a.scene_dir, theta):
             base = case_dir(a.scene_dir, theta, f, a.gamma, a.nphase)
             coarse = bulk_balance(base)
-            for other in sorted(glob.glob(case_dir(a.scene_dir, theta, f, a.gamma, "*"))):
-                fine = bulk_balance(other) if coarse and other != base else None
-                if fine:
-                    found.append((theta, f, base, other, coarse, fine))
+            fine = bulk_balance(other) if coarse else None
+            if fine:
+                found.append((theta, f, base, other, coarse, fine))
     if not found:
         return []
     lines = ["## Phase resolution of the momentum balance", "",
