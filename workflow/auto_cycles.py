@@ -7,7 +7,7 @@ Runs the stage (workflow/stage.py) in chunks of --chunk-time t0; after each chun
 `chutepost steady --block-time B --min-time W` whether the bulk series, averaged over
 blocks of B t0, have been free of a trend over a window of at least W t0; stops once
 --sample-time t0 have been run after the steady start, or says so and exits 5 when
---max-time passes without that. Defaults: the scene's vib_chunk_time, vib_sample_time,
+--max-time passes without that (recorded in DIR/stopped.json). Defaults: the scene's vib_chunk_time, vib_sample_time,
 vib_max_time, steady_block_time, steady_min_time (workflow/scenes/NAME.vars). Every
 chunk is resumable like any stage. The steady start is in DIR/steady.json (from_time),
 which `chutepost profiles --from-steady` reads so that only the steady part is averaged.
@@ -15,6 +15,7 @@ which `chutepost profiles --from-steady` reads so that only the steady part is a
     auto_cycles.py --dir DIR --chutepost BIN [stage.py vibrate options ...]
 """
 import argparse
+import json
 import math
 import os
 import subprocess
@@ -24,7 +25,7 @@ from vibrochute.files import load_json, write_atomic
 from vibrochute.layout import ROOT
 from vibrochute.params import BadParameter, number
 from vibrochute.stage import collect_params, parse_args
-from vibrochute.stagedir import dumps_pruned, held_steps
+from vibrochute.stagedir import STOPPED, dumps_pruned, held_steps
 from vibrochute.steady_test import TIMES, scene_times, steady_command
 
 
@@ -62,6 +63,15 @@ def cycles_done(stage_dir):
     return -(-held_steps(stage_dir) // int(vib["period_steps"]))
 
 
+def record_stop(path, times, ran, steady, after):
+    """DIR/stopped.json: the case stopped at its --max-time (vibrochute.stagedir.stopped),
+    with what it had: how long it ran, whether the test found it steady, the t0 sampled."""
+    meta = load_json(os.path.join(os.path.dirname(path), "meta.json")) or {}
+    record = {"max_time": times["max_time"], "sample_time": times["sample_time"], "ran_t0": ran,
+              "final_step": meta.get("final_step"), "steady": bool(steady["steady"]), "sampled_t0": after}
+    write_atomic(path, json.dumps(record, indent=1) + "\n")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--dir", required=True)
@@ -87,6 +97,9 @@ def main():
     # the cycles it holds
     cycles = max(chunk, cycles_done(a.dir))
     label = f"[auto {os.path.relpath(a.dir)}]"
+    stop_record = os.path.join(a.dir, STOPPED)
+    if os.path.exists(stop_record):  # going on (a larger MAX_TIME): no longer stopped
+        os.remove(stop_record)
     while True:
         cmd = [sys.executable, os.path.join(ROOT, "workflow", "stage.py"), "vibrate", "--dir", a.dir,
                *stage_args, "--var", f"cycles={cycles}"]
@@ -111,6 +124,7 @@ def main():
             print(f"{label} not steady with {t['sample_time']:g} t0 to sample within --max-time "
                   f"{t['max_time']:g} t0; stopping (the run so far is kept; raise MAX_TIME to go on)",
                   file=sys.stderr)
+            record_stop(stop_record, t, ran, steady, after)
             return 5
         # steady: the cycles still to sample; not yet: another chunk
         cycles = min(most, cycles + (to_cycles(t["sample_time"] - after) if steady["steady"] else chunk))

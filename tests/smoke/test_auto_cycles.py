@@ -8,6 +8,7 @@ import subprocess
 import unittest
 
 import smokelib as S
+from vibrochute.stage_report import not_finished
 
 ARGS = ["SCENE=smoke", f"RUNS={S.RUNS}", "NP=1", "CYCLES=auto", "CHUNK_TIME=1",
         "VARS=atom_format=text atom_ext=txt"]
@@ -57,6 +58,15 @@ class AutoCycles(unittest.TestCase):
         res = make("THETA=19", "FREQ=1", "SAMPLE_TIME=1000", "MAX_TIME=20")
         self.assertNotEqual(res.returncode, 0)
         self.assertIn("within --max-time 20 t0; stopping", res.stderr)
+        # recorded, so that a report tells a case stopped for good from one between chunks
+        d = os.path.join(S.scene_dir(), "theta19", "f1-G0.5-n8", "vibrate")
+        with open(os.path.join(d, "stopped.json")) as fh:
+            record = json.load(fh)
+        self.assertEqual((record["max_time"], record["sample_time"]), (20, 1000))
+        self.assertEqual(record["final_step"], S.load_meta(d)["final_step"])
+        self.assertGreaterEqual(record["ran_t0"], 20)
+        self.assertRegex(not_finished(d), r"^stopped at MAX_TIME 20 t0: (not steady|steady, [0-9.]+ of 1000 t0 sampled) "
+                                          r"after 2\d t0$")
 
 
 

@@ -72,6 +72,16 @@ class FastPath(unittest.TestCase):
         self.assertEqual(picks["24:0"][0], "balanced")
         self.assertIn("fast: differs from the reference (u_surface, u_mean)", picks["24:0"][1])
 
+    def test_a_preset_whose_case_stopped_unsteady_gives_way(self):
+        # balanced's 24:0.2 ran to its MAX_TIME without a steady sample: not shown to agree
+        record = {"max_time": 2000.0, "sample_time": 200.0, "ran_t0": 2000.0, "final_step": 1,
+                  "steady": False, "sampled_t0": 0.0}
+        stops = {("balanced", "24", "0.2"): record}
+        with mock.patch.object(fast_path, "given_up", lambda a, p, t, f: stops.get((p, t, f))):
+            preset, why, _, _ = fast_path.choice(self.a, "24", "0.2", None)
+        self.assertEqual(preset, "reference")
+        self.assertIn("balanced: stopped at MAX_TIME 2000 t0: not steady after 2000 t0", why)
+
     def test_cost_counts_every_needed_stage_once(self):
         text = "\n".join(fast_path.lines(self.a, None))
         # reference: base, bed, NV, f = 1; balanced: base, bed, NV, f = 0.2 (its stages

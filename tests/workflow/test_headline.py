@@ -3,7 +3,6 @@ velocity over the NV control's is a ratio only over a flowing bed; over a bed at
 19 degree NV control, u_surface about 1e-7) it is noise over noise and says so instead of
 printing a ratio of millions."""
 import argparse
-import os
 import shutil
 import tempfile
 import unittest

@@ -81,6 +81,30 @@ class NotFinished(unittest.TestCase):
             verdict(tmp, "steady.json", True)  # steady: sampling until SAMPLE_TIME
             self.assertEqual(not_finished(tmp), "sampling at 440 t0")
 
+    def test_a_case_stopped_at_max_time_says_so_while_it_holds_that_run(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            stage(tmp, "vibrate", {"dt_max": "1e-4", "freq": "0.2", "nphase": "8"}, [4300000, 5000000],
+                  status="done", final_step=5000000)
+            verdict(tmp, "steady.json", False)
+            with open(os.path.join(tmp, "bulk_series.csv"), "w") as f:
+                f.write("step\n")
+            record = {"max_time": 500.0, "sample_time": 200.0, "ran_t0": 500.0, "final_step": 5000000,
+                      "steady": False, "sampled_t0": 0.0}
+            with open(os.path.join(tmp, "stopped.json"), "w") as f:
+                json.dump(record, f)
+            self.assertEqual(not_finished(tmp), "stopped at MAX_TIME 500 t0: not steady after 500 t0")
+            self.assertIsNone(stage_summary(tmp))
+            # continued with a larger MAX_TIME: its newest restart is beyond that run
+            with open(os.path.join(tmp, "restart", "state.5100000.restart"), "w") as f:
+                f.write("x")
+            self.assertEqual(not_finished(tmp), "not steady yet at 510 t0")
+            # ... or the record is of another run than the one meta.json holds
+            os.remove(os.path.join(tmp, "restart", "state.5100000.restart"))
+            record["final_step"] = 4300000
+            with open(os.path.join(tmp, "stopped.json"), "w") as f:
+                json.dump(record, f)
+            self.assertEqual(not_finished(tmp), "not steady yet at 500 t0")
+
     def test_a_case_continued_to_more_cycles_is_not_finished(self):
         with tempfile.TemporaryDirectory() as tmp:
             stage(tmp, "vibrate", {"dt_max": "1e-4", "freq": "0.2", "nphase": "8"}, [500000, 600000],

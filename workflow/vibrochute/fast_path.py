@@ -12,7 +12,8 @@ from . import preset_rule
 from .files import load_json
 from .layout import scene_dir
 from .preset_compare import AGREE, agreement, measures, stage_of
-from .stage_report import stage_summary
+from .stage_report import stage_summary, stopped_text
+from .stagedir import stopped
 from .thermo import loop_totals
 from .warm_start import start_kind
 
@@ -24,14 +25,18 @@ TARGET_CORES = 2
 
 def choice(a, theta, freq, scatter):
     """(preset, why, its measures or None, the reference's or None) of one case: the
-    first of a.presets (fastest first) the rule allows and no measurement contradicts;
-    else the reference. The rule reads the reference case's bed, or before that case has
+    first of a.presets (fastest first) the rule allows, no measurement contradicts and
+    that did not stop at its MAX_TIME unsteady; else the reference. The rule reads the reference case's bed, or before that case has
     run its NV control's."""
     ref = measures(a, "reference", theta, freq, scatter)
     bed = ref or measures(a, "reference", theta, 0, scatter)
     reasons = []
     for preset in a.presets.split():
         m = measures(a, preset, theta, freq, scatter)
+        record = given_up(a, preset, theta, freq) if m is None else None
+        if record:  # it had its chance: not shown to agree
+            reasons.append(f"{preset}: {stopped_text(record)}")
+            continue
         if float(freq) > 0:
             if bed is None:
                 reasons.append(f"{preset}: the rule needs a reference stage of {theta} deg")
@@ -53,6 +58,12 @@ def choice(a, theta, freq, scatter):
         why += ", agrees with the reference" if m is not None and ref is not None else ", not compared yet"
         return preset, "; ".join(reasons + [f"{preset}: {why}"]), m, ref
     return "reference", "; ".join(reasons) or "no preset asked for", ref, ref
+
+
+def given_up(a, preset, theta, freq):
+    """The record of a preset's case that auto_cycles stopped at its MAX_TIME without a
+    steady sample (vibrochute.stagedir.stopped), else None."""
+    return stopped(stage_of(a, preset, theta, freq))
 
 
 def nv_agrees(a, preset, theta, scatter):
@@ -167,7 +178,8 @@ def lines(a, scatter):
     cost (every stage it needs, once)."""
     out = ["### The fast path (validated where compared)", "",
            f"Per case the fastest preset of `{a.presets}` valid by the rule and not contradicted by a "
-           "measured comparison (the case's own, or its NV control's: the case starts from that flow), "
+           "measured comparison (the case's own, or its NV control's: the case starts from that flow) "
+           "and not stopped at its MAX_TIME without a steady sample, "
 
            f"else the reference; its numbers against the reference's (u_surface, u_mean, "
            f"BVF within {AGREE:.0%} or 2 SE, the vibration effects (u_surface's rise, BVF's change) within "

@@ -7,7 +7,7 @@ import os
 from .files import load_json
 from .params import BadParameter, neighbour_of, number, phase_locking
 from .profiles import phase_rows, read_csv
-from .stagedir import held_steps, stage_finished
+from .stagedir import held_steps, stage_finished, stopped
 from .steady_test import by_equivalence_test
 from .flow_criterion import STATIC_KE, STATIC_U, at_rest_since
 from .thermo import loop_totals, stage_thermo
@@ -126,13 +126,17 @@ def not_finished(stage_dir):
     """Why a stage has no results: "not run", how far it got (its newest restart times
     its step): "unfinished at T t0" (running, stopped or given up), "not steady yet at T
     t0" (a CYCLES=auto case whose last steady test said no, or a flow whose last check
-    did), "sampling at T t0" (a CYCLES=auto case found steady, still running), or that it
-    finished but was not post-processed."""
+    did), "sampling at T t0" (a CYCLES=auto case found steady, still running), "stopped
+    at MAX_TIME ..." (a CYCLES=auto case given up: stopped_text), or that it finished but
+    was not post-processed."""
     meta = load_json(os.path.join(stage_dir, "meta.json"))
     if not meta:
         return "not run"
     if stage_finished(stage_dir, meta):
         return "finished, not post-processed"
+    record = stopped(stage_dir, meta)
+    if record:
+        return stopped_text(record)
     dt = stage_dt(meta)
     if dt is None:
         return "unfinished"
@@ -145,6 +149,13 @@ def not_finished(stage_dir):
     if verdict and not verdict.get("steady"):
         return f"not steady yet at {held}"
     return f"sampling at {held}" if verdict and not flow else f"unfinished at {held}"
+
+
+def stopped_text(record):
+    """What a case stopped at its MAX_TIME had (vibrochute.stagedir.stopped)."""
+    had = (f"steady, {record['sampled_t0']:.4g} of {record['sample_time']:.4g} t0 sampled" if record["steady"]
+           else "not steady")
+    return f"stopped at MAX_TIME {record['max_time']:.4g} t0: {had} after {record['ran_t0']:.4g} t0"
 
 
 # chutepost steady's equivalence test (postproc/src/cg/steady.hpp, cmd_steady.cpp): a

@@ -179,6 +179,25 @@ RUNNING_RESTARTS = 3
 # history once early dumps are gone (pruned, or left behind by workflow/pack_state.py)
 BULK_SERIES = "bulk_series.csv"
 
+# A CYCLES=auto case that auto_cycles stopped at its --max-time without a steady sample:
+# written by the step that gave up, so that a report can tell a case that stopped for
+# good from one between chunks (MAX_TIME is a make option, not in meta.json)
+STOPPED = "stopped.json"
+
+
+def stopped(stage_dir, meta=None):
+    """The record auto_cycles wrote when it stopped this case at its --max-time, while it
+    still holds the same run (nothing beyond that final step; a case continued with a
+    larger MAX_TIME has moved on), else None."""
+    record = load_json(os.path.join(stage_dir, STOPPED))
+    meta = meta if meta is not None else load_json(os.path.join(stage_dir, "meta.json"))
+    if not record or not meta or meta.get("status") != "done":
+        return None
+    final = int(meta.get("final_step") or 0)
+    if record.get("final_step") != final or held_steps(stage_dir) > final:
+        return None
+    return record
+
 
 def dump_frames(stage_dir):
     """{step: [paths]} of the frames in the stage's dumps/ (atoms.<step>.<ext>,
