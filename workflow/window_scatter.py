@@ -4,15 +4,19 @@ run: the standard deviation of the means of back-to-back sample windows, relativ
 their mean (vibrochute/window_scatter.py says why the profiles' SEs need it and how the
 preset table, the findings and the report use it).
 
-    python3 workflow/window_scatter.py SOURCE --scene paper --theta 24 --from 1800 [--window 200]
-        [--every 10] [--out docs/measured/window-scatter-paper.json]
+    python3 workflow/window_scatter.py SOURCE [SOURCE ...] --scene paper --theta 24 --from 1800[,T2 ...]
+        [--window 200] [--every 10] [--out docs/measured/window-scatter-paper.json]
 
 SOURCE: a flow stage directory (its LIGGGHTS logs), a vibrated one (whole cycles per
 window: at a frequency whose period divides the window), or a flow-history CSV
 (workflow/flow_history.py writes one beside its report). --from: the end of the first
 window counted, t0: the windows must start where the run is steady, after its approach
-(the report gives what the approach fit leaves at the first window's start). --window: the sample
-window the scatter is for (default: the scene's nv_sample_time).
+(the report gives what the approach fit leaves at the first window's start); one time, or a
+comma list with one per source. --window: the sample window the scatter is for (default:
+the scene's nv_sample_time). Several sources (cases at one angle and other f, each with
+its own mean and steady start) give one scatter, pooled: sqrt(sum (n - 1) s_i^2 / sum (n - 1))
+of their relative standard deviations s_i over n windows each (two windows at least each,
+and at least 2 degrees of freedom in all; one source needs 3 windows).
 
 Writes the JSON (default docs/measured/window-scatter-SCENE.json) and a markdown report
 beside it; exit 2 on unreadable input or fewer than 3 windows.
@@ -41,51 +45,91 @@ def approach_residual(table, t_from, fit_from=200.0):
     return tau, d * math.exp(-t_from / tau) / u_inf
 
 
-def measure(a):
-    table = ws.thermo_windows(a.source, a.every)
+def measure_one(source, t_from, a, least):
+    """(thermo table, window means, (mean, sd)) of one source."""
+    table = ws.thermo_windows(source, a.every)
     if not table:
-        raise ValueError(f"{a.source}: no thermo rows")
-    means = ws.window_means(table, a.t_from, a.window)
-    result = ws.mean_and_sd(means)
+        raise ValueError(f"{source}: no thermo rows")
+    means = ws.window_means(table, t_from, a.window)
+    result = ws.mean_and_sd(means, least)
     if result is None:
-        raise ValueError(f"{a.source}: {len(means)} window(s) of {a.window:g} t0 ending at {a.t_from:g} t0 "
-                         f"or later, expected at least {ws.MIN_WINDOWS} (the run ends at {max(table):g} t0)")
+        raise ValueError(f"{source}: {len(means)} window(s) of {a.window:g} t0 ending at {t_from:g} t0 "
+                         f"or later, expected at least {least} (the run ends at {max(table):g} t0)")
     return table, means, result
 
 
-def report(a, command, table, means, result):
+def froms_of(a):
+    """--from per source: one value for all, or a comma list, one per source."""
+    try:
+        froms = [float(x) for x in a.t_from.split(",")]
+    except ValueError:
+        raise ValueError(f"--from {a.t_from}: expected a time in t0 or a comma list of them, one per source")
+    if len(froms) == 1:
+        froms *= len(a.source)
+    if len(froms) != len(a.source):
+        raise ValueError(f"--from {a.t_from}: expected one time or {len(a.source)} (one per source), "
+                         f"found {len(froms)}")
+    return froms
+
+
+def measure(a):
+    """[(source, from, table, means, (mean, sd))] and the pooled (relative, dof). One
+    source needs MIN_WINDOWS windows; several, two each and MIN_WINDOWS - 1 degrees of
+    freedom in all (a case at another f has its own mean: only its scatter is shared)."""
+    least = ws.MIN_WINDOWS if len(a.source) == 1 else 2
+    runs = [(src, t, *measure_one(src, t, a, least)) for src, t in zip(a.source, froms_of(a))]
+    pooled = ws.pooled_relative([(mean, sd, len(means)) for *_, means, (mean, sd) in runs])
+    if pooled[1] < ws.MIN_WINDOWS - 1:
+        raise ValueError(f"{pooled[1]} degree(s) of freedom in all, expected at least {ws.MIN_WINDOWS - 1}")
+    return runs, pooled
+
+
+def source_lines(a, source, t_from, table, means, result):
     mean, sd = result
     # a vibrated case's velocity oscillates within each cycle: no monotonic approach to fit
-    vibrated = os.path.isdir(a.source) and (load_json(os.path.join(a.source, "meta.json")) or {}).get("stage") == "vibrate"
-    fit = None if vibrated else approach_residual(table, a.t_from - a.window)
-    data = {"generated_by": "workflow/window_scatter.py", "command": command, "scene": a.scene,
-            "theta": a.theta, "source": a.source, "window_t0": a.window, "from_t0": a.t_from,
-            "windows": len(means), "u_x": {"mean": mean, "sd": sd, "relative_scatter": sd / mean},
-            "window_means": [{"t_end": t, "u_x": m} for t, m in means]}
-    lines = [f"# Window-to-window scatter of the mean velocity, {a.scene} scene, {a.theta:g} degrees "
-             "(generated by workflow/window_scatter.py)", "", f"Command: `{command}`.", "",
-             f"Mean u_x of the flow particles (thermo, {a.every:g} t0 means) over back-to-back "
-             f"{a.window:g} t0 windows ending at {a.t_from:g} t0 and after:", "",
+    vibrated = os.path.isdir(source) and (load_json(os.path.join(source, "meta.json")) or {}).get("stage") == "vibrate"
+    fit = None if vibrated else approach_residual(table, t_from - a.window)
+    lines = [f"`{source}`: mean u_x of the flow particles (thermo, {a.every:g} t0 means) over back-to-back "
+             f"{a.window:g} t0 windows ending at {t_from:g} t0 and after:", "",
              "| window / t0 | mean u_x / (g d)^1/2 |", "|---|---|"]
     lines += [f"| {t - a.window:g}-{t:g} | {m:.5g} |" for t, m in means]
     lines += ["", f"{len(means)} windows: mean {mean:.5g}, standard deviation {sd:.3g} = "
-              f"**{sd / mean:.2%}** of the mean per {a.window:g} t0 window (a standard deviation of "
-              f"{len(means)} values is itself uncertain by about 1 / sqrt(2 ({len(means)} - 1)) = "
-              f"{1 / math.sqrt(2 * (len(means) - 1)):.0%}; back-to-back windows of a flow that "
-              "remembers its state for about a window are not independent, which makes it, if "
-              "anything, smaller than the truth)."]
+              f"**{sd / mean:.2%}** of the mean per {a.window:g} t0 window."]
     if fit:
         lines.append(f"The approach fit u_inf - D exp(-t / tau) (tau = {fit[0]:.3g} t0, from 200 t0 on) "
-                     f"leaves {fit[1]:.2%} of u_inf at {a.t_from - a.window:g} t0, the start of the first window.")
+                     f"leaves {fit[1]:.2%} of u_inf at {t_from - a.window:g} t0, the start of the first window.")
+    return lines + [""]
+
+
+def report(a, command, runs, pooled):
+    relative, dof = pooled
+    entries = [{"source": src, "from_t0": t, "windows": len(means),
+                "u_x": {"mean": mean, "sd": sd, "relative_scatter": sd / mean},
+                "window_means": [{"t_end": te, "u_x": m} for te, m in means]}
+               for src, t, _, means, (mean, sd) in runs]
+    data = {"generated_by": "workflow/window_scatter.py", "command": command, "scene": a.scene,
+            "theta": a.theta, "window_t0": a.window, "windows": sum(e["windows"] for e in entries),
+            "u_x": {"relative_scatter": relative, "dof": dof}, "sources": entries}
+    lines = [f"# Window-to-window scatter of the mean velocity, {a.scene} scene, {a.theta:g} degrees "
+             "(generated by workflow/window_scatter.py)", "", f"Command: `{command}`.", ""]
+    for run in runs:
+        lines += source_lines(a, *run)
+    pooled_text = (f"Pooled over the {len(runs)} runs (each about its own mean): " if len(runs) > 1 else "")
+    lines.append(f"{pooled_text}**{relative:.2%}** of the mean velocity per {a.window:g} t0 window, "
+                 f"{dof} degree(s) of freedom (a standard deviation so estimated is itself uncertain by about "
+                 f"1 / sqrt(2 x {dof}) = {1 / math.sqrt(2 * dof):.0%}; back-to-back windows of a flow that "
+                 "remembers its state for about a window are not independent, which makes it, if "
+                 "anything, smaller than the truth).")
     return data, "\n".join(lines) + "\n"
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("source")
+    p.add_argument("source", nargs="+")
     p.add_argument("--scene", required=True)
     p.add_argument("--theta", type=float, required=True)
-    p.add_argument("--from", dest="t_from", type=float, required=True, help="end of the first window, t0")
+    p.add_argument("--from", dest="t_from", required=True,
+                   help="end of the first window, t0; a comma list: one per source")
     p.add_argument("--window", type=float, help="window length, t0 (default: the scene's nv_sample_time)")
     p.add_argument("--every", type=float, default=10.0, help="thermo averaging, t0")
     p.add_argument("--out")

@@ -54,12 +54,43 @@ class MeasureScript(unittest.TestCase):
         res, data, report, _ = self.measure(speed, 1200, "--from", "600")
         self.assertEqual(res.returncode, 0, res.stderr)
         self.assertEqual(data["windows"], 4)
-        self.assertAlmostEqual(data["u_x"]["mean"], 11.1, places=9)
-        self.assertAlmostEqual(data["u_x"]["sd"], math.sqrt(4 * 0.1 ** 2 / 3), places=9)
+        self.assertAlmostEqual(data["sources"][0]["u_x"]["mean"], 11.1, places=9)
+        self.assertAlmostEqual(data["sources"][0]["u_x"]["sd"], math.sqrt(4 * 0.1 ** 2 / 3), places=9)
+        self.assertEqual(data["u_x"]["dof"], 3)
         self.assertAlmostEqual(data["u_x"]["relative_scatter"], math.sqrt(4 * 0.1 ** 2 / 3) / 11.1, places=9)
         self.assertEqual(data["window_t0"], 200)
         self.assertIn("| 400-600 | 11 |", report)
         self.assertIn("**1.04%** of the mean per 200 t0 window", report)
+
+    def test_several_runs_pool_their_relative_scatters_about_their_own_means(self):
+        # A: 11, 11.2, 11, 11.2 (relative sd sA over 3 dof); B, twice as slow, 5 then 5.5
+        # (relative sd sB over 1 dof): the pooled scatter sqrt((3 sA^2 + sB^2) / 4), not
+        # the scatter of all six means about one mean (which the speeds' difference sets)
+        def alternating(low, high):
+            return lambda t: 10.0 if t <= 400 else (low if int((t - 400 - 1e-9) // 200) % 2 == 0 else high)
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b, out = (os.path.join(tmp, n) for n in ("a.csv", "b.csv", "s.json"))
+            history(a, alternating(11.0, 11.2), 1200)
+            history(b, alternating(5.0, 5.5), 800)
+            run = lambda *extra: subprocess.run([sys.executable, SCRIPT, a, b, "--scene", "paper", "--theta", "19",  # noqa: E731
+                                                 "--window", "200", "--out", out, *extra], capture_output=True, text=True)
+            res = run("--from", "600,600")
+            self.assertEqual(res.returncode, 0, res.stderr)
+            with open(out) as f:
+                data = json.load(f)
+            s_a, s_b = math.sqrt(4 * 0.1 ** 2 / 3) / 11.1, math.sqrt(2 * 0.25 ** 2) / 5.25
+            self.assertAlmostEqual(data["u_x"]["relative_scatter"], math.sqrt((3 * s_a ** 2 + s_b ** 2) / 4), places=9)
+            self.assertEqual((data["u_x"]["dof"], data["windows"]), (4, 6))
+            self.assertEqual([x["windows"] for x in data["sources"]], [4, 2])
+            # one time for all sources is the same; a count that matches neither is refused
+            self.assertEqual(run("--from", "600").returncode, 0)
+            res = run("--from", "600,600,600")
+            self.assertEqual(res.returncode, 2)
+            self.assertIn("--from 600,600,600: expected one time or 2 (one per source), found 3", res.stderr)
+            # a run with a single window has no scatter to pool
+            res = run("--from", "600,800")
+            self.assertEqual(res.returncode, 2)
+            self.assertIn(f"{b}: 1 window(s) of 200 t0 ending at 800 t0 or later, expected at least 2", res.stderr)
 
     def test_too_few_windows_are_refused(self):
         res, _, _, csv = self.measure(lambda t: 11.0, 700, "--from", "600")

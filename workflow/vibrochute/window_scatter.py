@@ -84,10 +84,21 @@ def window_means(table, t_first, width):
     return out
 
 
-def mean_and_sd(means):
-    """(mean, standard deviation) of window means, or None for fewer than MIN_WINDOWS."""
+def pooled_relative(groups):
+    """(relative scatter, degrees of freedom) pooled over several runs' window means
+    [(mean, sd, n)]: sqrt(sum (n - 1) (sd / mean)^2 / sum (n - 1)), the variance estimate
+    of runs that share one relative scatter about their own means (each run's mean is
+    its own: cases at different f flow at different speeds)."""
+    dof = sum(n - 1 for _, _, n in groups)
+    if dof <= 0:
+        return None
+    return math.sqrt(sum((n - 1) * (sd / mean) ** 2 for mean, sd, n in groups) / dof), dof
+
+
+def mean_and_sd(means, least=MIN_WINDOWS):
+    """(mean, standard deviation) of window means, or None for fewer than `least`."""
     values = [m for _, m in means]
-    if len(values) < MIN_WINDOWS:
+    if len(values) < max(2, least):
         return None
     mean = sum(values) / len(values)
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
