@@ -55,6 +55,9 @@ def measure_one(source, t_from, a, least):
     if result is None:
         raise ValueError(f"{source}: {len(means)} window(s) of {a.window:g} t0 ending at {t_from:g} t0 "
                          f"or later, expected at least {least} (the run ends at {max(table):g} t0)")
+    if not result[0] > 0:
+        raise ValueError(f"{source}: a mean velocity of {result[0]:g} over its windows, expected a flow "
+                         "(> 0): a bed at rest has no relative scatter")
     return table, means, result
 
 
@@ -76,12 +79,13 @@ def measure(a):
     """[(source, from, table, means, (mean, sd))] and the pooled (relative, dof). One
     source needs MIN_WINDOWS windows; several, two each and MIN_WINDOWS - 1 degrees of
     freedom in all (a case at another f has its own mean: only its scatter is shared)."""
+    twice = sorted({s for s in a.source if a.source.count(s) > 1})
+    if twice:  # its windows would count twice
+        raise ValueError(f"{', '.join(twice)}: given more than once, expected each run once")
+    # two runs of two windows each already have the 2 degrees of freedom one run of 3 has
     least = ws.MIN_WINDOWS if len(a.source) == 1 else 2
     runs = [(src, t, *measure_one(src, t, a, least)) for src, t in zip(a.source, froms_of(a))]
-    pooled = ws.pooled_relative([(mean, sd, len(means)) for *_, means, (mean, sd) in runs])
-    if pooled[1] < ws.MIN_WINDOWS - 1:
-        raise ValueError(f"{pooled[1]} degree(s) of freedom in all, expected at least {ws.MIN_WINDOWS - 1}")
-    return runs, pooled
+    return runs, ws.pooled_relative([(mean, sd, len(means)) for *_, means, (mean, sd) in runs])
 
 
 def source_lines(a, source, t_from, table, means, result):

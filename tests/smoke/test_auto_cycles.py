@@ -67,6 +67,14 @@ class AutoCycles(unittest.TestCase):
         self.assertGreaterEqual(record["ran_t0"], 20)
         self.assertRegex(not_finished(d), r"^stopped at MAX_TIME 20 t0: (not steady|steady, [0-9.]+ of 1000 t0 sampled) "
                                           r"after 2\d t0$")
+        # run on with a larger MAX_TIME: it goes on from that run and its record follows
+        res = make("THETA=19", "FREQ=1", "SAMPLE_TIME=1000", "MAX_TIME=22")
+        self.assertNotEqual(res.returncode, 0)
+        with open(os.path.join(d, "stopped.json")) as fh:
+            record = json.load(fh)
+        self.assertEqual(record["max_time"], 22)
+        self.assertEqual(record["final_step"], S.load_meta(d)["final_step"])
+        self.assertGreaterEqual(record["ran_t0"], 22)
 
 
 

@@ -3,6 +3,9 @@ allows and no measurement contradicts, else the reference; a preset that differs
 way to the next even when that one has not run (planned); the cost counts every stage
 the chosen cases need, each once (base and bed of every tree used, NV controls)."""
 import argparse
+import json
+import os
+import tempfile
 import unittest
 from unittest import mock
 
@@ -81,6 +84,25 @@ class FastPath(unittest.TestCase):
             preset, why, _, _ = fast_path.choice(self.a, "24", "0.2", None)
         self.assertEqual(preset, "reference")
         self.assertIn("balanced: stopped at MAX_TIME 2000 t0: not steady after 2000 t0", why)
+
+    def test_a_stopped_case_is_found_in_its_own_folder(self):
+        # given_up reads the preset's case folder (not its NV control's, nor another preset's)
+        record = {"max_time": 2000.0, "sample_time": 200.0, "ran_t0": 2000.0, "final_step": 100,
+                  "steady": False, "sampled_t0": 0.0}
+        with tempfile.TemporaryDirectory() as tmp:
+            a = argparse.Namespace(**dict(vars(self.a), runs=tmp))
+            d = os.path.join(tmp, "paper-particles-balanced", "theta24", "f0.2-G0.5-n8", "vibrate")
+            os.makedirs(d)
+            for name, data in (("meta.json", {"stage": "vibrate", "status": "done", "final_step": 100}),
+                               ("stopped.json", record)):
+                with open(os.path.join(d, name), "w") as f:
+                    json.dump(data, f)
+            self.assertEqual(fast_path.given_up(a, "balanced", "24", "0.2"), record)
+            for other in (("balanced", "24", "0"), ("fast", "24", "0.2"), ("balanced", "24", "1")):
+                self.assertIsNone(fast_path.given_up(a, *other))
+            # the case's row says so, not "not finished yet"
+            self.assertEqual(fast_path.versus("balanced", None, None, d),
+                             "stopped at MAX_TIME 2000 t0: not steady after 2000 t0")
 
     def test_cost_counts_every_needed_stage_once(self):
         text = "\n".join(fast_path.lines(self.a, None))

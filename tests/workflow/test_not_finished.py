@@ -94,6 +94,20 @@ class NotFinished(unittest.TestCase):
                 json.dump(record, f)
             self.assertEqual(not_finished(tmp), "stopped at MAX_TIME 500 t0: not steady after 500 t0")
             self.assertIsNone(stage_summary(tmp))
+            # a record without what auto_cycles writes is none
+            with open(os.path.join(tmp, "stopped.json"), "w") as f:
+                json.dump({"final_step": 5000000}, f)
+            self.assertEqual(not_finished(tmp), "not steady yet at 500 t0")
+            with open(os.path.join(tmp, "stopped.json"), "w") as f:
+                json.dump(record, f)
+            # run again (a larger MAX_TIME): running, before its first restart
+            with open(os.path.join(tmp, "meta.json")) as f:
+                meta = json.load(f)
+            with open(os.path.join(tmp, "meta.json"), "w") as f:
+                json.dump(dict(meta, status="running"), f)
+            self.assertEqual(not_finished(tmp), "not steady yet at 500 t0")
+            with open(os.path.join(tmp, "meta.json"), "w") as f:
+                json.dump(meta, f)
             # continued with a larger MAX_TIME: its newest restart is beyond that run
             with open(os.path.join(tmp, "restart", "state.5100000.restart"), "w") as f:
                 f.write("x")

@@ -87,6 +87,11 @@ class MeasureScript(unittest.TestCase):
             res = run("--from", "600,600,600")
             self.assertEqual(res.returncode, 2)
             self.assertIn("--from 600,600,600: expected one time or 2 (one per source), found 3", res.stderr)
+            # a run given twice would count its windows twice
+            res = subprocess.run([sys.executable, SCRIPT, a, b, a, "--scene", "paper", "--theta", "19",
+                                  "--from", "600", "--window", "200", "--out", out], capture_output=True, text=True)
+            self.assertEqual(res.returncode, 2)
+            self.assertIn(f"{a}: given more than once, expected each run once", res.stderr)
             # a run with a single window has no scatter to pool
             res = run("--from", "600,800")
             self.assertEqual(res.returncode, 2)

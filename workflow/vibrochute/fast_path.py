@@ -12,7 +12,7 @@ from . import preset_rule
 from .files import load_json
 from .layout import scene_dir
 from .preset_compare import AGREE, agreement, measures, stage_of
-from .stage_report import stage_summary, stopped_text
+from .stage_report import not_finished, stage_summary, stopped_text
 from .stagedir import stopped
 from .thermo import loop_totals
 from .warm_start import start_kind
@@ -26,7 +26,8 @@ TARGET_CORES = 2
 def choice(a, theta, freq, scatter):
     """(preset, why, its measures or None, the reference's or None) of one case: the
     first of a.presets (fastest first) the rule allows, no measurement contradicts and
-    that did not stop at its MAX_TIME unsteady; else the reference. The rule reads the reference case's bed, or before that case has
+    whose case did not stop at its MAX_TIME without a steady sample (unsteady, or steady
+    too late to sample); else the reference. The rule reads the reference case's bed, or before that case has
     run its NV control's."""
     ref = measures(a, "reference", theta, freq, scatter)
     bed = ref or measures(a, "reference", theta, 0, scatter)
@@ -57,6 +58,9 @@ def choice(a, theta, freq, scatter):
         why = "NV: judged by the comparison" if float(freq) == 0 else "valid by the rule"
         why += ", agrees with the reference" if m is not None and ref is not None else ", not compared yet"
         return preset, "; ".join(reasons + [f"{preset}: {why}"]), m, ref
+    record = given_up(a, "reference", theta, freq) if ref is None else None
+    if record:  # then no preset can be compared here either
+        reasons.append(f"reference: {stopped_text(record)}")
     return "reference", "; ".join(reasons) or "no preset asked for", ref, ref
 
 
@@ -151,6 +155,8 @@ def largest_stages(c, runs, n=3):
 
 def versus(preset, m, ref, stage_dir=None):
     if m is None:
+        if stage_dir is not None and stopped(stage_dir):
+            return not_finished(stage_dir)  # stopped at its MAX_TIME: it will not finish by itself
         started = stage_dir is not None and os.path.exists(os.path.join(stage_dir, "meta.json"))
         return "not finished yet" if started else "not run yet (planned)"
     if preset == "reference":

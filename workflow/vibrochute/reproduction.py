@@ -21,7 +21,8 @@ from .findings import findings_of
 from . import fast_path
 from .preset_compare import table
 from .stage_report import (approach, bulk_at, costs, early_sample, not_finished, nv_control, stage_summary,
-                           window_check)
+                           stopped_text, window_check)
+from .stagedir import stopped
 from .window_scatter import choose, note
 from .steady_test import test_in_force
 
@@ -275,7 +276,9 @@ def approach_section(a):
             series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u, _ in got["series"])
             surface = ", ".join(f"{us:.4g}" for _, _, us in got["series"])
             drift = drift_cell(got)
-            verdict = f"steady from {got['window_from']:.4g} t0" if got["steady"] else "not steady yet"
+            record = None if got["steady"] else stopped(d)
+            verdict = (f"steady from {got['window_from']:.4g} t0" if got["steady"]
+                       else stopped_text(record) if record else "not steady yet")
             early = early_sample(d)
             sampled = (f"; the profiles average from {early['first']:.4g} t0, {early['early']:.4g} t0 earlier: "
                        "a window it does not pass" if early else "")

@@ -183,6 +183,7 @@ BULK_SERIES = "bulk_series.csv"
 # written by the step that gave up, so that a report can tell a case that stopped for
 # good from one between chunks (MAX_TIME is a make option, not in meta.json)
 STOPPED = "stopped.json"
+STOP_KEYS = {"max_time", "sample_time", "ran_t0", "final_step", "steady", "sampled_t0"}
 
 
 def stopped(stage_dir, meta=None):
@@ -191,8 +192,8 @@ def stopped(stage_dir, meta=None):
     larger MAX_TIME has moved on), else None."""
     record = load_json(os.path.join(stage_dir, STOPPED))
     meta = meta if meta is not None else load_json(os.path.join(stage_dir, "meta.json"))
-    if not record or not meta or meta.get("status") != "done":
-        return None
+    if not isinstance(record, dict) or not STOP_KEYS <= record.keys() or not meta or meta.get("status") != "done":
+        return None  # none, not one auto_cycles wrote, or a run going on
     final = int(meta.get("final_step") or 0)
     if record.get("final_step") != final or held_steps(stage_dir) > final:
         return None

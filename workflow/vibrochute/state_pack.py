@@ -13,7 +13,7 @@ import time
 
 from vibrochute.files import load_json
 from vibrochute.params import neighbour_of
-from vibrochute.stagedir import (BULK_SERIES, auto_in_progress, dump_frames, own_restarts, stage_finished,
+from vibrochute.stagedir import (BULK_SERIES, STOPPED, auto_in_progress, dump_frames, own_restarts, stage_finished,
                                  window_start)
 
 
@@ -145,6 +145,8 @@ def files_to_pack(stage_dir, with_dumps=False, chutepost=None):
     if auto_in_progress(stage_dir) and not with_dumps:
         restart, generated = auto_case_state(stage_dir, chutepost)
         files.append(restart)
+        # a case stopped at its MAX_TIME stays stopped where it is restored
+        files += [p for p in [os.path.join(stage_dir, STOPPED)] if os.path.exists(p)]
     else:
         restart, frames = restart_and_frames(stage_dir, with_dumps)
         files += ([restart] if restart else []) + frames
