@@ -37,8 +37,10 @@ def measures(a, preset, theta, freq, scatter=None):
 
 
 def summary(d):
-    # every stage folder of the stubbed runs has finished, one hour each
-    return {"wall_s": 3600.0, "core_s": 3600.0, "atom_steps": 1e9, "meta": {}, "ran_t0": 200.0,
+    # every stage folder of the stubbed runs has finished, one hour each, a balanced one
+    # 0.1 h (so that its plan is the cheapest: fast_path.plan keeps it)
+    hours = 0.1 if "-balanced" in d else 1.0
+    return {"wall_s": 3600.0 * hours, "core_s": 3600.0 * hours, "atom_steps": 1e9, "meta": {}, "ran_t0": 200.0,
             "steady": "steady from 0 t0"}
 
 
@@ -104,11 +106,36 @@ class FastPath(unittest.TestCase):
             self.assertEqual(fast_path.versus("balanced", None, None, d),
                              "stopped at MAX_TIME 2000 t0: not steady after 2000 t0")
 
+    def test_the_plan_moves_cases_together_where_that_costs_less(self):
+        # 19 degrees, stiff (the study's contacts: valid at every f) agrees at NV and f = 0.2
+        # and differs at f = 1, which takes the reference and with it the reference's base,
+        # bed and NV control: taking the reference at NV and f = 0.2 too drops stiff's
+        # base, bed, NV and case, 4 h for 1 h more. Neither move alone saves anything (the
+        # other case keeps stiff's NV control): only the two together find it.
+        runs = {"reference": {("19", f): stage(2e5, 1.0) for f in ("0", "0.2", "1")},
+                "stiff": {("19", "0"): stage(2e5, 1.0), ("19", "0.2"): stage(2e5, 1.0), ("19", "1"): stage(2e5, 1.5)}}
+        a = argparse.Namespace(**dict(vars(self.a), presets="stiff", cases="19:0 19:0.2 19:1"))
+        equal = {"wall_s": 3600.0, "core_s": 3600.0, "atom_steps": 1e9, "meta": {}, "ran_t0": 200.0, "steady": ""}
+        with mock.patch.object(fast_path, "measures", lambda a, p, t, f, s=None: runs[p].get((t, f))), \
+                mock.patch.object(fast_path, "stage_summary", lambda d: equal):
+            self.assertEqual(fast_path.choice(a, "19", "0.2", None)[0], "stiff")
+            picks, note = fast_path.plan(a, None)
+            self.assertEqual(note, "")
+            self.assertEqual({c: p[0] for c, p in picks.items()}, {"19:0": "reference", "19:0.2": "reference", "19:1": "reference"})
+            self.assertIn("stiff: valid by the rule, agrees with the reference; reference taken instead of stiff: with "
+                          "it the path's stages cost 3 h less core time in all", picks["19:0.2"][1])
+            # while a stage of the choices' plan has not finished, the choices stand
+            unfinished = lambda d: None if d.endswith("paper-particles-stiff/theta19/flow") else equal  # noqa: E731
+            with mock.patch.object(fast_path, "stage_summary", unfinished):
+                picks, note = fast_path.plan(a, None)
+            self.assertEqual(picks["19:0.2"][0], "stiff")
+            self.assertEqual(note, "not optimised: a stage of the choices has not finished")
+
     def test_cost_counts_every_needed_stage_once(self):
         text = "\n".join(fast_path.lines(self.a, None))
         # reference: base, bed, NV, f = 1; balanced: base, bed, NV, f = 0.2 (its stages
         # stubbed as finished, its measures not yet there)
-        self.assertIn("8 of 8 finished, 8 h of LIGGGHTS loop time", text)
+        self.assertIn("8 of 8 finished, 4.4 h of LIGGGHTS loop time", text)
         self.assertIn("| 24 deg, NV | balanced |", text)
         self.assertIn("not run yet (planned)", text)
         self.assertIn("| 24 deg, f = 0.2 | balanced |", text)

@@ -42,6 +42,7 @@ class PresetCompare(unittest.TestCase):
         self.assertTrue(r[7].startswith("9.35 %"), r)    # u_x, rms over phases and depths
         self.assertTrue(r[8].startswith("0.00 %"), r)    # sigma_zz
         self.assertIn("differs: u_surface, u_mean, u_surface effect", r[13])
+        self.assertEqual(r[14], "0-200 / 0-200")  # what each side's profiles averaged, t0
 
     def test_a_sample_begun_before_the_steady_start_is_said(self):
         # the preset's case judged again by the test in force: steady from 50 t0, its

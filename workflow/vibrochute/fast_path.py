@@ -6,6 +6,8 @@ chosen are within AGREE of the reference's or within 2 SE (the reproduction's ta
 and what the fast path costs: every stage it needs once, the chosen cases with their NV
 controls and each preset tree's base and bed. The rule is decided before a preset's
 case has run, from the reference's bed, so the fast path can be planned first."""
+import itertools
+import math
 import os
 
 from . import preset_rule
@@ -23,45 +25,121 @@ TARGET_WALL_H = 3.0
 TARGET_CORES = 2
 
 
-def choice(a, theta, freq, scatter):
-    """(preset, why, its measures or None, the reference's or None) of one case: the
-    first of a.presets (fastest first) the rule allows, no measurement contradicts and
-    whose case did not stop at its MAX_TIME without a steady sample (unsteady, or steady
-    too late to sample); else the reference. The rule reads the reference case's bed, or before that case has
-    run its NV control's."""
+def options(a, theta, freq, scatter):
+    """([(preset, allowed, why, its measures or None)] for a.presets, fastest first; the
+    reference case's measures or None). A preset is allowed when the rule allows it, no
+    measurement contradicts it (its case's own comparison, or its NV control's: the case
+    starts from that flow) and its case did not stop at its MAX_TIME without a steady
+    sample (unsteady, or steady too late to sample). The rule reads the reference case's
+    bed, or before that case has run its NV control's."""
     ref = measures(a, "reference", theta, freq, scatter)
     bed = ref or measures(a, "reference", theta, 0, scatter)
-    reasons = []
+    out = []
     for preset in a.presets.split():
         m = measures(a, preset, theta, freq, scatter)
-        record = given_up(a, preset, theta, freq) if m is None else None
-        if record:  # it had its chance: not shown to agree
-            reasons.append(f"{preset}: {stopped_text(record)}")
-            continue
-        if float(freq) > 0:
-            if bed is None:
-                reasons.append(f"{preset}: the rule needs a reference stage of {theta} deg")
-                continue
-            ok, ratio = preset_rule.valid(preset, bed, freq, m)
-            if not ok:
-                reasons.append(f"{preset}: t_sound / T = {ratio:.2g} > {preset_rule.SOUND_RULE:g}")
-                continue
-        if m is not None and ref is not None:
-            agrees, off = agreement(m, ref)
-            if not agrees:
-                reasons.append(f"{preset}: differs from the reference ({', '.join(off)})")
-                continue
-        if float(freq) > 0 and not nv_agrees(a, preset, theta, scatter):
-            # its vibrated case starts from that flow and inherits its error
-            reasons.append(f"{preset}: its NV control differs from the reference's")
-            continue
-        why = "NV: judged by the comparison" if float(freq) == 0 else "valid by the rule"
-        why += ", agrees with the reference" if m is not None and ref is not None else ", not compared yet"
-        return preset, "; ".join(reasons + [f"{preset}: {why}"]), m, ref
+        out.append((preset, *verdict(a, preset, theta, freq, scatter, m, ref, bed), m))
+    return out, ref
+
+
+def verdict(a, preset, theta, freq, scatter, m, ref, bed):
+    """(allowed, why) of one preset's case (options)."""
+    record = given_up(a, preset, theta, freq) if m is None else None
+    if record:  # it had its chance: not shown to agree
+        return False, stopped_text(record)
+    if float(freq) > 0:
+        if bed is None:
+            return False, f"the rule needs a reference stage of {theta} deg"
+        ok, ratio = preset_rule.valid(preset, bed, freq, m)
+        if not ok:
+            return False, f"t_sound / T = {ratio:.2g} > {preset_rule.SOUND_RULE:g}"
+    if m is not None and ref is not None:
+        agrees, off = agreement(m, ref)
+        if not agrees:
+            return False, f"differs from the reference ({', '.join(off)})"
+    if float(freq) > 0 and not nv_agrees(a, preset, theta, scatter):
+        # its vibrated case starts from that flow and inherits its error
+        return False, "its NV control differs from the reference's"
+    why = "NV: judged by the comparison" if float(freq) == 0 else "valid by the rule"
+    return True, why + (", agrees with the reference" if m is not None and ref is not None else ", not compared yet")
+
+
+def choice(a, theta, freq, scatter):
+    """(preset, why, its measures or None, the reference's or None) of one case: the
+    first preset `options` allows, else the reference."""
+    entries, ref = options(a, theta, freq, scatter)
+    reasons = []
+    for preset, allowed, why, m in entries:
+        reasons.append(f"{preset}: {why}")
+        if allowed:
+            return preset, "; ".join(reasons), m, ref
     record = given_up(a, "reference", theta, freq) if ref is None else None
     if record:  # then no preset can be compared here either
         reasons.append(f"reference: {stopped_text(record)}")
     return "reference", "; ".join(reasons) or "no preset asked for", ref, ref
+
+
+# Plans compared at most (every combination of the cases' allowed presets); beyond that
+# the choices stand unoptimised, and the report says so
+MAX_PLANS = 1 << 14
+
+
+def plan(a, scatter):
+    """({case: (preset, why, measures, reference's measures)} of a.cases, a note): each
+    case's choice, unless another combination of the presets `options` allows (the
+    reference among them) needs less core time in all, counting every stage once: a
+    faster preset's case can cost more in all when its NV control, base and bed run for it
+    alone while the reference's run for other cases anyway. Every combination is costed
+    (one case's move alone may save nothing while two together do); decided on finished
+    stages only: a combination with a stage not finished is not costed, and while the
+    choices' own plan has one they stand."""
+    cases = a.cases.split()
+    first, alternatives = {}, []
+    for case in cases:
+        theta, freq = case.split(":")
+        first[case] = choice(a, theta, freq, scatter)
+        entries, ref = options(a, theta, freq, scatter)
+        alternatives.append([(p, m) for p, allowed, _, m in entries if allowed] + [("reference", ref)])
+    if math.prod(len(x) for x in alternatives) > MAX_PLANS:
+        return first, f"not optimised: more than {MAX_PLANS} combinations of the allowed presets"
+    core_of = stage_costs()
+    chosen = {c: first[c][0] for c in cases}
+    best = plan_core_s(a, chosen, core_of)
+    if best is None:
+        return first, "not optimised: a stage of the choices has not finished"
+    start, best_combo = best, None
+    for combo in itertools.product(*alternatives):
+        total = plan_core_s(a, {c: p for c, (p, _) in zip(cases, combo)}, core_of)
+        if total is not None and total < best - 1.0:  # a second is noise, not a saving
+            best, best_combo = total, combo
+    picks = dict(first)
+    for case, (preset, m) in zip(cases, best_combo or ()):
+        if preset != first[case][0]:
+            why = (f"{first[case][1]}; {preset} taken instead of {first[case][0]}: with it the path's stages cost "
+                   f"{(start - best) / 3600:.3g} h less core time in all (stages other cases need anyway)")
+            picks[case] = (preset, why, m, first[case][3])
+    return picks, ""
+
+
+def stage_costs():
+    """A memo of one stage's core seconds (None while not finished): the plans share stages."""
+    memo = {}
+
+    def core_of(d):
+        if d not in memo:
+            c = cost({d})
+            memo[d] = None if c["missing"] else c["spent"][d][1]
+        return memo[d]
+    return core_of
+
+
+def plan_core_s(a, presets, core_of):
+    """Core seconds of every stage the cases' presets ({case: preset}) need, each once;
+    None while one of them has not finished."""
+    stages = set()
+    for case, preset in presets.items():
+        stages.update(needed_stages(a, preset, *case.split(":")))
+    spent = [core_of(d) for d in stages]
+    return None if None in spent else sum(spent)
 
 
 def given_up(a, preset, theta, freq):
@@ -186,17 +264,19 @@ def lines(a, scatter):
            f"Per case the fastest preset of `{a.presets}` valid by the rule and not contradicted by a "
            "measured comparison (the case's own, or its NV control's: the case starts from that flow) "
            "and not stopped at its MAX_TIME without a steady sample, "
-
-           f"else the reference; its numbers against the reference's (u_surface, u_mean, "
+           "else the reference; then, where another such preset or the reference lowers the core time of all "
+           "the stages the path needs (its NV control and tree may run for other cases anyway), that one; "
+           f"its numbers against the reference's (u_surface, u_mean, "
            f"BVF within {AGREE:.0%} or 2 SE, the vibration effects (u_surface's rise, BVF's change) within "
            f"{AGREE:.0%} of the reference's effect or 2 SE: the target), and the case's own cost. A choice stands only where its row says it agrees "
            "with the reference; \"not compared yet\" is the rule's choice, untested.", "",
            "| case | preset | why | against the reference | wall time h | atom-steps |", "|---|---|---|---|---|---|"]
     stages, chains = set(), []
+    picks, plan_note = plan(a, scatter)
     for case in a.cases.split():
         theta, freq = case.split(":")
         label = f"{theta} deg, " + ("NV" if float(freq) == 0 else f"f = {freq}")
-        preset, why, m, ref = choice(a, theta, freq, scatter)
+        preset, why, m, ref = picks[case]
         chains.append(needed_stages(a, preset, theta, freq))
         stages.update(chains[-1])
         spent = f"{m['wall_s'] / 3600:.3g} | {m['atom_steps']:.3g}" if m else " | "
@@ -207,7 +287,10 @@ def lines(a, scatter):
             f"each once): {len(stages) - len(missing)} of {len(stages)} finished, {c['wall_s'] / 3600:.3g} h of "
             f"LIGGGHTS loop time (summed over the finished stages, whichever ran in parallel), "
             f"{c['atom_steps']:.3g} atom-steps"
-            + (f"; not finished: {len(missing)}." if missing else "."),
+            + (f"; not finished: {len(missing)}." if missing else ".")
+            + (f" The choices are {plan_note}." if plan_note else "")
+            + (" Finished stages that kept no LIGGGHTS logs, their cost not known and counted as 0: "
+               + ", ".join(f"`{os.path.relpath(d, a.runs)}`" for d in c["unknown"]) + "." if c["unknown"] else ""),
             "", target_line(chains, c, a.cores) + " " + largest_stages(c, a.runs)]
     starts = warm_starts(a, stages)
     if starts:

@@ -11,7 +11,7 @@ import os
 
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
-from .stage_report import early_sample, not_finished, stage_summary
+from .stage_report import early_sample, not_finished, sampled_window, stage_summary
 from . import preset_rule
 from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, Value, mean_of, value_of
 from .window_scatter import choose, note, sample_window
@@ -46,7 +46,7 @@ def measures(a, preset, theta, freq, scatter=None):
            "u_mean": (u_mean.v, u_mean.se), "bvf": (bvf.v, bvf.se),
            "wall_s": summary["wall_s"], "atom_steps": summary["atom_steps"],
            "t0_integrated": summary["t0_integrated"],
-           "steady": summary["steady"],
+           "steady": summary["steady"], "window": sampled_window(d, summary["meta"]),
            # the numbers whose SE is a lower bound (no blocking plateau: casedata.Value)
            "lower_bound": {k for k, x in (("u_surface", u_surface), ("u_mean", u_mean), ("bvf", bvf))
                            if x.lower_bound}}
@@ -191,6 +191,14 @@ def unsteady(m, ref):
     return f"; {', '.join(notes)}" if notes else ""
 
 
+def window_cell(m):
+    """The t0 a case's profiles averaged, from the start of its stage ("?" where its
+    profiles do not say): two cases sampled at different times after their starts may
+    differ by what still changes slowly (a creeping or compacting bed)."""
+    w = m.get("window")
+    return f"{w[0]:.4g}-{w[1]:.4g}" if w else "?"
+
+
 def per_t0(m, ref, cost):
     """A preset's cost per t0 integrated (every step its runs took, replays after an
     interruption included) over the reference's: the two stages of a case need not run
@@ -217,13 +225,16 @@ def table(a):
              "sigma_zz profile differences (rms over phases and depths) are shown, not part of the verdict. Costs: the "
              "stage's total, in brackets per t0 integrated against the reference's (wall times of runs "
              "made at different times, on a shared machine and at other rank counts, are only "
-             "indicative; atom-steps are exact). " + LOWER_BOUND_NOTE + " A difference with such an "
+             "indicative; atom-steps are exact). Sampled: the t0 each side's profiles averaged, from its stage's "
+             "start (a case's start differs by preset: its own NV control's end; windows at different times after "
+             "it may differ by what still changes slowly, a compacting bed). " + LOWER_BOUND_NOTE + " A difference with such an "
              "SE is written (at most z SE): its count of SEs is an upper bound.", "",
              "| preset | case | u_surface | u_mean | BVF | u_surface effect (preset / reference) | "
              "BVF change (preset / reference) | "
              "u_x rms (rms of diff / SE) | sigma_zz rms (rms of diff / SE) | t_sound / T (preset / reference) | "
-             "atom-steps (x ref per t0) | wall time h (x ref per t0) | rule | measured (the rule) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "atom-steps (x ref per t0) | wall time h (x ref per t0) | rule | measured (the rule) | "
+             "sampled t0 (preset / reference) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case in a.cases.split():
         theta, freq = case.split(":")
         ref = measures(a, "reference", theta, freq, scatter)
@@ -233,7 +244,7 @@ def table(a):
             if m is None or ref is None:
                 missing = "reference" if ref is None else preset
                 lines.append(f"| {preset} | {label} | {missing}: {not_finished(stage_of(a, missing, theta, freq))} "
-                             "| | | | | | | | | | | |")
+                             "| | | | | | | | | | | | |")
                 continue
             effect = ""
             if "effect" in m and "effect" in ref:
@@ -258,5 +269,6 @@ def table(a):
                 f"{ux_cell} | {szz_cell} | "
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps')}) | "
-                f"{m['wall_s'] / 3600:.3g} ({per_t0(m, ref, 'wall_s')}) | {rule_cells(preset, m, ref, freq)}{unsteady(m, ref)} |")
+                f"{m['wall_s'] / 3600:.3g} ({per_t0(m, ref, 'wall_s')}) | {rule_cells(preset, m, ref, freq)}{unsteady(m, ref)} | "
+                f"{window_cell(m)} / {window_cell(ref)} |")
     return lines
