@@ -39,7 +39,7 @@ def main(argv=None):
     p.add_argument("--mode", default="particles")
     p.add_argument("--presets", default=FASTEST_FIRST,
                    help="accuracy presets whose campaigns (beside SCENE_DIR) are compared with it, "
-                        "fastest first (the fast path takes the first one valid for a case)")
+                        "fastest first (the fast path: of the presets valid per case, the plan of least core time)")
     p.add_argument("--window-scatter", metavar="FILE.json[,FILE.json...]|none",
                    help="window-scatter JSONs (workflow/window_scatter.py), comma-separated: the scene's "
                         "main measurement first, then those at other angles; or none (default: "

@@ -122,14 +122,27 @@ class FastPath(unittest.TestCase):
             picks, note = fast_path.plan(a, None)
             self.assertEqual(note, "")
             self.assertEqual({c: p[0] for c, p in picks.items()}, {"19:0": "reference", "19:0.2": "reference", "19:1": "reference"})
-            self.assertIn("stiff: valid by the rule, agrees with the reference; reference taken instead of stiff: with "
-                          "it the path's stages cost 3 h less core time in all", picks["19:0.2"][1])
-            # while a stage of the choices' plan has not finished, the choices stand
+            for case in ("19:0", "19:0.2"):
+                self.assertIn("reference taken instead of stiff: with the moves at 19:0, 19:0.2 together the path's "
+                              "stages cost 3 h less core time in all", picks[case][1])
+            # a stage of unknown cost (not finished, or no logs) that the cheaper plan drops:
+            # the plans cannot be compared, the choices stand
             unfinished = lambda d: None if d.endswith("paper-particles-stiff/theta19/flow") else equal  # noqa: E731
             with mock.patch.object(fast_path, "stage_summary", unfinished):
                 picks, note = fast_path.plan(a, None)
             self.assertEqual(picks["19:0.2"][0], "stiff")
-            self.assertEqual(note, "not optimised: a stage of the choices has not finished")
+            self.assertEqual(note, "decided among the plans that share the choices' 1 stage(s) of unknown cost "
+                                   "(not finished, or without logs)")
+            # one that every plan needs (the reference's base) cancels: the move stands
+            no_logs = lambda d: dict(equal, wall_s=0.0, core_s=0.0) if d.endswith("paper-particles/base") else equal  # noqa: E731
+            with mock.patch.object(fast_path, "stage_summary", no_logs):
+                picks, _ = fast_path.plan(a, None)
+            self.assertEqual(picks["19:0.2"][0], "reference")
+            # too many combinations to cost: the choices stand, and the note says so
+            with mock.patch.object(fast_path, "MAX_PLANS", 2):
+                picks, note = fast_path.plan(a, None)
+            self.assertEqual(picks["19:0.2"][0], "stiff")
+            self.assertEqual(note, "not optimised: more than 2 combinations of the allowed presets")
 
     def test_cost_counts_every_needed_stage_once(self):
         text = "\n".join(fast_path.lines(self.a, None))

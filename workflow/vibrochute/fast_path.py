@@ -1,11 +1,13 @@
-"""The validated fast path of a campaign: for each case the fastest accuracy preset that
-the validity rule allows (vibrochute.preset_rule) and that no measured comparison with
-the reference contradicts, the case's own or, for a vibrated case, its NV control's
-(the case starts from that flow), else the reference; whether the numbers of the cases so
-chosen are within AGREE of the reference's or within 2 SE (the reproduction's target),
-and what the fast path costs: every stage it needs once, the chosen cases with their NV
-controls and each preset tree's base and bed. The rule is decided before a preset's
-case has run, from the reference's bed, so the fast path can be planned first."""
+"""The validated fast path of a campaign: for each case the presets that the validity
+rule allows (vibrochute.preset_rule) and that no measured comparison with the reference
+contradicts, the case's own or, for a vibrated case, its NV control's (the case starts
+from that flow), and the reference; of these the fastest per case (choice: the rule is
+decided before a preset's case has run, from the reference's bed, so a campaign can be
+planned first), then, once the stages have run, the combination whose stages cost the
+least core time in all (plan); whether the numbers of the cases so chosen are within
+AGREE of the reference's or within 2 SE (the reproduction's target), and what the fast
+path costs: every stage it needs once, the chosen cases with their NV controls and each
+preset tree's base and bed."""
 import itertools
 import math
 import os
@@ -84,14 +86,14 @@ MAX_PLANS = 1 << 14
 
 
 def plan(a, scatter):
-    """({case: (preset, why, measures, reference's measures)} of a.cases, a note): each
-    case's choice, unless another combination of the presets `options` allows (the
-    reference among them) needs less core time in all, counting every stage once: a
-    faster preset's case can cost more in all when its NV control, base and bed run for it
-    alone while the reference's run for other cases anyway. Every combination is costed
-    (one case's move alone may save nothing while two together do); decided on finished
-    stages only: a combination with a stage not finished is not costed, and while the
-    choices' own plan has one they stand."""
+    """({case: (preset, why, measures, reference's measures)} of a.cases, a note on how
+    the plan was decided): each case's choice, unless another combination of the presets
+    `options` allows (the reference among them) needs less core time in all, every stage
+    counted once: a faster preset's case can cost more in all when its NV control, base
+    and bed run for it alone while the reference's run for other cases anyway. Every
+    combination is costed (one case's move alone may save nothing while two together
+    do). Only combinations whose stages of unknown cost (not finished, or kept no logs)
+    are those of the choices' own plan are compared: those costs then cancel."""
     cases = a.cases.split()
     first, alternatives = {}, []
     for case in cases:
@@ -102,44 +104,46 @@ def plan(a, scatter):
     if math.prod(len(x) for x in alternatives) > MAX_PLANS:
         return first, f"not optimised: more than {MAX_PLANS} combinations of the allowed presets"
     core_of = stage_costs()
-    chosen = {c: first[c][0] for c in cases}
-    best = plan_core_s(a, chosen, core_of)
-    if best is None:
-        return first, "not optimised: a stage of the choices has not finished"
+    best, unknown = plan_cost(a, {c: first[c][0] for c in cases}, core_of)
     start, best_combo = best, None
     for combo in itertools.product(*alternatives):
-        total = plan_core_s(a, {c: p for c, (p, _) in zip(cases, combo)}, core_of)
-        if total is not None and total < best - 1.0:  # a second is noise, not a saving
+        total, its_unknown = plan_cost(a, {c: p for c, (p, _) in zip(cases, combo)}, core_of)
+        if its_unknown == unknown and total < best - 1.0:  # a second is noise, not a saving
             best, best_combo = total, combo
     picks = dict(first)
+    moved = [c for c, (p, _) in zip(cases, best_combo or ()) if p != first[c][0]]
     for case, (preset, m) in zip(cases, best_combo or ()):
-        if preset != first[case][0]:
-            why = (f"{first[case][1]}; {preset} taken instead of {first[case][0]}: with it the path's stages cost "
-                   f"{(start - best) / 3600:.3g} h less core time in all (stages other cases need anyway)")
+        if case in moved:
+            why = (f"{first[case][1]}; {preset} taken instead of {first[case][0]}: with the moves at "
+                   f"{', '.join(moved)} together the path's stages cost {(start - best) / 3600:.3g} h less core "
+                   "time in all")
             picks[case] = (preset, why, m, first[case][3])
-    return picks, ""
+    note = (f"decided among the plans that share the choices' {len(unknown)} stage(s) of unknown cost (not finished, "
+            "or without logs)" if unknown else "")
+    return picks, note
 
 
 def stage_costs():
-    """A memo of one stage's core seconds (None while not finished): the plans share stages."""
+    """A memo of one stage's core seconds, None where not known (not finished, or finished
+    without LIGGGHTS logs): the plans share stages."""
     memo = {}
 
     def core_of(d):
         if d not in memo:
             c = cost({d})
-            memo[d] = None if c["missing"] else c["spent"][d][1]
+            memo[d] = None if c["missing"] or c["unknown"] else c["spent"][d][1]
         return memo[d]
     return core_of
 
 
-def plan_core_s(a, presets, core_of):
-    """Core seconds of every stage the cases' presets ({case: preset}) need, each once;
-    None while one of them has not finished."""
+def plan_cost(a, presets, core_of):
+    """(core seconds of the stages of known cost, the set of those of unknown cost) of
+    every stage the cases' presets ({case: preset}) need, each once."""
     stages = set()
     for case, preset in presets.items():
         stages.update(needed_stages(a, preset, *case.split(":")))
-    spent = [core_of(d) for d in stages]
-    return None if None in spent else sum(spent)
+    known = {d: core_of(d) for d in stages}
+    return sum(v for v in known.values() if v is not None), frozenset(d for d, v in known.items() if v is None)
 
 
 def given_up(a, preset, theta, freq):
@@ -264,8 +268,9 @@ def lines(a, scatter):
            f"Per case the fastest preset of `{a.presets}` valid by the rule and not contradicted by a "
            "measured comparison (the case's own, or its NV control's: the case starts from that flow) "
            "and not stopped at its MAX_TIME without a steady sample, "
-           "else the reference; then, where another such preset or the reference lowers the core time of all "
-           "the stages the path needs (its NV control and tree may run for other cases anyway), that one; "
+           "else the reference; then, of every combination of the presets so allowed per case (the reference "
+           "among them), the one whose stages cost the least core time in all, each stage once (a case's NV "
+           "control and tree may run for other cases anyway); "
            f"its numbers against the reference's (u_surface, u_mean, "
            f"BVF within {AGREE:.0%} or 2 SE, the vibration effects (u_surface's rise, BVF's change) within "
            f"{AGREE:.0%} of the reference's effect or 2 SE: the target), and the case's own cost. A choice stands only where its row says it agrees "
@@ -288,7 +293,7 @@ def lines(a, scatter):
             f"LIGGGHTS loop time (summed over the finished stages, whichever ran in parallel), "
             f"{c['atom_steps']:.3g} atom-steps"
             + (f"; not finished: {len(missing)}." if missing else ".")
-            + (f" The choices are {plan_note}." if plan_note else "")
+            + (f" The plan was {plan_note}." if plan_note else "")
             + (" Finished stages that kept no LIGGGHTS logs, their cost not known and counted as 0: "
                + ", ".join(f"`{os.path.relpath(d, a.runs)}`" for d in c["unknown"]) + "." if c["unknown"] else ""),
             "", target_line(chains, c, a.cores) + " " + largest_stages(c, a.runs)]

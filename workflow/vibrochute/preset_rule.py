@@ -18,7 +18,7 @@ from .params import read_vars
 
 SOUND_RULE = 0.1
 # The presets compared with the reference by default, fastest first (dt 7.59e-4, 3.16e-4
-# and 2.4e-4 t0): the fast path takes the first one valid for a case.
+# and 2.4e-4 t0): a case's choice is the first one valid for it (vibrochute.fast_path).
 FASTEST_FIRST = "fast balanced stiff"
 PRESETS_DIR = os.path.join(ROOT, "workflow", "presets")
 
