@@ -53,7 +53,7 @@ set_tests_properties(smoke.vibration smoke.resume smoke.plots smoke.auto_cycles 
 foreach(name findings flow_check flow_history progress master_fit master_defaults pack_window stats
              compare_profiles prune_dumps documented_make documented_scripts window_scatter cycles_done
              preset_rule fast_path identity per_angle not_finished statements resolution record run_table
-             preset_compare other_start window_check headline package_index vib_from rejudge)
+             preset_compare other_start window_check headline package_index vib_from rejudge common_window)
   add_test(NAME workflow.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_${name}.py -v)
   set_tests_properties(workflow.${name} PROPERTIES ENVIRONMENT "VC_CHUTEPOST=$<TARGET_FILE:chutepost>;${PY_ENV}")

@@ -36,6 +36,7 @@ The study's analysis
 Speed against error
     preset_rule      when an accuracy preset is valid for a case
     preset_compare   the presets against the reference on a campaign's cases (preset_table.py)
+    common_window    a preset's case and the reference's over the t0 both sampled (preset table)
     fast_path        the validated fast path of a campaign and its cost
     accuracy_bench   the smoke-scene benchmark's cases and measurements (bench_accuracy.py)
     accuracy_report  its report

@@ -12,7 +12,7 @@ import os
 from .layout import case_dir, flow_dir, scene_dir
 from .profiles import mean_ux, phase_rows, profile_difference, read_csv, scalar_difference
 from .stage_report import early_sample, not_finished, sampled_window, stage_summary
-from . import preset_rule
+from . import common_window, preset_rule
 from .casedata import LOWER_BOUND_NOTE, STATIC_SPEED, Run, Value, mean_of, value_of
 from .window_scatter import choose, note, sample_window
 
@@ -199,6 +199,15 @@ def window_cell(m):
     return f"{w[0]:.4g}-{w[1]:.4g}" if w else "?"
 
 
+def common_cell(m, ref, freq, scatter):
+    """u_surface of the two vibrated cases over the t0 both sampled (vibrochute.common_window)."""
+    if float(freq) == 0:
+        return "n/a (NV)"
+    if both_at_rest(m, ref, "u_surface"):
+        return "both at rest"
+    return common_window.compare(m["dir"], ref["dir"], scatter)
+
+
 def per_t0(m, ref, cost):
     """A preset's cost per t0 integrated (every step its runs took, replays after an
     interruption included) over the reference's: the two stages of a case need not run
@@ -227,14 +236,16 @@ def table(a):
              "made at different times, on a shared machine and at other rank counts, are only "
              "indicative; atom-steps are exact). Sampled: the t0 each side's profiles averaged, from its stage's "
              "start (a case's start differs by preset: its own NV control's end; windows at different times after "
-             "it may differ by what still changes slowly, a compacting bed). " + LOWER_BOUND_NOTE + " A difference with such an "
+             "it may differ by what still changes slowly, a compacting bed); the last column compares the cycle means of "
+             "u_surface over the overlap of the two windows (from each case's kept bulk series; at least "
+             f"{common_window.MIN_CYCLES} cycles; SEs by blocking, widened as above), not part of the verdict. " + LOWER_BOUND_NOTE + " A difference with such an "
              "SE is written (at most z SE): its count of SEs is an upper bound.", "",
              "| preset | case | u_surface | u_mean | BVF | u_surface effect (preset / reference) | "
              "BVF change (preset / reference) | "
              "u_x rms (rms of diff / SE) | sigma_zz rms (rms of diff / SE) | t_sound / T (preset / reference) | "
              "atom-steps (x ref per t0) | wall time h (x ref per t0) | rule | measured (the rule) | "
-             "sampled t0 (preset / reference) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "sampled t0 (preset / reference) | u_surface over the t0 both sampled |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case in a.cases.split():
         theta, freq = case.split(":")
         ref = measures(a, "reference", theta, freq, scatter)
@@ -244,7 +255,7 @@ def table(a):
             if m is None or ref is None:
                 missing = "reference" if ref is None else preset
                 lines.append(f"| {preset} | {label} | {missing}: {not_finished(stage_of(a, missing, theta, freq))} "
-                             "| | | | | | | | | | | | |")
+                             "| | | | | | | | | | | | | |")
                 continue
             effect = ""
             if "effect" in m and "effect" in ref:
@@ -270,5 +281,5 @@ def table(a):
                 f"{sound} | "
                 f"{m['atom_steps']:.3g} ({per_t0(m, ref, 'atom_steps')}) | "
                 f"{m['wall_s'] / 3600:.3g} ({per_t0(m, ref, 'wall_s')}) | {rule_cells(preset, m, ref, freq)}{unsteady(m, ref)} | "
-                f"{window_cell(m)} / {window_cell(ref)} |")
+                f"{window_cell(m)} / {window_cell(ref)} | {common_cell(m, ref, freq, scatter)} |")
     return lines

@@ -12,11 +12,16 @@ BED_PHI = 0.3  # a bin is inside the bed in both profiles when phi is above this
 
 
 def read_csv(path):
-    """Rows of a numeric CSV with a header, as dicts; a bad line names file and line."""
+    """Rows of a numeric CSV with a header, as dicts; a bad line names file and line.
+    Leading lines that start with # are comments (chutepost's bulk series says its settings
+    there)."""
     with open(path) as fh:
-        head = fh.readline().strip().split(",")
+        lineno, head = 1, fh.readline()
+        while head.startswith("#"):
+            lineno, head = lineno + 1, fh.readline()
+        head = head.strip().split(",")
         rows = []
-        for lineno, line in enumerate(fh, 2):
+        for lineno, line in enumerate(fh, lineno + 1):
             if not line.strip():
                 continue
             try:
