@@ -97,9 +97,9 @@ def main():
     # the cycles it holds
     cycles = max(chunk, cycles_done(a.dir))
     label = f"[auto {os.path.relpath(a.dir)}]"
+    # a record of an earlier stop stays until the next stop rewrites it: it names the run
+    # it stopped (final_step), so once the case has gone on it no longer applies
     stop_record = os.path.join(a.dir, STOPPED)
-    if os.path.exists(stop_record):  # going on (a larger MAX_TIME): no longer stopped
-        os.remove(stop_record)
     while True:
         cmd = [sys.executable, os.path.join(ROOT, "workflow", "stage.py"), "vibrate", "--dir", a.dir,
                *stage_args, "--var", f"cycles={cycles}"]

@@ -19,7 +19,8 @@ of their relative standard deviations s_i over n windows each (two windows at le
 and at least 2 degrees of freedom in all; one source needs 3 windows).
 
 Writes the JSON (default docs/measured/window-scatter-SCENE.json) and a markdown report
-beside it; exit 2 on unreadable input or fewer than 3 windows.
+beside it; exit 2 on unreadable input, a run given twice, or too few windows (3 for one run,
+2 each for several).
 """
 import argparse
 import json
@@ -79,7 +80,8 @@ def measure(a):
     """[(source, from, table, means, (mean, sd))] and the pooled (relative, dof). One
     source needs MIN_WINDOWS windows; several, two each and MIN_WINDOWS - 1 degrees of
     freedom in all (a case at another f has its own mean: only its scatter is shared)."""
-    twice = sorted({s for s in a.source if a.source.count(s) > 1})
+    real = [os.path.realpath(s) for s in a.source]
+    twice = sorted({s for s, r in zip(a.source, real) if real.count(r) > 1})
     if twice:  # its windows would count twice
         raise ValueError(f"{', '.join(twice)}: given more than once, expected each run once")
     # two runs of two windows each already have the 2 degrees of freedom one run of 3 has

@@ -1,7 +1,9 @@
 """vibrochute/fast_path.py on stubbed comparisons: per case the fastest preset the rule
 allows and no measurement contradicts, else the reference; a preset that differs gives
-way to the next even when that one has not run (planned); the cost counts every stage
-the chosen cases need, each once (base and bed of every tree used, NV controls)."""
+way to the next even when that one has not run (planned); the plan then moves cases,
+together where only that saves, to the combination of least core time in all, compared
+only where the stages of unknown cost are the same; the cost counts every stage the
+chosen cases need, each once (base and bed of every tree used, NV controls)."""
 import argparse
 import json
 import os

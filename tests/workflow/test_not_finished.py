@@ -94,10 +94,12 @@ class NotFinished(unittest.TestCase):
                 json.dump(record, f)
             self.assertEqual(not_finished(tmp), "stopped at MAX_TIME 500 t0: not steady after 500 t0")
             self.assertIsNone(stage_summary(tmp))
-            # a record without what auto_cycles writes is none
+            # a record without what auto_cycles writes is an error that names it
             with open(os.path.join(tmp, "stopped.json"), "w") as f:
-                json.dump({"final_step": 5000000}, f)
-            self.assertEqual(not_finished(tmp), "not steady yet at 500 t0")
+                json.dump({"final_step": 5000000, "max_time": "500"}, f)
+            with self.assertRaisesRegex(ValueError, r"stopped.json: expected max_time, ran_t0, sample_time, "
+                                                    r"sampled_t0, steady \(numbers; steady true or false\)"):
+                not_finished(tmp)
             with open(os.path.join(tmp, "stopped.json"), "w") as f:
                 json.dump(record, f)
             # run again (a larger MAX_TIME): running, before its first restart

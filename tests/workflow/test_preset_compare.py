@@ -43,6 +43,9 @@ class PresetCompare(unittest.TestCase):
         self.assertTrue(r[8].startswith("0.00 %"), r)    # sigma_zz
         self.assertIn("differs: u_surface, u_mean, u_surface effect", r[13])
         self.assertEqual(r[14], "0-200 / 0-200")  # what each side's profiles averaged, t0
+        # over the t0 both sampled: these fabricated stages' meta.json lacks what it needs,
+        # said in the cell with the file (the rest of the table stands)
+        self.assertRegex(r[15], r"^n/a: .*paper-particles-fast/.*/meta.json: expected vibration.period_steps")
 
     def test_a_sample_begun_before_the_steady_start_is_said(self):
         # the preset's case judged again by the test in force: steady from 50 t0, its

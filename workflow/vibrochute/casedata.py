@@ -349,14 +349,15 @@ class Run:
         """Per-phase Values of a bulk.csv column."""
         return [value_of(r, name) for r in self.bulk]
 
-    def widened(self, value):
+    def widened(self, value, window=None):
         """A window-mean velocity's Value with its SE widened by the window-to-window
-        scatter, the variation of a window's mean that no block within it sees: a lower
-        bound no more once that scatter is at least the blocks' SE (a static bed's, near 0,
-        leaves it one); unchanged without a scatter. A scatter measured at another angle
-        leaves a lower bound: the 19 degree bed flows in bursts that the 24 degree flow's
-        scatter does not know."""
-        v, se = widened(self.scatter, (value.v, value.se), self.path)
+        scatter, the variation of a window's mean that no block within it sees (for a mean
+        over `window` t0, default the stage's sample window): a lower bound no more once
+        that scatter is at least the blocks' SE (a static bed's, near 0, leaves it one);
+        unchanged without a scatter. A scatter measured at another angle leaves a lower
+        bound: the 19 degree bed flows in bursts that the 24 degree flow's scatter does
+        not know."""
+        v, se = widened(self.scatter, (value.v, value.se), self.path, window)
         scatter = math.sqrt(max(se * se - value.se * value.se, 0.0)) if math.isfinite(se) else 0.0
         foreign = (self.scatter is not None and None not in (self.scatter.theta, self.theta)
                    and abs(self.scatter.theta - self.theta) > 1e-9)

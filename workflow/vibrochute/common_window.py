@@ -4,9 +4,9 @@ chutepost steady wrote), over the overlap of the two sampled windows (profiles.j
 that a difference cannot come from one side sampling earlier or later after its start
 than the other (a bed still creeping, or compacting). Shown beside the preset table's
 verdict, not part of it: the overlap is shorter than either window."""
-import math
 import os
 
+from .casedata import Run, Value
 from .files import load_json
 from .profiles import read_csv
 from .stagedir import BULK_SERIES
@@ -18,60 +18,59 @@ from .stats import blocking
 MIN_CYCLES = 10
 
 
-def cycle_means(stage_dir, name="u_surface"):
-    """[(start time of the cycle, mean of `name` over its phase frames)] of every dumped
-    cycle whose nphase frames are all in the bulk series; None without a series."""
-    meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
-    vib = meta.get("vibration")
+class NoComparison(Exception):
+    """Why two cases have no common-window comparison (shown in the table's cell)."""
+
+
+def vibration_of(stage_dir):
+    """(period_steps, nphase, dt) of a vibrated stage's meta.json, or an error naming it."""
+    path = os.path.join(stage_dir, "meta.json")
+    vib = (load_json(path) or {}).get("vibration") or {}
+    try:
+        return int(vib["period_steps"]), int(vib["nphase"]), float(vib["dt"])
+    except (KeyError, TypeError, ValueError):
+        raise ValueError(f"{path}: expected vibration.period_steps, nphase and dt, numbers, found {vib!r}")
+
+
+def cycle_means(stage_dir, window, name="u_surface"):
+    """Mean of `name` over each dumped cycle whose nphase phase frames all lie inside
+    `window` (t0 from the stage's start), in time order."""
+    period, nphase, dt = vibration_of(stage_dir)
     path = os.path.join(stage_dir, BULK_SERIES)
-    if not vib or not os.path.exists(path):
-        return None
-    period, nphase, dt = int(vib["period_steps"]), int(vib["nphase"]), float(vib["dt"])
+    if not os.path.exists(path):
+        raise NoComparison(f"no {BULK_SERIES} in {stage_dir}")
+    rows = read_csv(path)
+    if rows and not {"step", name} <= rows[0].keys():
+        raise ValueError(f"{path}: expected the columns step and {name}, found {', '.join(rows[0])}")
     cycles = {}
-    for row in read_csv(path):
-        cycles.setdefault(int(row["step"]) // period, []).append(row[name])
-    return sorted((c * period * dt, sum(v) / nphase) for c, v in cycles.items() if len(v) == nphase)
+    for row in rows:
+        step = int(row["step"])
+        if window[0] - 1e-6 <= step * dt <= window[1] + 1e-6:
+            cycles.setdefault(step // period, {})[step % period] = row[name]
+    return [sum(v.values()) / nphase for _, v in sorted(cycles.items()) if len(v) == nphase]
 
 
-def over(stage_dir, window, scatter):
-    """(mean, SE, SE a lower bound) of the cycle means starting inside `window` and ending
-    in it, the SE by blocking and widened by the window scatter of the stage's angle for
-    the window's length; None when fewer than MIN_CYCLES."""
-    means = cycle_means(stage_dir)
-    meta = load_json(os.path.join(stage_dir, "meta.json")) or {}
-    if not means:
-        return None
-    period = 1.0 / float(meta["vibration"]["freq"])
-    sel = [v for t, v in means if t >= window[0] - 1e-6 and t + period <= window[1] + 1e-6]
-    if len(sel) < MIN_CYCLES:
-        return None
-    mean, b = sum(sel) / len(sel), blocking(sel)
-    if scatter is None:
-        return mean, b.se, not b.plateau
-    # as casedata.Run.widened: a lower bound no more once the scatter is at least the
-    # blocks' SE, still one where the scatter was measured at another angle
-    theta = float((meta.get("params") or {}).get("theta", "nan"))
-    own = scatter.for_angle(theta)
-    se = own.widen(mean, b.se, window[1] - window[0])
-    foreign = own.theta is not None and not abs(own.theta - theta) < 1e-9
-    return mean, se, foreign or (not b.plateau and not math.sqrt(max(se * se - b.se * b.se, 0.0)) >= b.se)
+def window_mean(stage_dir, window, scatter):
+    """The Value of the cycle means inside `window`: SE by blocking (a lower bound
+    without a plateau), widened by the window scatter as every window-mean velocity is
+    (casedata.Run.widened)."""
+    means = cycle_means(stage_dir, window)
+    if len(means) < MIN_CYCLES:
+        raise NoComparison(f"{window[0]:.4g}-{window[1]:.4g} t0: {len(means)} whole cycles in {stage_dir}, "
+                           f"fewer than {MIN_CYCLES}")
+    b = blocking(means)
+    return Run(stage_dir, scatter).widened(Value(sum(means) / len(means), b.se, not b.plateau),
+                                           window[1] - window[0])
 
 
 def compare(preset_dir, ref_dir, scatter):
-    """The markdown cell: "A-B t0: +x.xx % (+z SE)" over the two windows' overlap, "at
-    most z SE" where a blocking reached no plateau, or why there is none."""
+    """(window, the preset's Value, the reference's) over the overlap of the two sampled
+    windows; NoComparison says why there is none."""
     meta_p, meta_r = (load_json(os.path.join(d, "meta.json")) or {} for d in (preset_dir, ref_dir))
     wp, wr = sampled_window(preset_dir, meta_p), sampled_window(ref_dir, meta_r)
     if wp is None or wr is None:
-        return "n/a (a window not known)"
+        raise NoComparison("a sampled window not known (profiles.json)")
     window = (max(wp[0], wr[0]), min(wp[1], wr[1]))
     if window[1] <= window[0]:
-        return "no common window"
-    p, r = over(preset_dir, window, scatter), over(ref_dir, window, scatter)
-    if p is None or r is None:
-        return f"{window[0]:.4g}-{window[1]:.4g} t0: fewer than {MIN_CYCLES} cycles or no bulk series"
-    rel = p[0] / r[0] - 1 if r[0] else math.nan
-    combined = math.hypot(p[1], r[1])
-    z = (p[0] - r[0]) / combined if combined > 0 else math.nan
-    count = f"at most {abs(z):.1f} SE" if p[2] or r[2] else f"{z:+.1f} SE"
-    return f"{window[0]:.4g}-{window[1]:.4g} t0: {100 * rel:+.2f} % ({count})"
+        raise NoComparison(f"no common window ({wp[0]:.4g}-{wp[1]:.4g} / {wr[0]:.4g}-{wr[1]:.4g} t0)")
+    return window, window_mean(preset_dir, window, scatter), window_mean(ref_dir, window, scatter)

@@ -65,10 +65,11 @@ def verdict(a, preset, theta, freq, scatter, m, ref, bed):
     return True, why + (", agrees with the reference" if m is not None and ref is not None else ", not compared yet")
 
 
-def choice(a, theta, freq, scatter):
+def choice(a, theta, freq, scatter, found=None):
     """(preset, why, its measures or None, the reference's or None) of one case: the
-    first preset `options` allows, else the reference."""
-    entries, ref = options(a, theta, freq, scatter)
+    first preset `options` allows (`found`: its result, when already known), else the
+    reference."""
+    entries, ref = found or options(a, theta, freq, scatter)
     reasons = []
     for preset, allowed, why, m in entries:
         reasons.append(f"{preset}: {why}")
@@ -95,32 +96,38 @@ def plan(a, scatter):
     do). Only combinations whose stages of unknown cost (not finished, or kept no logs)
     are those of the choices' own plan are compared: those costs then cancel."""
     cases = a.cases.split()
-    first, alternatives = {}, []
-    for case in cases:
-        theta, freq = case.split(":")
-        first[case] = choice(a, theta, freq, scatter)
-        entries, ref = options(a, theta, freq, scatter)
-        alternatives.append([(p, m) for p, allowed, _, m in entries if allowed] + [("reference", ref)])
+    found = {c: options(a, *c.split(":"), scatter) for c in cases}
+    first = {c: choice(a, *c.split(":"), scatter, found[c]) for c in cases}
+    alternatives = [[(p, m) for p, allowed, _, m in found[c][0] if allowed] + [("reference", found[c][1])]
+                    for c in cases]
     if math.prod(len(x) for x in alternatives) > MAX_PLANS:
         return first, f"not optimised: more than {MAX_PLANS} combinations of the allowed presets"
-    core_of = stage_costs()
-    best, unknown = plan_cost(a, {c: first[c][0] for c in cases}, core_of)
-    start, best_combo = best, None
-    for combo in itertools.product(*alternatives):
-        total, its_unknown = plan_cost(a, {c: p for c, (p, _) in zip(cases, combo)}, core_of)
-        if its_unknown == unknown and total < best - 1.0:  # a second is noise, not a saving
-            best, best_combo = total, combo
+    saved, combo, unknown = cheapest(a, cases, {c: first[c][0] for c in cases}, alternatives)
     picks = dict(first)
-    moved = [c for c, (p, _) in zip(cases, best_combo or ()) if p != first[c][0]]
-    for case, (preset, m) in zip(cases, best_combo or ()):
+    moved = [c for c, (p, _) in zip(cases, combo) if p != first[c][0]]
+    for case, (preset, m) in zip(cases, combo):
         if case in moved:
             why = (f"{first[case][1]}; {preset} taken instead of {first[case][0]}: with the moves at "
-                   f"{', '.join(moved)} together the path's stages cost {(start - best) / 3600:.3g} h less core "
-                   "time in all")
+                   f"{', '.join(moved)} together the path's stages cost {saved / 3600:.3g} h less core time in all")
             picks[case] = (preset, why, m, first[case][3])
     note = (f"decided among the plans that share the choices' {len(unknown)} stage(s) of unknown cost (not finished, "
             "or without logs)" if unknown else "")
     return picks, note
+
+
+def cheapest(a, cases, chosen, alternatives):
+    """(core seconds saved, the cheapest combination of `alternatives` [(preset, measures)
+    per case], the stages of unknown cost) against the plan `chosen` ({case: preset}): the
+    combinations whose stages of unknown cost are the chosen plan's, a saving of more than
+    a second (below, noise); the chosen plan itself (saving 0) when none saves."""
+    core_of = stage_costs()
+    start, unknown = plan_cost(a, chosen, core_of)
+    best, best_combo = start, [(chosen[c], None) for c in cases]
+    for combo in itertools.product(*alternatives):
+        total, its_unknown = plan_cost(a, {c: p for c, (p, _) in zip(cases, combo)}, core_of)
+        if its_unknown == unknown and total < best - 1.0:
+            best, best_combo = total, combo
+    return start - best, best_combo, unknown
 
 
 def stage_costs():

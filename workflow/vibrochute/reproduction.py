@@ -276,9 +276,9 @@ def approach_section(a):
             series = ", ".join(f"{u:.4g} ({t:.4g})" for t, u, _ in got["series"])
             surface = ", ".join(f"{us:.4g}" for _, _, us in got["series"])
             drift = drift_cell(got)
-            record = None if got["steady"] else stopped(d)
-            verdict = (f"steady from {got['window_from']:.4g} t0" if got["steady"]
-                       else stopped_text(record) if record else "not steady yet")
+            record = stopped(d)  # steady or not: a case stopped at its MAX_TIME says so
+            verdict = "; ".join(x for x in (f"steady from {got['window_from']:.4g} t0" if got["steady"] else "",
+                                            stopped_text(record) if record else "") if x) or "not steady yet"
             early = early_sample(d)
             sampled = (f"; the profiles average from {early['first']:.4g} t0, {early['early']:.4g} t0 earlier: "
                        "a window it does not pass" if early else "")

@@ -190,10 +190,16 @@ def stopped(stage_dir, meta=None):
     """The record auto_cycles wrote when it stopped this case at its --max-time, while it
     still holds the same run (nothing beyond that final step; a case continued with a
     larger MAX_TIME has moved on), else None."""
-    record = load_json(os.path.join(stage_dir, STOPPED))
+    path = os.path.join(stage_dir, STOPPED)
+    record = load_json(path)
     meta = meta if meta is not None else load_json(os.path.join(stage_dir, "meta.json"))
-    if not isinstance(record, dict) or not STOP_KEYS <= record.keys() or not meta or meta.get("status") != "done":
-        return None  # none, not one auto_cycles wrote, or a run going on
+    if record is None or not meta or meta.get("status") != "done":
+        return None  # none, or a run going on
+    bad = [k for k in sorted(STOP_KEYS) if not isinstance((record if isinstance(record, dict) else {}).get(k),
+                                                          bool if k == "steady" else (int, float))]
+    if bad:
+        raise ValueError(f"{path}: expected {', '.join(bad)} (numbers; steady true or false), as "
+                         f"workflow/auto_cycles.py writes them, found {record!r}")
     final = int(meta.get("final_step") or 0)
     if record.get("final_step") != final or held_steps(stage_dir) > final:
         return None

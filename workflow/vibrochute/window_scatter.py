@@ -5,10 +5,11 @@ A profile's standard error comes from blocks inside its one sample window. When 
 remembers its state about as long as the window lasts (the paper scene's 24 degree flow
 relaxes over 218 t0; its windows are 200 t0), the blocks cannot see the slow wandering
 of the whole bed's velocity: the scatter of back-to-back window means is several times
-their SEs (docs/pipeline.md, "Window-to-window scatter"). That scatter is measured once
-per scene on a long steady run (workflow/window_scatter.py writes
-docs/measured/window-scatter-<scene>.json) and added in quadrature to the SE of every
-window-mean velocity the preset table, the findings and the report compare:
+their SEs (docs/pipeline.md, "Window-to-window scatter"). That scatter is measured per
+scene and angle on long steady runs, pooled over several where one is not long enough
+(workflow/window_scatter.py writes docs/measured/window-scatter-<scene>[-<theta>].json),
+and added in quadrature to the SE of every window-mean velocity the preset table, the
+findings and the report compare:
 
     se_widened = sqrt(se_blocks^2 + (s u)^2),   s = relative scatter per window
 
@@ -19,8 +20,9 @@ most as if its blocks were independent); a longer one keeps s, also an upper bou
 wandering partly averages out over it, by an amount not measured). Applied to velocities
 (surface velocity, mean velocity, the u_x profile), whose scale the wandering changes
 together: the relative scatter is that of the bed's mean velocity, taken to hold for the
-surface velocity and every bin too, and the scene's one measurement (the 24 degree NV
-flow) is applied to every case of the scene, other angles and vibrated cases included.
+surface velocity and every bin too; each angle's measurement is applied to every case at
+that angle, vibrated ones included (an angle without one takes the scene's main
+measurement, its SEs then written as lower bounds: ScatterSet).
 Volume fraction and stresses keep their SEs (assumed not to wander: the warm-started and
 the from-rest 24 degree NV flows agree in BVF within 0.5 SE).
 """
@@ -191,14 +193,15 @@ def sample_window(stage_dir):
     return (found["last_step"] - found["first_step"]) * found["dt"]
 
 
-def widened(scatter, value, stage_dir):
+def widened(scatter, value, stage_dir, window=None):
     """A window-mean velocity of the stage in stage_dir, (value, se), with its SE widened
-    by the scene's scatter; unchanged without a measurement (scatter None)."""
+    by the scene's scatter for a mean over `window` t0 (default: the stage's sample
+    window); unchanged without a measurement (scatter None)."""
     v, se = value
     if scatter is None:
         return v, se
     try:
-        return v, scatter.widen(v, se, sample_window(stage_dir))
+        return v, scatter.widen(v, se, window if window is not None else sample_window(stage_dir))
     except ValueError as exc:
         raise ValueError(exc if str(exc).startswith(stage_dir) else f"{stage_dir}: {exc}")
 
