@@ -315,6 +315,16 @@ WINDOW_VELOCITIES = ("u_surface", "u_mean")
 STATIC_SPEED = 0.05
 
 
+def widened_value(scatter, theta, value, stage_dir, window=None):
+    """`value` (a window-mean velocity of the stage at angle theta) widened by `scatter`
+    (the one for that angle, or None): Run.widened says the rule."""
+    v, se = widened(scatter, (value.v, value.se), stage_dir, window)
+    part = math.sqrt(max(se * se - value.se * value.se, 0.0)) if math.isfinite(se) else 0.0
+    foreign = (scatter is not None and None not in (scatter.theta, theta)
+               and abs(scatter.theta - theta) > 1e-9)
+    return Value(v, se, foreign or (value.lower_bound and not part >= value.se))
+
+
 class Run:
     """The post-processed outputs of one stage directory (NV flow or vibrated); `scatter`,
     a scene's window-to-window scatter (vibrochute.window_scatter), widens the SEs of its
@@ -357,11 +367,7 @@ class Run:
         unchanged without a scatter. A scatter measured at another angle leaves a lower
         bound: the 19 degree bed flows in bursts that the 24 degree flow's scatter does
         not know."""
-        v, se = widened(self.scatter, (value.v, value.se), self.path, window)
-        scatter = math.sqrt(max(se * se - value.se * value.se, 0.0)) if math.isfinite(se) else 0.0
-        foreign = (self.scatter is not None and None not in (self.scatter.theta, self.theta)
-                   and abs(self.scatter.theta - self.theta) > 1e-9)
-        return Value(v, se, foreign or (value.lower_bound and not scatter >= value.se))
+        return widened_value(self.scatter, self.theta, value, self.path, window)
 
     def phases(self):
         return [r["phase"] for r in self.bulk]

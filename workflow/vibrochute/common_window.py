@@ -6,7 +6,7 @@ than the other (a bed still creeping, or compacting). Shown beside the preset ta
 verdict, not part of it: the overlap is shorter than either window."""
 import os
 
-from .casedata import Run, Value
+from .casedata import Value, widened_value
 from .files import load_json
 from .profiles import read_csv
 from .stagedir import BULK_SERIES
@@ -53,14 +53,16 @@ def cycle_means(stage_dir, window, name="u_surface"):
 def window_mean(stage_dir, window, scatter):
     """The Value of the cycle means inside `window`: SE by blocking (a lower bound
     without a plateau), widened by the window scatter as every window-mean velocity is
-    (casedata.Run.widened)."""
+    (casedata.widened_value: Run.widened's rule)."""
     means = cycle_means(stage_dir, window)
     if len(means) < MIN_CYCLES:
         raise NoComparison(f"{window[0]:.4g}-{window[1]:.4g} t0: {len(means)} whole cycles in {stage_dir}, "
                            f"fewer than {MIN_CYCLES}")
     b = blocking(means)
-    return Run(stage_dir, scatter).widened(Value(sum(means) / len(means), b.se, not b.plateau),
-                                           window[1] - window[0])
+    theta = ((load_json(os.path.join(stage_dir, "meta.json")) or {}).get("params") or {}).get("theta")
+    theta = float(theta) if theta is not None else None
+    return widened_value(scatter.for_angle(theta) if scatter is not None else None, theta,
+                         Value(sum(means) / len(means), b.se, not b.plateau), stage_dir, window[1] - window[0])
 
 
 def compare(preset_dir, ref_dir, scatter):

@@ -207,10 +207,8 @@ def common_cell(m, ref, freq, scatter):
         return "both at rest"
     try:
         window, mine, theirs = common_window.compare(m["dir"], ref["dir"], scatter)
-    except common_window.NoComparison as why:
+    except (common_window.NoComparison, ValueError) as why:  # a file it cannot read is named; the table stands
         return f"n/a: {why}"
-    except ValueError as exc:  # a file it cannot read: named, the rest of the table stands
-        return f"n/a: {exc}"
     bound = ">=" if mine.lower_bound or theirs.lower_bound else ""
     return f"{window[0]:.4g}-{window[1]:.4g} t0: " + fmt(scalar_difference((mine.v, mine.se), (theirs.v, theirs.se)), bound)
 

@@ -64,10 +64,11 @@ def sampled_window(stage_dir, meta):
     last step times dt; a case resumed from a packed state samples from its first dump
     on), or None where the profiles do not say."""
     prof = load_json(os.path.join(stage_dir, "profiles.json")) or {}
-    dt = meta.get("dt")
-    if dt is None or prof.get("first_step") is None or prof.get("last_step") is None:
+    try:
+        dt, first, last = float(meta["dt"]), float(prof["first_step"]), float(prof["last_step"])
+    except (KeyError, TypeError, ValueError):
         return None
-    return prof["first_step"] * float(dt), prof["last_step"] * float(dt)
+    return first * dt, last * dt
 
 
 def sampled_text(window, early):

@@ -195,8 +195,8 @@ def stopped(stage_dir, meta=None):
     meta = meta if meta is not None else load_json(os.path.join(stage_dir, "meta.json"))
     if record is None or not meta or meta.get("status") != "done":
         return None  # none, or a run going on
-    bad = [k for k in sorted(STOP_KEYS) if not isinstance((record if isinstance(record, dict) else {}).get(k),
-                                                          bool if k == "steady" else (int, float))]
+    fields = record if isinstance(record, dict) else {}
+    bad = [k for k in sorted(STOP_KEYS) if not isinstance(fields.get(k), bool if k == "steady" else (int, float))]
     if bad:
         raise ValueError(f"{path}: expected {', '.join(bad)} (numbers; steady true or false), as "
                          f"workflow/auto_cycles.py writes them, found {record!r}")

@@ -33,6 +33,7 @@ import os
 
 from .files import load_json
 from .layout import ROOT
+from .stage_report import sampled_window
 from .thermo import stage_thermo
 
 MIN_WINDOWS = 3  # a standard deviation from fewer window means is not a measurement
@@ -92,15 +93,13 @@ def pooled_relative(groups):
     of runs that share one relative scatter about their own means (each run's mean is
     its own: cases at different f flow at different speeds)."""
     dof = sum(n - 1 for _, _, n in groups)
-    if dof <= 0:
-        return None
     return math.sqrt(sum((n - 1) * (sd / mean) ** 2 for mean, sd, n in groups) / dof), dof
 
 
 def mean_and_sd(means, least=MIN_WINDOWS):
     """(mean, standard deviation) of window means, or None for fewer than `least`."""
     values = [m for _, m in means]
-    if len(values) < max(2, least):
+    if len(values) < least:
         return None
     mean = sum(values) / len(values)
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
@@ -180,17 +179,11 @@ def load(path):
 def sample_window(stage_dir):
     """The time a stage's profiles average over, t0: first to last frame of profiles.json
     (chutepost profiles) at the stage's dt (meta.json)."""
-    found = {}
-    for name, key in (("profiles.json", "first_step"), ("profiles.json", "last_step"), ("meta.json", "dt")):
-        path = os.path.join(stage_dir, name)
-        data = load_json(path)
-        if data is None:
-            raise ValueError(f"{path}: missing or unreadable (expected {key}, a number, in it)")
-        try:
-            found[key] = float(data[key])
-        except (KeyError, TypeError, ValueError):
-            raise ValueError(f"{path}: expected {key}, a number, found none")
-    return (found["last_step"] - found["first_step"]) * found["dt"]
+    window = sampled_window(stage_dir, load_json(os.path.join(stage_dir, "meta.json")) or {})
+    if window is None:
+        raise ValueError(f"{stage_dir}: expected profiles.json with first_step and last_step and meta.json "
+                         "with dt, numbers")
+    return window[1] - window[0]
 
 
 def widened(scatter, value, stage_dir, window=None):
